@@ -1,0 +1,406 @@
+//! Case files: the TOML schema (every key documented in `cases/README.md`), its checks,
+//! and the translation into core parameters and particles.
+
+use anyhow::{bail, Context, Result};
+use mps_nostd::geometry::{self, TankLayers};
+use mps_nostd::{Collision, GradientVariant, Kind, Params, WallCondition};
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+/// The cases built into the binary: `(name, TOML text)`.
+pub const BUNDLED: &[(&str, &str)] = &[(
+    "dam_break_dry",
+    include_str!("../../cases/dam_break_dry.toml"),
+)];
+
+/// A whole case file.
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct Case {
+    /// Short name (used in summaries).
+    pub name: String,
+    /// One line on what the case is.
+    #[serde(default)]
+    pub description: String,
+    /// Tank, columns, spacing.
+    pub geometry: GeometrySpec,
+    /// Fluid properties.
+    #[serde(default)]
+    pub fluid: FluidSpec,
+    /// Model choices.
+    #[serde(default)]
+    pub model: ModelSpec,
+    /// Time stepping and output times.
+    pub time: TimeSpec,
+    /// PPE solver settings.
+    #[serde(default)]
+    pub solver: SolverSpec,
+}
+
+/// `[geometry]`.
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct GeometrySpec {
+    /// Particle spacing `l0` (m).
+    pub l0: f64,
+    /// Inner tank length (m); the back wall is at x = 0.
+    pub tank_width: f64,
+    /// Height of the tank walls (m); the top is open.
+    pub tank_height: f64,
+    /// Layers of wall particles (PPE unknowns); dummy layers are added to fill the
+    /// largest kernel radius.
+    #[serde(default = "default_wall_layers")]
+    pub wall_layers: usize,
+    /// Water blocks.
+    pub columns: Vec<ColumnSpec>,
+    /// Reference width L for the front (m); defaults to the first column's width.
+    #[serde(default)]
+    pub reference_width: Option<f64>,
+}
+
+fn default_wall_layers() -> usize {
+    2
+}
+
+/// `[[geometry.columns]]`: a rectangle of water.
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct ColumnSpec {
+    /// Left edge (m).
+    pub x: f64,
+    /// Bottom edge (m).
+    pub y: f64,
+    /// Width (m).
+    pub width: f64,
+    /// Height (m).
+    pub height: f64,
+}
+
+/// `[fluid]`.
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct FluidSpec {
+    /// Density (kg/m^3).
+    pub density: f64,
+    /// Kinematic viscosity (m^2/s).
+    pub viscosity: f64,
+    /// Gravitational acceleration, pointing down (m/s^2).
+    pub gravity: f64,
+}
+
+impl Default for FluidSpec {
+    fn default() -> Self {
+        FluidSpec {
+            density: 1000.0,
+            viscosity: 1.0e-6,
+            gravity: 9.81,
+        }
+    }
+}
+
+/// `[model]`.
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ModelSpec {
+    /// Small kernel radius in l0.
+    pub re_small: f64,
+    /// PPE kernel radius in l0.
+    pub re_large: f64,
+    /// Free-surface threshold.
+    pub beta: f64,
+    /// `"koshizuka-oka"` or `"plain"`.
+    pub gradient: String,
+    /// `"no-slip"` or `"free-slip"`.
+    pub wall: String,
+    /// Collision model on/off.
+    pub collision: bool,
+    /// Collision distance in l0.
+    pub collision_distance: f64,
+    /// Restitution coefficient.
+    pub restitution: f64,
+    /// Factor on the PPE source term.
+    pub source_relaxation: f64,
+    /// Set negative PPE pressures to zero.
+    pub clamp_negative_pressure: bool,
+    /// Neighbour-list skin in l0.
+    pub skin: f64,
+}
+
+impl Default for ModelSpec {
+    fn default() -> Self {
+        ModelSpec {
+            re_small: 2.1,
+            re_large: 4.0,
+            beta: 0.97,
+            gradient: "koshizuka-oka".into(),
+            wall: "no-slip".into(),
+            collision: true,
+            collision_distance: 0.5,
+            restitution: 0.2,
+            source_relaxation: 1.0,
+            clamp_negative_pressure: true,
+            skin: 0.3,
+        }
+    }
+}
+
+/// `[time]`.
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct TimeSpec {
+    /// Time step (s).
+    pub dt: f64,
+    /// End time (s).
+    pub end: f64,
+    /// Interval between rows of `front.csv` (s).
+    pub output_interval: f64,
+    /// Interval between particle snapshots (s); 0 for none.
+    #[serde(default)]
+    pub snapshot_interval: f64,
+    /// Largest Courant number allowed.
+    #[serde(default = "default_courant")]
+    pub courant_max: f64,
+    /// Shorten a step whose Courant number would exceed `courant_max` (otherwise the run
+    /// stops with an error).
+    #[serde(default)]
+    pub adaptive_dt: bool,
+}
+
+fn default_courant() -> f64 {
+    0.2
+}
+
+/// `[solver]`.
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SolverSpec {
+    /// Relative residual tolerance of CG.
+    pub cg_tolerance: f64,
+    /// CG iteration cap.
+    pub cg_max_iterations: usize,
+}
+
+impl Default for SolverSpec {
+    fn default() -> Self {
+        SolverSpec {
+            cg_tolerance: 1.0e-7,
+            cg_max_iterations: 3000,
+        }
+    }
+}
+
+fn check(key: &str, value: f64, min: f64, max: f64) -> Result<()> {
+    if value >= min && value <= max {
+        Ok(())
+    } else {
+        bail!("`{key}` = {value} is out of range: allowed [{min}, {max}]")
+    }
+}
+
+fn check_open(key: &str, value: f64, max: f64) -> Result<()> {
+    if value > 0.0 && value <= max {
+        Ok(())
+    } else {
+        bail!("`{key}` = {value} is out of range: must be > 0 and <= {max}")
+    }
+}
+
+impl Case {
+    /// Parses and checks a case from TOML text.
+    pub fn from_toml(text: &str) -> Result<Self> {
+        let case: Case = toml::from_str(text).map_err(|e| anyhow::anyhow!("{e}"))?;
+        case.validate()?;
+        Ok(case)
+    }
+
+    /// Loads `spec`: a path to a `.toml` file, or the name of a bundled case.
+    pub fn load(spec: &str) -> Result<Self> {
+        let path = Path::new(spec);
+        if path.is_file() {
+            let text = std::fs::read_to_string(path)
+                .with_context(|| format!("reading {}", path.display()))?;
+            return Case::from_toml(&text)
+                .with_context(|| format!("in case file {}", path.display()));
+        }
+        let name = spec.trim_end_matches(".toml");
+        let name = name.rsplit('/').next().unwrap_or(name);
+        match BUNDLED.iter().find(|(n, _)| *n == name) {
+            Some((n, text)) => {
+                Case::from_toml(text).with_context(|| format!("in bundled case {n}"))
+            }
+            None => {
+                let names: Vec<&str> = BUNDLED.iter().map(|(n, _)| *n).collect();
+                bail!(
+                    "no case file `{spec}` and no bundled case of that name (bundled: {})",
+                    names.join(", ")
+                )
+            }
+        }
+    }
+
+    /// Checks every value against its range; the message names the key.
+    pub fn validate(&self) -> Result<()> {
+        let g = &self.geometry;
+        check_open("geometry.l0", g.l0, 1.0)?;
+        check_open("geometry.tank_width", g.tank_width, 1e3)?;
+        check_open("geometry.tank_height", g.tank_height, 1e3)?;
+        check("geometry.wall_layers", g.wall_layers as f64, 1.0, 10.0)?;
+        check("geometry.tank_width / l0", g.tank_width / g.l0, 4.0, 1e5)?;
+        if g.columns.is_empty() {
+            bail!("`geometry.columns` is empty: at least one water column is needed");
+        }
+        for (k, c) in g.columns.iter().enumerate() {
+            let key = |f: &str| format!("geometry.columns[{k}].{f}");
+            check_open(&key("width"), c.width, g.tank_width)?;
+            check_open(&key("height"), c.height, g.tank_height)?;
+            check(&key("x"), c.x, 0.0, g.tank_width - c.width)?;
+            check(&key("y"), c.y, 0.0, g.tank_height - c.height)?;
+            check(&key("width / l0"), c.width / g.l0, 1.0, 1e5)?;
+            check(&key("height / l0"), c.height / g.l0, 1.0, 1e5)?;
+        }
+        if let Some(l) = g.reference_width {
+            check_open("geometry.reference_width", l, 1e3)?;
+        }
+        let f = &self.fluid;
+        check_open("fluid.density", f.density, 1e6)?;
+        check("fluid.viscosity", f.viscosity, 0.0, 1e3)?;
+        check("fluid.gravity", f.gravity, 0.0, 1e3)?;
+        let m = &self.model;
+        check("model.re_small", m.re_small, 1.0, 10.0)?;
+        check("model.re_large", m.re_large, 1.0, 10.0)?;
+        check("model.beta", m.beta, 1e-6, 1.0 - 1e-9)?;
+        self.gradient()?;
+        self.wall()?;
+        check("model.collision_distance", m.collision_distance, 0.0, 1.0)?;
+        check("model.restitution", m.restitution, 0.0, 1.0)?;
+        check_open("model.source_relaxation", m.source_relaxation, 1.0)?;
+        check("model.skin", m.skin, 0.0, 5.0)?;
+        let t = &self.time;
+        check_open("time.dt", t.dt, 1.0)?;
+        check_open("time.end", t.end, 1e6)?;
+        check(
+            "time.output_interval",
+            t.output_interval,
+            t.dt,
+            t.end.max(t.dt),
+        )?;
+        if t.snapshot_interval != 0.0 {
+            check("time.snapshot_interval", t.snapshot_interval, t.dt, 1e6)?;
+        }
+        check_open("time.courant_max", t.courant_max, 1.0)?;
+        let s = &self.solver;
+        check("solver.cg_tolerance", s.cg_tolerance, 1e-15, 0.1)?;
+        check(
+            "solver.cg_max_iterations",
+            s.cg_max_iterations as f64,
+            1.0,
+            1e7,
+        )?;
+        self.params()
+            .validate()
+            .map_err(|e| anyhow::anyhow!("{e}"))?;
+        Ok(())
+    }
+
+    fn gradient(&self) -> Result<GradientVariant> {
+        match self.model.gradient.as_str() {
+            "koshizuka-oka" => Ok(GradientVariant::KoshizukaOka),
+            "plain" => Ok(GradientVariant::Plain),
+            other => {
+                bail!("`model.gradient` = \"{other}\": allowed \"koshizuka-oka\" or \"plain\"")
+            }
+        }
+    }
+
+    fn wall(&self) -> Result<WallCondition> {
+        match self.model.wall.as_str() {
+            "no-slip" => Ok(WallCondition::NoSlip),
+            "free-slip" => Ok(WallCondition::FreeSlip),
+            other => bail!("`model.wall` = \"{other}\": allowed \"no-slip\" or \"free-slip\""),
+        }
+    }
+
+    /// Changes the spacing to `l0`, scaling `dt` by the same factor (the Courant number
+    /// stays the same).
+    pub fn refine(&mut self, l0: f64) -> Result<()> {
+        check_open("--l0", l0, 1.0)?;
+        self.time.dt *= l0 / self.geometry.l0;
+        self.geometry.l0 = l0;
+        if self.time.output_interval < self.time.dt {
+            self.time.output_interval = self.time.dt;
+        }
+        self.validate()
+    }
+
+    /// The reference width L of the front.
+    pub fn reference_width(&self) -> f64 {
+        self.geometry
+            .reference_width
+            .unwrap_or(self.geometry.columns[0].width)
+    }
+
+    /// The reference height H0 (the first column's height).
+    pub fn reference_height(&self) -> f64 {
+        self.geometry.columns[0].height
+    }
+
+    /// Wall and dummy layers.
+    pub fn layers(&self) -> TankLayers {
+        let reach = self.model.re_small.max(self.model.re_large) * self.geometry.l0;
+        TankLayers::filling(self.geometry.wall_layers, reach, self.geometry.l0)
+    }
+
+    /// The core parameters of the case.
+    pub fn params(&self) -> Params {
+        let g = &self.geometry;
+        let depth = (self.layers().total() as f64 + 1.0) * g.l0;
+        let mut p = Params::water(
+            g.l0,
+            self.time.dt,
+            [-depth, -depth],
+            [g.tank_width + depth, g.tank_height + 4.0 * g.l0],
+        );
+        p.re_small_ratio = self.model.re_small;
+        p.re_large_ratio = self.model.re_large;
+        p.skin_ratio = self.model.skin;
+        p.density = self.fluid.density;
+        p.viscosity = self.fluid.viscosity;
+        p.gravity = [0.0, -self.fluid.gravity];
+        p.beta = self.model.beta;
+        p.courant_max = self.time.courant_max;
+        p.adaptive_dt = self.time.adaptive_dt;
+        p.cg_tolerance = self.solver.cg_tolerance;
+        p.cg_max_iterations = self.solver.cg_max_iterations;
+        p.source_relaxation = self.model.source_relaxation;
+        p.clamp_negative_pressure = self.model.clamp_negative_pressure;
+        p.gradient = self.gradient().unwrap_or(GradientVariant::KoshizukaOka);
+        p.wall = self.wall().unwrap_or(WallCondition::NoSlip);
+        p.collision = self.model.collision.then_some(Collision {
+            distance_ratio: self.model.collision_distance,
+            restitution: self.model.restitution,
+        });
+        p
+    }
+
+    /// Writes every particle of the case into `sink`: the columns, then the tank.
+    pub fn build(
+        &self,
+        sink: &mut impl FnMut(Kind, f64, f64) -> Result<(), mps_nostd::Error>,
+    ) -> Result<(), mps_nostd::Error> {
+        let g = &self.geometry;
+        for c in &g.columns {
+            geometry::fluid_block(c.x, c.y, c.width, c.height, g.l0, sink)?;
+        }
+        geometry::tank(g.tank_width, g.tank_height, g.l0, self.layers(), sink)
+    }
+
+    /// Particle counts per kind: `[fluid, wall, dummy]`.
+    pub fn counts(&self) -> [usize; 3] {
+        let mut c = [0usize; 3];
+        let _ = self.build(&mut |k, _, _| {
+            c[(k.code() as usize).min(2)] += 1;
+            Ok(())
+        });
+        c
+    }
+}

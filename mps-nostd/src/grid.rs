@@ -1,0 +1,182 @@
+//! Fixed-radius neighbour search on a uniform grid.
+//!
+//! Cells are as wide as the neighbour-list radius, so every neighbour of a particle lies
+//! in its own or one of the eight surrounding cells. Particles are put into cells by a
+//! counting sort (stable in particle index), and each particle's list is filled by
+//! visiting the 3x3 cells in a fixed order: the lists, and so every sum over them, are
+//! the same on every run and target.
+
+use crate::error::{Error, Resource};
+use crate::params::Params;
+
+/// Marks a particle that is in no cell (retired, or a dummy not listed).
+pub const NO_CELL: u32 = u32::MAX;
+
+/// The geometry of the uniform grid.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Grid {
+    /// Lower-left corner.
+    pub origin: [f64; 2],
+    /// Cell width (the neighbour-list radius).
+    pub cell: f64,
+    /// Cells along x.
+    pub nx: usize,
+    /// Cells along y.
+    pub ny: usize,
+}
+
+impl Grid {
+    /// The grid covering `params.domain_min..domain_max` with cells of the list radius.
+    pub fn new(params: &Params) -> Self {
+        let cell = params.list_radius();
+        let ex = params.domain_max[0] - params.domain_min[0];
+        let ey = params.domain_max[1] - params.domain_min[1];
+        let nx = (libm::floor(ex / cell) as usize).saturating_add(1);
+        let ny = (libm::floor(ey / cell) as usize).saturating_add(1);
+        Grid {
+            origin: params.domain_min,
+            cell,
+            nx,
+            ny,
+        }
+    }
+
+    /// Number of cells.
+    pub fn cells(&self) -> usize {
+        self.nx.saturating_mul(self.ny)
+    }
+
+    /// The cell of point `(x, y)`, or `None` outside the grid (or for NaN).
+    #[inline]
+    pub fn cell_of(&self, x: f64, y: f64) -> Option<usize> {
+        let fx = (x - self.origin[0]) / self.cell;
+        let fy = (y - self.origin[1]) / self.cell;
+        if !(fx >= 0.0 && fy >= 0.0) {
+            return None;
+        }
+        let cx = libm::floor(fx) as usize;
+        let cy = libm::floor(fy) as usize;
+        if cx < self.nx && cy < self.ny {
+            Some(cy * self.nx + cx)
+        } else {
+            None
+        }
+    }
+}
+
+/// Fixed-width neighbour lists: particle `i` owns slots `i*width .. i*width+count[i]`.
+#[derive(Debug)]
+pub struct NeighbourLists<'a> {
+    /// Slots per particle.
+    pub width: usize,
+    /// Number of neighbours of each particle.
+    pub count: &'a mut [u32],
+    /// Neighbour indices, `width` slots per particle.
+    pub index: &'a mut [u32],
+}
+
+impl NeighbourLists<'_> {
+    /// The neighbours of particle `i`.
+    #[inline]
+    pub fn of(&self, i: usize) -> &[u32] {
+        let start = i * self.width;
+        &self.index[start..start + self.count[i] as usize]
+    }
+}
+
+/// Puts the particles `0..n` with `cell_of[i] != NO_CELL` into cells by counting sort.
+///
+/// On return `sorted[cell_start[c]..cell_start[c+1]]` are the particles of cell `c` in
+/// increasing index order.
+pub fn sort_into_cells(cell_of: &[u32], cell_start: &mut [u32], sorted: &mut [u32]) {
+    for c in cell_start.iter_mut() {
+        *c = 0;
+    }
+    for &c in cell_of {
+        if c != NO_CELL {
+            cell_start[c as usize + 1] += 1;
+        }
+    }
+    for c in 1..cell_start.len() {
+        cell_start[c] += cell_start[c - 1];
+    }
+    // Use cell_start[c] as a cursor, then shift back.
+    for (i, &c) in cell_of.iter().enumerate() {
+        if c != NO_CELL {
+            let slot = &mut cell_start[c as usize];
+            sorted[*slot as usize] = i as u32;
+            *slot += 1;
+        }
+    }
+    for c in (1..cell_start.len()).rev() {
+        cell_start[c] = cell_start[c - 1];
+    }
+    cell_start[0] = 0;
+}
+
+/// Fills the neighbour list of every particle `i` with `wants_list(i)`: all other
+/// particles in a cell within `radius` (strictly closer than `radius`).
+///
+/// Returns [`Error::Capacity`] naming the neighbours per particle if one list would
+/// overflow, with the count that particle needed.
+#[allow(clippy::too_many_arguments)]
+pub fn build_lists(
+    grid: &Grid,
+    x: &[f64],
+    y: &[f64],
+    cell_of: &[u32],
+    cell_start: &[u32],
+    sorted: &[u32],
+    radius: f64,
+    wants_list: impl Fn(usize) -> bool,
+    lists: &mut NeighbourLists<'_>,
+) -> Result<(), Error> {
+    let r2max = radius * radius;
+    let width = lists.width;
+    for i in 0..cell_of.len() {
+        let mut count = 0usize;
+        let c = cell_of[i];
+        if c != NO_CELL && wants_list(i) {
+            let cx = (c as usize % grid.nx) as isize;
+            let cy = (c as usize / grid.nx) as isize;
+            let (xi, yi) = (x[i], y[i]);
+            for oy in -1..=1isize {
+                let ny = cy + oy;
+                if ny < 0 || ny >= grid.ny as isize {
+                    continue;
+                }
+                for ox in -1..=1isize {
+                    let nx = cx + ox;
+                    if nx < 0 || nx >= grid.nx as isize {
+                        continue;
+                    }
+                    let cell = ny as usize * grid.nx + nx as usize;
+                    let range = cell_start[cell] as usize..cell_start[cell + 1] as usize;
+                    for &j in &sorted[range] {
+                        let j = j as usize;
+                        if j == i {
+                            continue;
+                        }
+                        let dx = x[j] - xi;
+                        let dy = y[j] - yi;
+                        if dx * dx + dy * dy < r2max {
+                            if count < width {
+                                lists.index[i * width + count] = j as u32;
+                            }
+                            count += 1;
+                        }
+                    }
+                }
+            }
+        }
+        if count > width {
+            return Err(Error::Capacity {
+                what: Resource::NeighboursPerParticle,
+                need: count,
+                capacity: width,
+            });
+        }
+        lists.count[i] = count as u32;
+    }
+    Ok(())
+}

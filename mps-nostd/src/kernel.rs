@@ -1,0 +1,98 @@
+//! The MPS kernel, eq. (3), and the lattice constants `n0` (eq. 5) and `lambda` (eq. 10).
+
+/// Kernel of eq. (3): `w(r) = re/r - 1` for `0 < r < re`, zero otherwise.
+///
+/// `w(0)` is infinite in the paper; a particle never interacts with itself (the sums of
+/// eqs. 4, 5 and 9 run over `j != i`), and two distinct particles at exactly the same
+/// place are given weight 0 here so that a degenerate input cannot produce infinities.
+#[inline]
+pub fn weight(r: f64, re: f64) -> f64 {
+    if r > 0.0 && r < re {
+        re / r - 1.0
+    } else {
+        0.0
+    }
+}
+
+/// Constants of one kernel radius, computed on the initial square lattice.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct KernelConstants {
+    /// Kernel radius `re` (m).
+    pub re: f64,
+    /// Initial particle number density `n0`: eq. (5) at a fully surrounded lattice point.
+    pub n0: f64,
+    /// `lambda` of eq. (10) on the same lattice (m^2).
+    pub lambda: f64,
+}
+
+impl KernelConstants {
+    /// `n0` and `lambda` for radius `re` on a square lattice of spacing `l0`, evaluated
+    /// around a particle whose neighbourhood is completely filled (eqs. 5 and 10).
+    ///
+    /// The sums run in a fixed order over the lattice offsets, so the constants are the
+    /// same bits on every target.
+    pub fn on_lattice(re: f64, l0: f64) -> Self {
+        let reach = libm::ceil(re / l0) as i64;
+        let mut n0 = 0.0;
+        let mut wr2 = 0.0;
+        for i in -reach..=reach {
+            for j in -reach..=reach {
+                if i == 0 && j == 0 {
+                    continue;
+                }
+                let dx = i as f64 * l0;
+                let dy = j as f64 * l0;
+                let r2 = dx * dx + dy * dy;
+                let w = weight(libm::sqrt(r2), re);
+                n0 += w;
+                wr2 += w * r2;
+            }
+        }
+        let lambda = if n0 > 0.0 { wr2 / n0 } else { 0.0 };
+        KernelConstants { re, n0, lambda }
+    }
+
+    /// Coefficient `2d / (lambda n0)` of the Laplacian model, eq. (9), in 2D (`d = 2`),
+    /// with `n0` in place of `n_i` so that the PPE matrix is symmetric.
+    pub fn laplacian_coefficient(&self) -> f64 {
+        2.0 * crate::DIM / (self.lambda * self.n0)
+    }
+
+    /// Coefficient `d / n0` of the gradient model, eq. (4), in 2D.
+    pub fn gradient_coefficient(&self) -> f64 {
+        crate::DIM / self.n0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn kernel_is_zero_outside_and_positive_inside() {
+        assert_eq!(weight(2.0, 2.0), 0.0);
+        assert_eq!(weight(3.0, 2.0), 0.0);
+        assert_eq!(weight(0.0, 2.0), 0.0);
+        assert_eq!(weight(1.0, 2.0), 1.0);
+    }
+
+    #[test]
+    fn lattice_constants_by_hand_for_re_2_1() {
+        // re = 2.1 l0 reaches the 4 nearest (r=1), 4 diagonal (r=sqrt2), 4 at r=2.
+        let l0 = 1.0;
+        let k = KernelConstants::on_lattice(2.1, l0);
+        let s2 = libm::sqrt(2.0);
+        let n0 = 4.0 * (2.1 - 1.0) + 4.0 * (2.1 / s2 - 1.0) + 4.0 * (2.1 / 2.0 - 1.0);
+        assert!((k.n0 - n0).abs() < 1e-12, "{} vs {}", k.n0, n0);
+        let wr2 = 4.0 * (2.1 - 1.0) + 4.0 * 2.0 * (2.1 / s2 - 1.0) + 16.0 * (2.1 / 2.0 - 1.0);
+        assert!((k.lambda - wr2 / n0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn lambda_scales_with_l0_squared() {
+        let a = KernelConstants::on_lattice(4.0, 1.0);
+        let b = KernelConstants::on_lattice(0.04, 0.01);
+        assert!((a.n0 - b.n0).abs() < 1e-9);
+        assert!((a.lambda * 1e-4 - b.lambda).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,188 @@
+//! Run parameters of the core, with their checks.
+
+use crate::error::Error;
+
+/// Which form of the gradient model, eq. (4), the pressure correction uses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum GradientVariant {
+    /// Eq. (4) as printed: `(P_j - P_i)`.
+    Plain,
+    /// Koshizuka & Oka (1996): `(P_j - P_min,i)` with `P_min,i` the smallest pressure among
+    /// `i` and its neighbours. Every pair term is then repulsive, which keeps the particle
+    /// arrangement from clustering; this is the default.
+    KoshizukaOka,
+}
+
+/// How walls act on the viscous term (the paper's Case01 treatment).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum WallCondition {
+    /// Wall and dummy particles keep their (wall) velocity and enter the viscous Laplacian:
+    /// the fluid sticks to the wall.
+    NoSlip,
+    /// Wall and dummy particles are left out of the viscous Laplacian, so the velocity
+    /// gradient towards the wall is zero (free slip); the normal velocity is still stopped
+    /// by the wall pressure.
+    FreeSlip,
+}
+
+/// The collision (anti-clustering) model of Koshizuka et al. (1998): two particles closer
+/// than `distance_ratio * l0` that approach each other exchange momentum along the line
+/// of centres with restitution coefficient `restitution`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Collision {
+    /// Collision distance as a multiple of `l0` (textbook value 0.5).
+    pub distance_ratio: f64,
+    /// Coefficient of restitution (textbook value 0.2).
+    pub restitution: f64,
+}
+
+/// Every parameter of a run. Lengths in metres, times in seconds, SI throughout.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Params {
+    /// Initial particle spacing `l0`.
+    pub l0: f64,
+    /// Kernel radius for the gradient, viscosity and free-surface detection, in `l0`.
+    pub re_small_ratio: f64,
+    /// Kernel radius for the pressure Poisson equation, in `l0`.
+    pub re_large_ratio: f64,
+    /// Extra reach of the neighbour list beyond the larger radius, in `l0` (a Verlet
+    /// skin: the list is rebuilt only when particles may have moved half of it).
+    pub skin_ratio: f64,
+    /// Density `rho` (kg/m^3).
+    pub density: f64,
+    /// Kinematic viscosity `nu` (m^2/s).
+    pub viscosity: f64,
+    /// Gravity (m/s^2), x and y.
+    pub gravity: [f64; 2],
+    /// Free-surface threshold `beta` of eq. (17).
+    pub beta: f64,
+    /// Time step.
+    pub dt: f64,
+    /// Largest Courant number `dt |u|max / l0` allowed at the start of a step.
+    pub courant_max: f64,
+    /// When set, a step whose Courant number would exceed `courant_max` runs with the
+    /// time step that meets it exactly (`dt` is then the largest step); when clear, such
+    /// a step is an [`Error::Courant`].
+    pub adaptive_dt: bool,
+    /// Relative residual `|b - Ax| / |b|` at which CG stops.
+    pub cg_tolerance: f64,
+    /// CG iteration cap; reaching it is an error.
+    pub cg_max_iterations: usize,
+    /// Factor on the PPE source term (1 = eq. 12 as printed).
+    pub source_relaxation: f64,
+    /// Negative pressures from the PPE are set to zero (textbook practice).
+    pub clamp_negative_pressure: bool,
+    /// Gradient model variant.
+    pub gradient: GradientVariant,
+    /// Wall condition on the viscous term.
+    pub wall: WallCondition,
+    /// Collision model, or `None` for none.
+    pub collision: Option<Collision>,
+    /// Lower-left corner of the neighbour-grid domain; particles leaving it are retired.
+    pub domain_min: [f64; 2],
+    /// Upper-right corner of the neighbour-grid domain.
+    pub domain_max: [f64; 2],
+}
+
+/// Largest diffusion number `nu dt / l0^2` of the explicit viscous step.
+pub const VISCOUS_LIMIT: f64 = 0.125;
+
+impl Params {
+    /// The paper's settings for water with spacing `l0`, time step `dt` and grid domain
+    /// `[min, max]`: radii 2.1 l0 and 4.0 l0, beta 0.97, rho 1000, nu 1e-6, g = 9.81.
+    pub fn water(l0: f64, dt: f64, domain_min: [f64; 2], domain_max: [f64; 2]) -> Self {
+        Params {
+            l0,
+            re_small_ratio: 2.1,
+            re_large_ratio: 4.0,
+            skin_ratio: 0.3,
+            density: 1000.0,
+            viscosity: 1.0e-6,
+            gravity: [0.0, -9.81],
+            beta: 0.97,
+            dt,
+            courant_max: 0.2,
+            adaptive_dt: false,
+            cg_tolerance: 1.0e-7,
+            cg_max_iterations: 2000,
+            source_relaxation: 1.0,
+            clamp_negative_pressure: true,
+            gradient: GradientVariant::KoshizukaOka,
+            wall: WallCondition::NoSlip,
+            collision: Some(Collision {
+                distance_ratio: 0.5,
+                restitution: 0.2,
+            }),
+            domain_min,
+            domain_max,
+        }
+    }
+
+    /// Small kernel radius `re` (m).
+    pub fn re_small(&self) -> f64 {
+        self.re_small_ratio * self.l0
+    }
+
+    /// Large kernel radius (m).
+    pub fn re_large(&self) -> f64 {
+        self.re_large_ratio * self.l0
+    }
+
+    /// Reach of the neighbour list (m): the larger radius plus the skin.
+    pub fn list_radius(&self) -> f64 {
+        let re = if self.re_large_ratio > self.re_small_ratio {
+            self.re_large_ratio
+        } else {
+            self.re_small_ratio
+        };
+        (re + self.skin_ratio) * self.l0
+    }
+
+    /// Checks every parameter against its allowed range.
+    pub fn validate(&self) -> Result<(), Error> {
+        fn range(name: &'static str, value: f64, min: f64, max: f64) -> Result<(), Error> {
+            // Written so that NaN fails too.
+            if value >= min && value <= max {
+                Ok(())
+            } else {
+                Err(Error::Parameter {
+                    name,
+                    value,
+                    min,
+                    max,
+                })
+            }
+        }
+        let inf = 1e9; // the grid needs a finite domain
+        range("l0", self.l0, 1e-9, 1e3)?;
+        range("re_small", self.re_small_ratio, 1.0, 10.0)?;
+        range("re_large", self.re_large_ratio, 1.0, 10.0)?;
+        range("skin", self.skin_ratio, 0.0, 5.0)?;
+        range("density", self.density, 1e-6, 1e9)?;
+        range("viscosity", self.viscosity, 0.0, 1e3)?;
+        range("gravity_x", self.gravity[0], -1e4, 1e4)?;
+        range("gravity_y", self.gravity[1], -1e4, 1e4)?;
+        range("beta", self.beta, 1e-6, 1.0 - 1e-9)?;
+        range("dt", self.dt, 1e-12, 1e3)?;
+        range("courant_max", self.courant_max, 1e-6, 1.0)?;
+        range("cg_tolerance", self.cg_tolerance, 1e-15, 0.1)?;
+        range("cg_max_iterations", self.cg_max_iterations as f64, 1.0, 1e9)?;
+        range("source_relaxation", self.source_relaxation, 1e-6, 1.0)?;
+        if let Some(c) = self.collision {
+            range("collision_distance", c.distance_ratio, 0.0, 1.0)?;
+            range("restitution", c.restitution, 0.0, 1.0)?;
+        }
+        let diffusion = self.viscosity * self.dt / (self.l0 * self.l0);
+        range(
+            "dt (viscous limit nu*dt/l0^2)",
+            diffusion,
+            0.0,
+            VISCOUS_LIMIT,
+        )?;
+        range("domain_min_x", self.domain_min[0], -inf, self.domain_max[0])?;
+        range("domain_min_y", self.domain_min[1], -inf, self.domain_max[1])?;
+        range("domain_max_x", self.domain_max[0], self.domain_min[0], inf)?;
+        range("domain_max_y", self.domain_max[1], self.domain_min[1], inf)?;
+        Ok(())
+    }
+}

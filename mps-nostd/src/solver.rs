@@ -1,0 +1,629 @@
+//! The semi-implicit time step of Fig. 4 on fixed buffers.
+
+use crate::cg::{self, FixedRows, Work};
+use crate::digest::Fnv1a;
+use crate::error::{Error, Quantity, Resource};
+use crate::grid::{self, Grid, NeighbourLists, NO_CELL};
+use crate::kernel::KernelConstants;
+use crate::memory::{take, Capacity};
+use crate::params::{Params, WallCondition};
+use crate::particles::{Kind, DUMMY, FLUID, RETIRED, SURFACE, UNKNOWN};
+use crate::{gradient, laplacian, number_density, ppe};
+
+/// What one step did.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct StepStats {
+    /// CG iterations of the PPE.
+    pub cg_iterations: usize,
+    /// Final relative CG residual.
+    pub cg_residual: f64,
+    /// PPE unknowns.
+    pub unknowns: usize,
+    /// Free-surface particles (eq. 17), including pinned ones.
+    pub surface: usize,
+    /// Fluid groups without a free-surface particle that were pinned (see [`crate::ppe`]).
+    pub pinned: usize,
+    /// Neighbour-list rebuilds during the step.
+    pub list_builds: usize,
+    /// Courant number at the start of the step.
+    pub courant: f64,
+    /// Time step used (the case's, or smaller with `adaptive_dt`).
+    pub dt: f64,
+}
+
+/// The MPS solver working inside caller-provided arenas.
+pub struct Solver<'a> {
+    params: Params,
+    capacity: Capacity,
+    grid: Grid,
+    small: KernelConstants,
+    large: KernelConstants,
+    n: usize,
+    time: f64,
+    steps: u64,
+    prepared: bool,
+    lists_valid: bool,
+    /// Upper bound on how far any particle moved since the lists were built.
+    moved: f64,
+    retired: usize,
+    x: &'a mut [f64],
+    y: &'a mut [f64],
+    u: &'a mut [f64],
+    v: &'a mut [f64],
+    p: &'a mut [f64],
+    nd: &'a mut [f64],
+    b: &'a mut [f64],
+    r: &'a mut [f64],
+    z: &'a mut [f64],
+    d: &'a mut [f64],
+    q: &'a mut [f64],
+    inv_diag: &'a mut [f64],
+    diag: &'a mut [f64],
+    coef: &'a mut [f64],
+    kind: &'a mut [u32],
+    flags: &'a mut [u32],
+    cell_of: &'a mut [u32],
+    sorted: &'a mut [u32],
+    unknowns: &'a mut [u32],
+    label: &'a mut [u32],
+    queue: &'a mut [u32],
+    cell_start: &'a mut [u32],
+    lists: NeighbourLists<'a>,
+}
+
+impl<'a> Solver<'a> {
+    /// A solver with `capacity` inside the arenas `f64s` and `u32s`, which must hold at
+    /// least [`Capacity::f64_words`] and [`Capacity::u32_words`] words.
+    pub fn new(
+        params: Params,
+        capacity: Capacity,
+        f64s: &'a mut [f64],
+        u32s: &'a mut [u32],
+    ) -> Result<Self, Error> {
+        params.validate()?;
+        capacity.check_arenas(f64s.len(), u32s.len())?;
+        let grid = Grid::new(&params);
+        if grid.cells() > capacity.cells {
+            return Err(Error::Capacity {
+                what: Resource::Cells,
+                need: grid.cells(),
+                capacity: capacity.cells,
+            });
+        }
+        let np = capacity.particles;
+        let nk = np * capacity.neighbours;
+        let mut f = f64s;
+        let mut w = u32s;
+        let small = KernelConstants::on_lattice(params.re_small(), params.l0);
+        let large = KernelConstants::on_lattice(params.re_large(), params.l0);
+        let s = Solver {
+            params,
+            capacity,
+            grid,
+            small,
+            large,
+            n: 0,
+            time: 0.0,
+            steps: 0,
+            prepared: false,
+            lists_valid: false,
+            moved: 0.0,
+            retired: 0,
+            x: take(&mut f, np),
+            y: take(&mut f, np),
+            u: take(&mut f, np),
+            v: take(&mut f, np),
+            p: take(&mut f, np),
+            nd: take(&mut f, np),
+            b: take(&mut f, np),
+            r: take(&mut f, np),
+            z: take(&mut f, np),
+            d: take(&mut f, np),
+            q: take(&mut f, np),
+            inv_diag: take(&mut f, np),
+            diag: take(&mut f, np),
+            coef: take(&mut f, nk),
+            kind: take(&mut w, np),
+            flags: take(&mut w, np),
+            cell_of: take(&mut w, np),
+            sorted: take(&mut w, np),
+            unknowns: take(&mut w, np),
+            label: take(&mut w, np),
+            queue: take(&mut w, np),
+            cell_start: take(&mut w, grid.cells() + 1),
+            lists: NeighbourLists {
+                width: capacity.neighbours,
+                count: take(&mut w, np),
+                index: take(&mut w, nk),
+            },
+        };
+        Ok(s)
+    }
+
+    /// Adds a particle at rest. Fails when the particle slots are full, when called after
+    /// [`Solver::prepare`], or when the point lies outside the grid domain.
+    pub fn add(&mut self, kind: Kind, x: f64, y: f64) -> Result<(), Error> {
+        self.add_moving(kind, x, y, 0.0, 0.0)
+    }
+
+    /// Adds a particle with velocity `(u, v)`.
+    pub fn add_moving(&mut self, kind: Kind, x: f64, y: f64, u: f64, v: f64) -> Result<(), Error> {
+        if self.prepared {
+            return Err(Error::State("add after prepare"));
+        }
+        if self.n >= self.capacity.particles {
+            return Err(Error::Capacity {
+                what: Resource::Particles,
+                need: self.n + 1,
+                capacity: self.capacity.particles,
+            });
+        }
+        if self.grid.cell_of(x, y).is_none() || kind == Kind::Retired {
+            return Err(Error::OutsideDomain { particle: self.n });
+        }
+        let i = self.n;
+        self.x[i] = x;
+        self.y[i] = y;
+        self.u[i] = u;
+        self.v[i] = v;
+        self.p[i] = 0.0;
+        self.nd[i] = 0.0;
+        self.kind[i] = kind.code();
+        self.flags[i] = 0;
+        self.n += 1;
+        Ok(())
+    }
+
+    /// Ends the set-up: builds the neighbour lists and the initial number density.
+    pub fn prepare(&mut self) -> Result<(), Error> {
+        if self.prepared {
+            return Err(Error::State("prepare called twice"));
+        }
+        self.prepared = true;
+        self.ensure_lists()?;
+        self.update_number_density();
+        Ok(())
+    }
+
+    /// Rebuilds the neighbour lists when they are stale: not yet built, or some pair may
+    /// have closed in by more than the skin. Retires fluid particles outside the domain.
+    fn ensure_lists(&mut self) -> Result<usize, Error> {
+        let skin = self.params.skin_ratio * self.params.l0;
+        if self.lists_valid && 2.0 * self.moved <= skin {
+            return Ok(0);
+        }
+        let n = self.n;
+        for i in 0..n {
+            if self.kind[i] == RETIRED {
+                self.cell_of[i] = NO_CELL;
+                continue;
+            }
+            match self.grid.cell_of(self.x[i], self.y[i]) {
+                Some(c) => self.cell_of[i] = c as u32,
+                None => {
+                    self.kind[i] = RETIRED;
+                    self.cell_of[i] = NO_CELL;
+                    self.u[i] = 0.0;
+                    self.v[i] = 0.0;
+                    self.p[i] = 0.0;
+                    self.flags[i] = 0;
+                    self.retired += 1;
+                }
+            }
+        }
+        grid::sort_into_cells(&self.cell_of[..n], self.cell_start, &mut self.sorted[..n]);
+        let kind = &*self.kind;
+        grid::build_lists(
+            &self.grid,
+            &self.x[..n],
+            &self.y[..n],
+            &self.cell_of[..n],
+            self.cell_start,
+            &self.sorted[..n],
+            self.params.list_radius(),
+            |i| kind[i] != DUMMY,
+            &mut self.lists,
+        )?;
+        self.lists_valid = true;
+        self.moved = 0.0;
+        Ok(1)
+    }
+
+    fn update_number_density(&mut self) {
+        for i in 0..self.n {
+            let k = self.kind[i];
+            self.nd[i] = if k == FLUID || k == crate::particles::WALL {
+                number_density::at(i, self.small.re, self.x, self.y, self.kind, &self.lists)
+            } else {
+                0.0
+            };
+        }
+    }
+
+    /// Largest fluid speed and the particle that has it.
+    fn fastest(&self) -> (f64, usize) {
+        let mut vmax2 = 0.0;
+        let mut who = 0;
+        for i in 0..self.n {
+            if self.kind[i] == FLUID {
+                let s = self.u[i] * self.u[i] + self.v[i] * self.v[i];
+                if s > vmax2 {
+                    vmax2 = s;
+                    who = i;
+                }
+            }
+        }
+        (libm::sqrt(vmax2), who)
+    }
+
+    /// One time step of Fig. 4: explicit viscosity and gravity (u*, r*, eq. 11),
+    /// collision, number density n*, free surface (eq. 17), PPE (eq. 12) by CG, and the
+    /// pressure correction (eqs. 13-15).
+    pub fn step(&mut self) -> Result<StepStats, Error> {
+        if !self.prepared {
+            return Err(Error::State("step before prepare"));
+        }
+        let mut stats = StepStats::default();
+        let prm = self.params;
+        let n = self.n;
+
+        let (vmax, who) = self.fastest();
+        let mut dt = prm.dt;
+        if prm.adaptive_dt && dt * vmax > prm.courant_max * prm.l0 {
+            dt = prm.courant_max * prm.l0 / vmax;
+        }
+        stats.dt = dt;
+        stats.courant = dt * vmax / prm.l0;
+        if stats.courant > prm.courant_max * (1.0 + 1e-12) {
+            return Err(Error::Courant {
+                step: self.steps,
+                particle: who,
+                courant: stats.courant,
+                limit: prm.courant_max,
+            });
+        }
+
+        // 1. Viscosity and gravity: u* (into b, r), then r* (eq. 11).
+        stats.list_builds += self.ensure_lists()?;
+        let fluid_only = prm.wall == WallCondition::FreeSlip;
+        for i in 0..n {
+            if self.kind[i] != FLUID {
+                continue;
+            }
+            let lap = laplacian::velocity_at(
+                i,
+                &self.small,
+                self.x,
+                self.y,
+                self.u,
+                self.v,
+                self.kind,
+                fluid_only,
+                &self.lists,
+            );
+            self.b[i] = self.u[i] + dt * (prm.viscosity * lap[0] + prm.gravity[0]);
+            self.r[i] = self.v[i] + dt * (prm.viscosity * lap[1] + prm.gravity[1]);
+        }
+        let mut step_move2: f64 = 0.0;
+        for i in 0..n {
+            if self.kind[i] != FLUID {
+                continue;
+            }
+            self.u[i] = self.b[i];
+            self.v[i] = self.r[i];
+            self.x[i] += dt * self.u[i];
+            self.y[i] += dt * self.v[i];
+            let m2 = self.u[i] * self.u[i] + self.v[i] * self.v[i];
+            if m2 > step_move2 {
+                step_move2 = m2;
+            }
+        }
+        self.moved += dt * libm::sqrt(step_move2);
+
+        // 2. Collision (Koshizuka et al. 1998), on r*.
+        stats.list_builds += self.ensure_lists()?;
+        if let Some(col) = prm.collision {
+            self.collide(col.distance_ratio * prm.l0, col.restitution, dt);
+            stats.list_builds += self.ensure_lists()?;
+        }
+
+        // 3. Number density n* (eq. 5) and free surface (eq. 17).
+        self.update_number_density();
+        stats.surface =
+            ppe::detect_free_surface(prm.beta, self.small.n0, self.kind, self.nd, self.flags);
+
+        // 4. PPE (eq. 12): assemble, pin isolated groups, solve by CG.
+        let mut m = ppe::collect_unknowns(&self.kind[..n], self.flags, self.unknowns);
+        let source = prm.source_relaxation * prm.density / (dt * dt);
+        let mut rows = ppe::Rows {
+            diag: self.diag,
+            coef: self.coef,
+        };
+        ppe::assemble(
+            &self.large,
+            source,
+            self.small.n0,
+            self.x,
+            self.y,
+            self.kind,
+            self.flags,
+            self.nd,
+            &self.lists,
+            &self.unknowns[..m],
+            &mut rows,
+            self.b,
+        );
+        stats.pinned = ppe::pin_isolated_clusters(
+            &self.large,
+            self.x,
+            self.y,
+            self.kind,
+            self.flags,
+            self.nd,
+            &self.lists,
+            &self.unknowns[..m],
+            &mut rows,
+            self.label,
+            self.queue,
+        );
+        if stats.pinned > 0 {
+            m = ppe::collect_unknowns_keep_flags(&self.kind[..n], self.flags, self.unknowns);
+            stats.surface += stats.pinned;
+        }
+        stats.unknowns = m;
+        for i in 0..n {
+            if self.flags[i] & UNKNOWN == 0 {
+                self.p[i] = 0.0;
+            }
+        }
+        let matrix = FixedRows {
+            width: self.lists.width,
+            count: self.lists.count,
+            index: self.lists.index,
+            coef: self.coef,
+            diag: self.diag,
+        };
+        let mut work = Work {
+            r: self.r,
+            z: self.z,
+            d: self.d,
+            q: self.q,
+            inv_diag: self.inv_diag,
+        };
+        let report = cg::solve(
+            &matrix,
+            &self.unknowns[..m],
+            self.b,
+            self.p,
+            &mut work,
+            prm.cg_tolerance,
+            prm.cg_max_iterations,
+        );
+        stats.cg_iterations = report.iterations;
+        stats.cg_residual = report.residual;
+        if !report.converged {
+            return Err(Error::CgNotConverged {
+                step: self.steps,
+                iterations: report.iterations,
+                residual: report.residual,
+                tolerance: prm.cg_tolerance,
+            });
+        }
+        if prm.clamp_negative_pressure {
+            for &i in &self.unknowns[..m] {
+                let i = i as usize;
+                if self.p[i] < 0.0 {
+                    self.p[i] = 0.0;
+                }
+            }
+        }
+
+        // 5. Pressure gradient (eq. 4) and correction (eqs. 13-15).
+        for i in 0..n {
+            if self.kind[i] != FLUID {
+                continue;
+            }
+            let g = gradient::at(
+                i,
+                &self.small,
+                prm.gradient,
+                self.x,
+                self.y,
+                self.p,
+                self.kind,
+                &self.lists,
+            );
+            self.b[i] = -dt / prm.density * g[0];
+            self.r[i] = -dt / prm.density * g[1];
+        }
+        let mut corr2: f64 = 0.0;
+        for i in 0..n {
+            if self.kind[i] != FLUID {
+                continue;
+            }
+            self.u[i] += self.b[i];
+            self.v[i] += self.r[i];
+            self.x[i] += dt * self.b[i];
+            self.y[i] += dt * self.r[i];
+            let c2 = self.b[i] * self.b[i] + self.r[i] * self.r[i];
+            if c2 > corr2 {
+                corr2 = c2;
+            }
+        }
+        self.moved += dt * libm::sqrt(corr2);
+        self.check_finite()?;
+        self.steps += 1;
+        self.time += dt;
+        Ok(stats)
+    }
+
+    /// Koshizuka et al. (1998) collision: approaching pairs closer than `distance`
+    /// exchange momentum along their line of centres (all particles of equal mass; wall
+    /// and dummy particles have their wall velocity). Velocity changes are gathered in
+    /// `z`, `d` first so the result does not depend on the particle order.
+    fn collide(&mut self, distance: f64, restitution: f64, dt: f64) {
+        let n = self.n;
+        let d2 = distance * distance;
+        let mut moved2: f64 = 0.0;
+        for i in 0..n {
+            if self.kind[i] != FLUID {
+                continue;
+            }
+            let (mut ui, mut vi) = (self.u[i], self.v[i]);
+            for &j in self.lists.of(i) {
+                let j = j as usize;
+                if self.kind[j] == RETIRED {
+                    continue;
+                }
+                let dx = self.x[j] - self.x[i];
+                let dy = self.y[j] - self.y[i];
+                let r2 = dx * dx + dy * dy;
+                if r2 >= d2 || r2 == 0.0 {
+                    continue;
+                }
+                let r = libm::sqrt(r2);
+                let approach = ((self.u[i] - self.u[j]) * dx + (self.v[i] - self.v[j]) * dy) / r;
+                if approach > 0.0 {
+                    // Equal masses: the impulse per unit mass is (1+e)/2 of the approach.
+                    let dv = 0.5 * (1.0 + restitution) * approach;
+                    ui -= dv * dx / r;
+                    vi -= dv * dy / r;
+                }
+            }
+            self.z[i] = ui;
+            self.d[i] = vi;
+        }
+        for i in 0..n {
+            if self.kind[i] != FLUID {
+                continue;
+            }
+            let du = self.z[i] - self.u[i];
+            let dv = self.d[i] - self.v[i];
+            self.x[i] += dt * du;
+            self.y[i] += dt * dv;
+            self.u[i] = self.z[i];
+            self.v[i] = self.d[i];
+            let m2 = du * du + dv * dv;
+            if m2 > moved2 {
+                moved2 = m2;
+            }
+        }
+        self.moved += dt * libm::sqrt(moved2);
+    }
+
+    fn check_finite(&self) -> Result<(), Error> {
+        for i in 0..self.n {
+            if self.kind[i] != FLUID {
+                continue;
+            }
+            let q = if !(self.x[i].is_finite() && self.y[i].is_finite()) {
+                Some(Quantity::Position)
+            } else if !(self.u[i].is_finite() && self.v[i].is_finite()) {
+                Some(Quantity::Velocity)
+            } else if !self.p[i].is_finite() {
+                Some(Quantity::Pressure)
+            } else if !self.nd[i].is_finite() {
+                Some(Quantity::NumberDensity)
+            } else {
+                None
+            };
+            if let Some(quantity) = q {
+                return Err(Error::NonFinite {
+                    step: self.steps,
+                    particle: i,
+                    quantity,
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// FNV-1a digest over the bits of every particle's kind, position, velocity and
+    /// pressure, in particle order, plus the step count.
+    pub fn digest(&self) -> u64 {
+        let mut h = Fnv1a::default();
+        h.word(self.steps);
+        for i in 0..self.n {
+            h.word(self.kind[i] as u64);
+            h.float(self.x[i]);
+            h.float(self.y[i]);
+            h.float(self.u[i]);
+            h.float(self.v[i]);
+            h.float(self.p[i]);
+        }
+        h.0
+    }
+
+    /// Parameters.
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+    /// Capacities.
+    pub fn capacity(&self) -> &Capacity {
+        &self.capacity
+    }
+    /// Constants of the small radius (gradient, viscosity, free surface).
+    pub fn small_kernel(&self) -> &KernelConstants {
+        &self.small
+    }
+    /// Constants of the large radius (PPE).
+    pub fn large_kernel(&self) -> &KernelConstants {
+        &self.large
+    }
+    /// Number of particles.
+    pub fn len(&self) -> usize {
+        self.n
+    }
+    /// True when no particle was added.
+    pub fn is_empty(&self) -> bool {
+        self.n == 0
+    }
+    /// Simulated time (s).
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+    /// Steps done.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+    /// Fluid particles retired after leaving the grid domain.
+    pub fn retired(&self) -> usize {
+        self.retired
+    }
+    /// x positions.
+    pub fn x(&self) -> &[f64] {
+        &self.x[..self.n]
+    }
+    /// y positions.
+    pub fn y(&self) -> &[f64] {
+        &self.y[..self.n]
+    }
+    /// x velocities.
+    pub fn u(&self) -> &[f64] {
+        &self.u[..self.n]
+    }
+    /// y velocities.
+    pub fn v(&self) -> &[f64] {
+        &self.v[..self.n]
+    }
+    /// Pressures.
+    pub fn pressure(&self) -> &[f64] {
+        &self.p[..self.n]
+    }
+    /// Number densities `n*` of the last step (small radius).
+    pub fn number_density(&self) -> &[f64] {
+        &self.nd[..self.n]
+    }
+    /// Kind of particle `i`.
+    pub fn kind(&self, i: usize) -> Kind {
+        Kind::from_code(self.kind[i])
+    }
+    /// Whether particle `i` was on the free surface in the last step.
+    pub fn is_surface(&self, i: usize) -> bool {
+        self.flags[i] & SURFACE != 0
+    }
+    /// The neighbour lists (built at the last rebuild).
+    pub fn neighbour_lists(&self) -> &NeighbourLists<'a> {
+        &self.lists
+    }
+}
