@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Builds the firmware for thumbv7em-none-eabihf and runs it under qemu (mps2-an386,
+# Cortex-M4). Exit status: the firmware's (0 when the golden digest matches).
+#
+# Without qemu-system-arm: on CI ($CI set) it is installed with apt-get, never
+# skipped; locally the test is skipped with a message and exit 0.
+set -euo pipefail
+
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+target=thumbv7em-none-eabihf
+
+if ! rustup target list --installed | grep -qx "$target"; then
+    rustup target add "$target"
+fi
+
+if ! command -v qemu-system-arm >/dev/null 2>&1; then
+    if [ -n "${CI:-}" ]; then
+        export DEBIAN_FRONTEND=noninteractive
+        apt-get update
+        apt-get install -y --no-install-recommends qemu-system-arm
+    else
+        echo "firmware test SKIPPED: qemu-system-arm not installed"
+        exit 0
+    fi
+fi
+
+cd "$here"
+# .cargo/config.toml (read only from this folder) sets the target, the qemu runner and
+# `-Tlink.x`. A RUSTFLAGS variable would replace those rustflags (and host flags such
+# as `-C target-cpu=native` mean nothing here), so it is dropped for this build.
+unset RUSTFLAGS CARGO_ENCODED_RUSTFLAGS
+cargo build --release
+status=0
+# A HardFault makes the firmware loop forever: the timeout turns that into a failure.
+timeout 300 cargo run --release || status=$?
+if [ "$status" -eq 124 ]; then
+    echo "firmware test FAILED: timed out after 300 s"
+fi
+exit "$status"

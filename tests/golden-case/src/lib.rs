@@ -1,0 +1,125 @@
+//! # mps-golden-case: one small run whose digest must be the same everywhere
+//!
+//! A dry dam break small enough for an emulated Cortex-M4 (software `f64`, a few
+//! Mflop/s): a water column 0.06 m x 0.12 m in a 0.24 m x 0.16 m tank at `l0 = 0.01 m`
+//! (72 fluid and 256 wall/dummy particles), [`STEPS`] steps of 1 ms.
+//!
+//! The host test (`tests/tests/snapshot_portability.rs`) and the firmware
+//! (`tests/firmware`) both call [`run`], so the case is written once. The expected
+//! digest lives in `golden_digest.txt` (16 hex digits) beside this crate's manifest;
+//! after a deliberate change of the numerics, write the new digest there.
+//!
+//! Only the public API of `mps-nostd` is used: this is also the shortest complete
+//! example of driving the core from fixed buffers.
+#![no_std]
+
+use mps_nostd::geometry::{self, TankLayers};
+use mps_nostd::{Capacity, Error, Kind, Params, Solver};
+
+/// Initial particle spacing (m).
+pub const L0: f64 = 0.01;
+/// Time step (s).
+pub const DT: f64 = 1e-3;
+/// Width and height of the water column (m).
+pub const COLUMN: [f64; 2] = [0.06, 0.12];
+/// Inner width and height of the tank (m).
+pub const TANK: [f64; 2] = [0.24, 0.16];
+/// Steps of the run.
+pub const STEPS: u64 = 40;
+
+/// Words of the `f64` arena the case needs, as a constant so that firmware can reserve
+/// it in a `static`. `Capacity::for_particles` is not a `const fn`, so this is written
+/// out; the host test checks it equals `capacity().f64_words()`.
+pub const F64_WORDS: usize = 328 * (13 + 96);
+/// Words of the `u32` arena (see [`F64_WORDS`]); checked against `capacity().u32_words()`.
+pub const U32_WORDS: usize = 328 * (8 + 96) + 48 + 1;
+
+/// The digest every build must produce, from `golden_digest.txt`.
+pub const GOLDEN_DIGEST: u64 = parse_hex(include_str!("../golden_digest.txt"));
+
+/// Parses 1 to 16 hex digits with optional `0x` and surrounding whitespace, at compile
+/// time: a malformed `golden_digest.txt` is a build error, not a test failure.
+const fn parse_hex(s: &str) -> u64 {
+    let b = s.as_bytes();
+    let mut start = 0;
+    let mut end = b.len();
+    while start < end && b[start].is_ascii_whitespace() {
+        start += 1;
+    }
+    while end > start && b[end - 1].is_ascii_whitespace() {
+        end -= 1;
+    }
+    if end - start > 2 && b[start] == b'0' && (b[start + 1] == b'x' || b[start + 1] == b'X') {
+        start += 2;
+    }
+    assert!(
+        end > start && end - start <= 16,
+        "golden_digest.txt: expected 1 to 16 hex digits"
+    );
+    let mut value: u64 = 0;
+    let mut i = start;
+    while i < end {
+        let digit = match b[i] {
+            c @ b'0'..=b'9' => c - b'0',
+            c @ b'a'..=b'f' => c - b'a' + 10,
+            c @ b'A'..=b'F' => c - b'A' + 10,
+            _ => panic!("golden_digest.txt: not a hex digit"),
+        };
+        value = (value << 4) | digit as u64;
+        i += 1;
+    }
+    value
+}
+
+/// Wall and dummy layers: two wall layers, dummies out to the larger radius `4 l0`.
+pub fn layers() -> TankLayers {
+    TankLayers::filling(2, 4.0 * L0, L0)
+}
+
+/// The run parameters: the paper's water settings, with a grid domain one lattice
+/// spacing beyond the outermost wall layer at the sides and bottom and `4 l0` above the
+/// tank's rim.
+pub fn params() -> Params {
+    let margin = (layers().total() + 1) as f64 * L0;
+    Params::water(
+        L0,
+        DT,
+        [-margin, -margin],
+        [TANK[0] + margin, TANK[1] + 4.0 * L0],
+    )
+}
+
+/// Feeds every particle of the case to `sink` (fluid first, then the tank).
+pub fn build(sink: &mut impl FnMut(Kind, f64, f64) -> Result<(), Error>) -> Result<(), Error> {
+    geometry::dam_break(COLUMN[0], COLUMN[1], TANK[0], TANK[1], L0, layers(), sink)
+}
+
+/// Number of particles of the case (counted by running the builder into a counter).
+pub fn particles() -> usize {
+    let mut count = 0;
+    let counted = build(&mut |_, _, _| {
+        count += 1;
+        Ok(())
+    });
+    // The counting sink never fails, so neither does the builder.
+    debug_assert!(counted.is_ok());
+    count
+}
+
+/// The capacities the case needs.
+pub fn capacity() -> Capacity {
+    Capacity::for_particles(particles(), &params())
+}
+
+/// Runs the case inside the arenas `f64s` and `u32s` (at least [`Capacity::f64_words`]
+/// and [`Capacity::u32_words`] of [`capacity`]) and returns the digest of the state after
+/// [`STEPS`] steps.
+pub fn run(f64s: &mut [f64], u32s: &mut [u32]) -> Result<u64, Error> {
+    let mut solver = Solver::new(params(), capacity(), f64s, u32s)?;
+    build(&mut |kind, x, y| solver.add(kind, x, y))?;
+    solver.prepare()?;
+    for _ in 0..STEPS {
+        solver.step()?;
+    }
+    Ok(solver.digest())
+}

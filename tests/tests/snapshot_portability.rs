@@ -1,0 +1,77 @@
+//! Bit-identical results on every build: the golden case (`tests/golden-case`) must end
+//! with the digest written in `tests/golden-case/golden_digest.txt`, in debug, release
+//! and `-C target-cpu=native` builds on the host as on the emulated Cortex-M4
+//! (`tests/firmware/run.sh`). A different digest means some operation changed its
+//! rounding (a fused multiply-add, a platform math function, a reordered sum).
+
+use mps_golden_case as golden;
+
+fn arenas() -> (Vec<f64>, Vec<u32>) {
+    let capacity = golden::capacity();
+    (
+        vec![0.0; capacity.f64_words()],
+        vec![0; capacity.u32_words()],
+    )
+}
+
+#[test]
+fn golden_case_digest_matches_on_this_build() {
+    let (mut f64s, mut u32s) = arenas();
+    let digest = golden::run(&mut f64s, &mut u32s).expect("golden case runs");
+    assert_eq!(
+        digest,
+        golden::GOLDEN_DIGEST,
+        "digest {digest:016x} differs from the golden {:016x} (tests/golden-case/golden_digest.txt)",
+        golden::GOLDEN_DIGEST,
+    );
+}
+
+#[test]
+fn golden_case_repeats_in_reused_and_finite_garbage_arenas() {
+    // The same arenas twice (the stale state of the first run must not leak into the
+    // second), then arenas full of finite garbage.
+    let (mut f64s, mut u32s) = arenas();
+    let first = golden::run(&mut f64s, &mut u32s).expect("first run");
+    let second = golden::run(&mut f64s, &mut u32s).expect("second run");
+    let (mut f2, mut u2) = arenas();
+    f2.fill(-1.25e300);
+    u2.fill(u32::MAX);
+    let third = golden::run(&mut f2, &mut u2).expect("run in dirty arenas");
+    assert_eq!(first, second, "{first:016x} vs {second:016x}");
+    assert_eq!(first, third, "{first:016x} vs {third:016x}");
+}
+
+#[test]
+fn golden_case_runs_in_nan_filled_arenas() {
+    let (mut f64s, mut u32s) = arenas();
+    f64s.fill(f64::NAN);
+    let digest = golden::run(&mut f64s, &mut u32s).expect("run in NaN-filled arenas");
+    assert_eq!(digest, golden::GOLDEN_DIGEST, "{digest:016x}");
+}
+
+#[test]
+fn firmware_arena_constants_match_the_capacity() {
+    // The firmware reserves `F64_WORDS`/`U32_WORDS` in statics; keep them exact.
+    let capacity = golden::capacity();
+    assert_eq!(golden::particles(), 328);
+    assert_eq!(capacity.f64_words(), golden::F64_WORDS, "{capacity:?}");
+    assert_eq!(capacity.u32_words(), golden::U32_WORDS, "{capacity:?}");
+}
+
+#[test]
+fn golden_case_reports_too_small_arenas_as_errors() {
+    let capacity = golden::capacity();
+    let mut f64s = vec![0.0; capacity.f64_words() - 1];
+    let mut u32s = vec![0; capacity.u32_words()];
+    let err = golden::run(&mut f64s, &mut u32s).unwrap_err();
+    assert!(
+        matches!(
+            err,
+            mps_nostd::Error::Capacity {
+                what: mps_nostd::Resource::F64Words,
+                ..
+            }
+        ),
+        "{err}"
+    );
+}
