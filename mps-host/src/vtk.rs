@@ -1,0 +1,508 @@
+//! ParaView output: one `particles_NNNNNN.vtu` (VTK XML UnstructuredGrid, one vertex
+//! cell per particle, base64 inline binary data) per snapshot, and `particles.pvd`
+//! listing every snapshot with its time.
+//!
+//! Also home of [`Snapshot`], the particle columns of one snapshot as written to
+//! `particles_NNNNNN.csv`, read back by `mps plot` and `mps export-prof`.
+
+use anyhow::{bail, Context, Result};
+use mps_nostd::{Kind, Solver};
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+/// The particle columns of one snapshot.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Snapshot {
+    /// Kind of each particle.
+    pub kind: Vec<Kind>,
+    /// x (m).
+    pub x: Vec<f64>,
+    /// y (m).
+    pub y: Vec<f64>,
+    /// Velocity x (m/s).
+    pub u: Vec<f64>,
+    /// Velocity y (m/s).
+    pub v: Vec<f64>,
+    /// Pressure (Pa).
+    pub p: Vec<f64>,
+    /// Particle number density.
+    pub n: Vec<f64>,
+    /// On the free surface.
+    pub surface: Vec<bool>,
+}
+
+impl Snapshot {
+    /// The current state of `s`.
+    pub fn from_solver(s: &Solver) -> Self {
+        let n = s.len();
+        Snapshot {
+            kind: (0..n).map(|i| s.kind(i)).collect(),
+            x: s.x()[..n].to_vec(),
+            y: s.y()[..n].to_vec(),
+            u: s.u()[..n].to_vec(),
+            v: s.v()[..n].to_vec(),
+            p: s.pressure()[..n].to_vec(),
+            n: s.number_density()[..n].to_vec(),
+            surface: (0..n).map(|i| s.is_surface(i)).collect(),
+        }
+    }
+
+    /// Number of particles.
+    pub fn len(&self) -> usize {
+        self.kind.len()
+    }
+
+    /// No particles.
+    pub fn is_empty(&self) -> bool {
+        self.kind.is_empty()
+    }
+
+    /// Parses the text of a `particles_NNNNNN.csv` snapshot
+    /// (`id,kind,x,y,u,v,p,n,surface`; columns found by header name).
+    pub fn parse_csv(text: &str) -> Result<Self> {
+        let mut lines = text.lines().enumerate();
+        let header = loop {
+            match lines.next() {
+                Some((_, l)) if l.trim().is_empty() || l.starts_with('#') => continue,
+                Some((_, l)) => break l,
+                None => bail!("empty snapshot file"),
+            }
+        };
+        let names: Vec<&str> = header.split(',').map(str::trim).collect();
+        let col = |name: &str| {
+            names
+                .iter()
+                .position(|n| *n == name)
+                .with_context(|| format!("snapshot header has no `{name}` column: {header}"))
+        };
+        let ck = col("kind")?;
+        let cx = col("x")?;
+        let cy = col("y")?;
+        let cu = col("u")?;
+        let cv = col("v")?;
+        let cp = col("p")?;
+        let cn = col("n")?;
+        let cs = col("surface")?;
+        let mut s = Snapshot::default();
+        for (k, line) in lines {
+            if line.trim().is_empty() {
+                continue;
+            }
+            let f: Vec<&str> = line.split(',').map(str::trim).collect();
+            if f.len() < names.len() {
+                bail!(
+                    "line {}: {} fields, header has {}",
+                    k + 1,
+                    f.len(),
+                    names.len()
+                );
+            }
+            let num = |c: usize| -> Result<f64> {
+                f[c].parse::<f64>()
+                    .with_context(|| format!("line {}: `{}` is not a number", k + 1, f[c]))
+            };
+            let code: u32 = f[ck]
+                .parse()
+                .with_context(|| format!("line {}: bad kind `{}`", k + 1, f[ck]))?;
+            s.kind.push(Kind::from_code(code));
+            s.x.push(num(cx)?);
+            s.y.push(num(cy)?);
+            s.u.push(num(cu)?);
+            s.v.push(num(cv)?);
+            s.p.push(num(cp)?);
+            s.n.push(num(cn)?);
+            s.surface.push(num(cs)? != 0.0);
+        }
+        Ok(s)
+    }
+
+    /// Reads a `particles_NNNNNN.csv` snapshot.
+    pub fn read_csv(path: &Path) -> Result<Self> {
+        let text =
+            std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+        Snapshot::parse_csv(&text).with_context(|| format!("in {}", path.display()))
+    }
+}
+
+/// Writes `bytes` to `path` atomically, through `<path>.tmp` (unlike
+/// [`crate::run::write_atomic`], whose temporary name drops the extension, so that
+/// `particles_N.csv`, `.vtu` and `.png` never share one).
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    let mut tmp = path.as_os_str().to_owned();
+    tmp.push(".tmp");
+    let tmp = PathBuf::from(tmp);
+    std::fs::write(&tmp, bytes).with_context(|| format!("writing {}", tmp.display()))?;
+    std::fs::rename(&tmp, path).with_context(|| format!("renaming to {}", path.display()))
+}
+
+/// Standard base64 with padding.
+pub fn base64(bytes: &[u8]) -> String {
+    const A: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    let mut out = String::with_capacity(bytes.len().div_ceil(3) * 4);
+    for c in bytes.chunks(3) {
+        let b = [c[0], *c.get(1).unwrap_or(&0), *c.get(2).unwrap_or(&0)];
+        let w = (u32::from(b[0]) << 16) | (u32::from(b[1]) << 8) | u32::from(b[2]);
+        for k in 0..4 {
+            if k <= c.len() {
+                out.push(A[((w >> (18 - 6 * k)) & 63) as usize] as char);
+            } else {
+                out.push('=');
+            }
+        }
+    }
+    out
+}
+
+/// One `<DataArray format="binary">`: a UInt64 byte count, then the raw little-endian
+/// values, base64-encoded together.
+fn data_array(out: &mut String, ty: &str, name: &str, comps: usize, raw: &[u8]) {
+    let mut block = Vec::with_capacity(raw.len() + 8);
+    block.extend_from_slice(&(raw.len() as u64).to_le_bytes());
+    block.extend_from_slice(raw);
+    let _ = write!(out, "        <DataArray type=\"{ty}\"");
+    if !name.is_empty() {
+        let _ = write!(out, " Name=\"{name}\"");
+    }
+    if comps != 1 {
+        let _ = write!(out, " NumberOfComponents=\"{comps}\"");
+    }
+    let _ = writeln!(out, " format=\"binary\">");
+    let _ = writeln!(out, "          {}", base64(&block));
+    out.push_str("        </DataArray>\n");
+}
+
+fn le_f64(values: impl Iterator<Item = f64>) -> Vec<u8> {
+    values.flat_map(f64::to_le_bytes).collect()
+}
+
+/// The text of a `.vtu` file of `snap` at time `time`.
+pub fn vtu(snap: &Snapshot, time: f64) -> String {
+    let n = snap.len();
+    let mut out = String::with_capacity(n * 120 + 2048);
+    out.push_str("<?xml version=\"1.0\"?>\n");
+    out.push_str(
+        "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n",
+    );
+    out.push_str("  <UnstructuredGrid>\n    <FieldData>\n");
+    let _ = writeln!(
+        out,
+        "      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" format=\"ascii\">{time:e}</DataArray>"
+    );
+    out.push_str("    </FieldData>\n");
+    let _ = writeln!(
+        out,
+        "    <Piece NumberOfPoints=\"{n}\" NumberOfCells=\"{n}\">"
+    );
+    out.push_str("      <PointData Scalars=\"pressure\" Vectors=\"velocity\">\n");
+    let kind: Vec<u8> = snap
+        .kind
+        .iter()
+        .flat_map(|k| (k.code() as i32).to_le_bytes())
+        .collect();
+    data_array(&mut out, "Int32", "kind", 1, &kind);
+    let vel = le_f64((0..n).flat_map(|i| [snap.u[i], snap.v[i], 0.0]));
+    data_array(&mut out, "Float64", "velocity", 3, &vel);
+    data_array(
+        &mut out,
+        "Float64",
+        "pressure",
+        1,
+        &le_f64(snap.p.iter().copied()),
+    );
+    data_array(
+        &mut out,
+        "Float64",
+        "number_density",
+        1,
+        &le_f64(snap.n.iter().copied()),
+    );
+    let surf: Vec<u8> = snap.surface.iter().map(|&b| u8::from(b)).collect();
+    data_array(&mut out, "UInt8", "surface", 1, &surf);
+    out.push_str("      </PointData>\n      <Points>\n");
+    let pts = le_f64((0..n).flat_map(|i| [snap.x[i], snap.y[i], 0.0]));
+    data_array(&mut out, "Float64", "", 3, &pts);
+    out.push_str("      </Points>\n      <Cells>\n");
+    let conn: Vec<u8> = (0..n as i64).flat_map(i64::to_le_bytes).collect();
+    data_array(&mut out, "Int64", "connectivity", 1, &conn);
+    let offs: Vec<u8> = (1..=n as i64).flat_map(i64::to_le_bytes).collect();
+    data_array(&mut out, "Int64", "offsets", 1, &offs);
+    // 1 = VTK_VERTEX.
+    data_array(&mut out, "UInt8", "types", 1, &vec![1u8; n]);
+    out.push_str("      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n");
+    out
+}
+
+/// The text of a `.pvd` collection of `(time, file name)` entries.
+pub fn pvd(entries: &[(f64, String)]) -> String {
+    let mut out = String::from(
+        "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n  <Collection>\n",
+    );
+    for (t, f) in entries {
+        let _ = writeln!(
+            out,
+            "    <DataSet timestep=\"{t:e}\" group=\"\" part=\"0\" file=\"{f}\"/>"
+        );
+    }
+    out.push_str("  </Collection>\n</VTKFile>\n");
+    out
+}
+
+/// Name of the collection file written by [`Series::finish`].
+pub const PVD_NAME: &str = "particles.pvd";
+
+/// The VTU snapshots of one run, for the `.pvd` at its end.
+#[derive(Clone, Debug, Default)]
+pub struct Series {
+    /// `(time, file name)` of each snapshot written.
+    pub entries: Vec<(f64, String)>,
+}
+
+impl Series {
+    /// Writes `dir/particles_{step:06}.vtu` of the state of `s` (atomically).
+    pub fn write(&mut self, dir: &Path, step: u64, s: &Solver) -> Result<()> {
+        let name = format!("particles_{step:06}.vtu");
+        let text = vtu(&Snapshot::from_solver(s), s.time());
+        write_atomic(&dir.join(&name), text.as_bytes())?;
+        self.entries.push((s.time(), name));
+        Ok(())
+    }
+
+    /// Writes `dir/particles.pvd` listing every snapshot written (nothing if none).
+    pub fn finish(&self, dir: &Path) -> Result<()> {
+        if self.entries.is_empty() {
+            return Ok(());
+        }
+        write_atomic(&dir.join(PVD_NAME), pvd(&self.entries).as_bytes())
+    }
+}
+
+/// The step number `NNNNNN` of a `particles_NNNNNN.<ext>` path.
+pub fn snapshot_step(path: &Path) -> Option<u64> {
+    let stem = path.file_stem()?.to_str()?;
+    stem.strip_prefix("particles_")?.parse().ok()
+}
+
+/// The simulated time of the snapshot `path` (`particles_NNNNNN.csv`): from the
+/// `particles.pvd` beside it, else `NNNNNN * dt` with `dt` from the `summary.json`
+/// beside it (exact for fixed-step runs only); `None` if neither is there.
+pub fn snapshot_time(path: &Path) -> Option<f64> {
+    let dir = path.parent().unwrap_or(Path::new("."));
+    let step = snapshot_step(path)?;
+    let vtu_name = format!("particles_{step:06}.vtu");
+    if let Ok(text) = std::fs::read_to_string(dir.join(PVD_NAME)) {
+        for line in text.lines() {
+            if line.contains(&format!("file=\"{vtu_name}\"")) {
+                let t = line.split("timestep=\"").nth(1)?.split('"').next()?;
+                if let Ok(t) = t.parse() {
+                    return Some(t);
+                }
+            }
+        }
+    }
+    let text = std::fs::read_to_string(dir.join("summary.json")).ok()?;
+    let json: serde_json::Value = serde_json::from_str(&text).ok()?;
+    let dt = json.pointer("/parameters/time/dt")?.as_f64()?;
+    Some(step as f64 * dt)
+}
+
+/// The `particles_*.csv` snapshots in `dir`, sorted by step.
+pub fn snapshot_files(dir: &Path) -> Result<Vec<PathBuf>> {
+    let mut v: Vec<(u64, PathBuf)> = std::fs::read_dir(dir)
+        .with_context(|| format!("reading folder {}", dir.display()))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|e| e == "csv"))
+        .filter_map(|p| snapshot_step(&p).map(|k| (k, p)))
+        .collect();
+    v.sort();
+    Ok(v.into_iter().map(|(_, p)| p).collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn decode64(s: &str) -> Vec<u8> {
+        let val = |c: u8| -> u32 {
+            match c {
+                b'A'..=b'Z' => u32::from(c - b'A'),
+                b'a'..=b'z' => u32::from(c - b'a') + 26,
+                b'0'..=b'9' => u32::from(c - b'0') + 52,
+                b'+' => 62,
+                b'/' => 63,
+                _ => panic!("bad base64 byte {c}"),
+            }
+        };
+        let s = s.trim().as_bytes();
+        assert_eq!(s.len() % 4, 0, "base64 length");
+        let mut out = Vec::new();
+        for q in s.chunks(4) {
+            let pad = q.iter().filter(|&&c| c == b'=').count();
+            let mut w = 0u32;
+            for &c in q {
+                w = (w << 6) | if c == b'=' { 0 } else { val(c) };
+            }
+            let b = [(w >> 16) as u8, (w >> 8) as u8, w as u8];
+            out.extend_from_slice(&b[..3 - pad]);
+        }
+        out
+    }
+
+    fn small() -> Snapshot {
+        Snapshot {
+            kind: vec![
+                Kind::Fluid,
+                Kind::Wall,
+                Kind::Dummy,
+                Kind::Retired,
+                Kind::Fluid,
+            ],
+            x: vec![0.0, 0.1, 0.2, 0.3, 0.4],
+            y: vec![1.0, 1.1, 1.2, 1.3, 1.4],
+            u: vec![0.5, -0.5, 0.0, 0.0, 2.0],
+            v: vec![-1.0, 0.0, 0.0, 0.0, 3.0],
+            p: vec![100.0, 200.0, 0.0, 0.0, 0.0],
+            n: vec![6.5, 6.6, 6.7, 0.0, 3.0],
+            surface: vec![false, false, false, false, true],
+        }
+    }
+
+    #[test]
+    fn base64_known_values() {
+        assert_eq!(base64(b""), "");
+        assert_eq!(base64(b"f"), "Zg==");
+        assert_eq!(base64(b"fo"), "Zm8=");
+        assert_eq!(base64(b"foo"), "Zm9v");
+        assert_eq!(base64(b"foobar"), "Zm9vYmFy");
+        assert_eq!(decode64("Zm9vYg=="), b"foob");
+    }
+
+    #[test]
+    fn vtu_parses_back_with_declared_lengths() {
+        let snap = small();
+        let n = snap.len();
+        let text = vtu(&snap, 0.125);
+        let doc = roxmltree::Document::parse(&text).expect("well-formed XML");
+        let root = doc.root_element();
+        assert_eq!(root.tag_name().name(), "VTKFile");
+        assert_eq!(root.attribute("type"), Some("UnstructuredGrid"));
+        assert_eq!(root.attribute("header_type"), Some("UInt64"));
+        let piece = doc
+            .descendants()
+            .find(|e| e.has_tag_name("Piece"))
+            .expect("Piece");
+        assert_eq!(piece.attribute("NumberOfPoints"), Some("5"));
+        assert_eq!(piece.attribute("NumberOfCells"), Some("5"));
+        let time = doc
+            .descendants()
+            .find(|e| e.attribute("Name") == Some("TimeValue"))
+            .expect("TimeValue");
+        assert_eq!(time.text().unwrap().trim().parse::<f64>().unwrap(), 0.125);
+
+        let mut seen = Vec::new();
+        for a in piece.descendants().filter(|e| e.has_tag_name("DataArray")) {
+            assert_eq!(a.attribute("format"), Some("binary"));
+            let size = match a.attribute("type").unwrap() {
+                "Int32" => 4,
+                "Float64" | "Int64" => 8,
+                "UInt8" => 1,
+                t => panic!("unexpected type {t}"),
+            };
+            let comps: usize = a
+                .attribute("NumberOfComponents")
+                .map_or(1, |c| c.parse().unwrap());
+            let raw = decode64(a.text().unwrap());
+            let declared = u64::from_le_bytes(raw[..8].try_into().unwrap()) as usize;
+            assert_eq!(declared, raw.len() - 8, "header byte count");
+            assert_eq!(declared, n * comps * size, "{:?}", a.attribute("Name"));
+            let parent = a.parent_element().unwrap().tag_name().name().to_string();
+            seen.push((parent, a.attribute("Name").unwrap_or("").to_string(), raw));
+        }
+        let get = |name: &str| &seen.iter().find(|s| s.1 == name).unwrap().2[8..];
+        let names: Vec<&str> = seen.iter().map(|s| s.1.as_str()).collect();
+        assert_eq!(
+            names,
+            [
+                "kind",
+                "velocity",
+                "pressure",
+                "number_density",
+                "surface",
+                "",
+                "connectivity",
+                "offsets",
+                "types"
+            ]
+        );
+        let kinds: Vec<i32> = get("kind")
+            .chunks(4)
+            .map(|c| i32::from_le_bytes(c.try_into().unwrap()))
+            .collect();
+        assert_eq!(kinds, [0, 1, 2, 3, 0]);
+        let pts: Vec<f64> = get("")
+            .chunks(8)
+            .map(|c| f64::from_le_bytes(c.try_into().unwrap()))
+            .collect();
+        assert_eq!(&pts[12..15], &[0.4, 1.4, 0.0]);
+        assert_eq!(get("surface"), &[0, 0, 0, 0, 1]);
+        assert_eq!(get("types"), &[1; 5]);
+        let offsets: Vec<i64> = get("offsets")
+            .chunks(8)
+            .map(|c| i64::from_le_bytes(c.try_into().unwrap()))
+            .collect();
+        assert_eq!(offsets, [1, 2, 3, 4, 5]);
+    }
+
+    #[test]
+    fn empty_vtu_is_well_formed() {
+        let text = vtu(&Snapshot::default(), 0.0);
+        roxmltree::Document::parse(&text).expect("well-formed XML");
+    }
+
+    #[test]
+    fn pvd_lists_entries_and_gives_snapshot_times() {
+        let dir = std::env::temp_dir().join(format!("mps-vtk-test-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let mut s = Series::default();
+        s.entries.push((0.0, "particles_000000.vtu".into()));
+        s.entries.push((0.04, "particles_000160.vtu".into()));
+        s.finish(&dir).unwrap();
+        let text = std::fs::read_to_string(dir.join(PVD_NAME)).unwrap();
+        let doc = roxmltree::Document::parse(&text).expect("well-formed XML");
+        let sets: Vec<_> = doc
+            .descendants()
+            .filter(|e| e.has_tag_name("DataSet"))
+            .map(|e| {
+                (
+                    e.attribute("timestep").unwrap().parse::<f64>().unwrap(),
+                    e.attribute("file").unwrap().to_string(),
+                )
+            })
+            .collect();
+        assert_eq!(sets, s.entries);
+        assert_eq!(snapshot_time(&dir.join("particles_000160.csv")), Some(0.04));
+        assert_eq!(snapshot_time(&dir.join("particles_000007.csv")), None);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn csv_round_trip() {
+        let snap = small();
+        let mut text = String::from("id,kind,x,y,u,v,p,n,surface\n");
+        for i in 0..snap.len() {
+            text += &format!(
+                "{},{},{:e},{:e},{:e},{:e},{:e},{:e},{}\n",
+                i,
+                snap.kind[i].code(),
+                snap.x[i],
+                snap.y[i],
+                snap.u[i],
+                snap.v[i],
+                snap.p[i],
+                snap.n[i],
+                u8::from(snap.surface[i])
+            );
+        }
+        assert_eq!(Snapshot::parse_csv(&text).unwrap(), snap);
+        assert!(Snapshot::parse_csv("id,kind,x\n0,0,1\n").is_err());
+    }
+}

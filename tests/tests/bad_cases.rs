@@ -1,0 +1,275 @@
+//! The corpus of bad case files in `tests/bad_cases/`: each must be refused by
+//! `Case::from_toml` with a message naming the offending key, and random mutations of
+//! the bundled case must never panic the parser, the checks or the particle count.
+
+use mps_host::case::{Case, BUNDLED};
+use proptest::prelude::*;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::path::PathBuf;
+
+/// `(file stem, text the error message must contain)`.
+const EXPECTED: &[(&str, &str)] = &[
+    ("syntax_error", "invalid basic string"),
+    ("unknown_key", "particle_spacing"),
+    ("unknown_table", "output"),
+    ("negative_l0", "geometry.l0"),
+    ("zero_l0", "geometry.l0"),
+    ("nan_l0", "geometry.l0"),
+    ("string_l0", "l0"),
+    ("tiny_l0", "geometry.l0"),
+    ("infinite_tank", "geometry.tank_width"),
+    ("zero_wall_layers", "geometry.wall_layers"),
+    ("negative_wall_layers", "wall_layers"),
+    ("column_outside_tank", "geometry.columns[0].x"),
+    ("column_too_tall", "geometry.columns[0].height"),
+    ("column_below_floor", "geometry.columns[0].y"),
+    ("no_columns", "geometry.columns"),
+    ("negative_viscosity", "fluid.viscosity"),
+    ("zero_density", "fluid.density"),
+    ("beta_above_one", "model.beta"),
+    ("beta_zero", "model.beta"),
+    ("re_small_too_large", "model.re_small"),
+    ("unknown_gradient", "model.gradient"),
+    ("unknown_wall", "model.wall"),
+    ("collision_not_bool", "collision"),
+    ("negative_end", "time.end"),
+    ("zero_dt", "time.dt"),
+    ("output_interval_beyond_end", "time.output_interval"),
+    ("output_interval_below_dt", "time.output_interval"),
+    ("snapshot_interval_below_dt", "time.snapshot_interval"),
+    ("courant_above_one", "time.courant_max"),
+    ("missing_time", "missing field `time`"),
+    ("missing_dt", "missing field `dt`"),
+    ("missing_name", "missing field `name`"),
+    ("zero_cg_tolerance", "solver.cg_tolerance"),
+    ("zero_cg_iterations", "solver.cg_max_iterations"),
+    ("duplicate_key", "tank_height"),
+];
+
+fn corpus_dir() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("bad_cases")
+}
+
+#[test]
+fn every_bad_case_is_refused_naming_the_key() {
+    let mut failures = Vec::new();
+    for (stem, key) in EXPECTED {
+        let path = corpus_dir().join(format!("{stem}.toml"));
+        let text = std::fs::read_to_string(&path)
+            .unwrap_or_else(|e| panic!("reading {}: {e}", path.display()));
+        match Case::from_toml(&text) {
+            Ok(_) => failures.push(format!("{stem}: accepted")),
+            Err(e) => {
+                let msg = format!("{e:#}");
+                if !msg.contains(key) {
+                    failures.push(format!("{stem}: message does not name `{key}`: {msg}"));
+                }
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn every_corpus_file_is_in_the_table() {
+    let mut stems: Vec<String> = std::fs::read_dir(corpus_dir())
+        .unwrap()
+        .filter_map(|e| {
+            let p = e.unwrap().path();
+            (p.extension()? == "toml").then(|| p.file_stem().unwrap().to_string_lossy().into())
+        })
+        .collect();
+    stems.sort();
+    let mut listed: Vec<String> = EXPECTED.iter().map(|(s, _)| s.to_string()).collect();
+    listed.sort();
+    assert_eq!(stems, listed);
+}
+
+#[test]
+fn the_case_the_corpus_is_made_from_is_valid() {
+    // Each corpus file is the bundled case with one fault, so a refusal is the fault's.
+    Case::from_toml(BUNDLED[0].1).expect("the bundled case is valid");
+}
+
+/// Particle count below which the property test also builds the particles.
+const COUNT_LIMIT: f64 = 200_000.0;
+
+/// Parses, checks and (when small enough) counts: must return, never panic.
+fn exercise(text: &str) {
+    let outcome = catch_unwind(AssertUnwindSafe(|| {
+        // `from_toml` runs `validate`; run it again on a parsed-only case too.
+        if let Ok(case) = toml::from_str::<Case>(text) {
+            if case.validate().is_ok() && case.estimated_particles() < COUNT_LIMIT {
+                let c = case.counts();
+                assert!(c[0] > 0, "a valid case has fluid particles");
+                let est = case.estimated_particles();
+                let n = c.iter().sum::<usize>() as f64;
+                assert!(n <= 1.5 * est + 100.0, "estimate {est} far below count {n}");
+            }
+        }
+        let _ = Case::from_toml(text);
+    }));
+    if let Err(p) = outcome {
+        let msg = p
+            .downcast_ref::<String>()
+            .cloned()
+            .or_else(|| p.downcast_ref::<&str>().map(|s| s.to_string()))
+            .unwrap_or_default();
+        panic!("panic ({msg}) on case text:\n{text}");
+    }
+}
+
+/// Numeric lines `key = value` of the bundled case, by line index.
+fn numeric_lines(text: &str) -> Vec<usize> {
+    text.lines()
+        .enumerate()
+        .filter(|(_, l)| {
+            l.split_once('=')
+                .is_some_and(|(_, v)| v.trim().parse::<f64>().is_ok())
+        })
+        .map(|(i, _)| i)
+        .collect()
+}
+
+fn value_strategy() -> impl Strategy<Value = String> {
+    prop_oneof![
+        Just("nan".to_string()),
+        Just("inf".to_string()),
+        Just("-inf".to_string()),
+        Just("0".to_string()),
+        Just("0.0".to_string()),
+        Just("-0.0".to_string()),
+        Just("1e308".to_string()),
+        Just("-1e308".to_string()),
+        Just("5e-324".to_string()),
+        Just("9223372036854775807".to_string()),
+        Just("-9223372036854775808".to_string()),
+        Just("18446744073709551615".to_string()),
+        Just("\"text\"".to_string()),
+        Just("true".to_string()),
+        Just("[]".to_string()),
+        any::<f64>().prop_map(|v| format!("{v:e}")),
+        (-1e6f64..1e6).prop_map(|v| format!("{v:e}")),
+        (1e-7f64..1.0).prop_map(|v| format!("{v:e}")),
+        any::<i64>().prop_map(|v| v.to_string()),
+        (0i64..20).prop_map(|v| v.to_string()),
+    ]
+}
+
+#[derive(Clone, Debug)]
+enum Mutation {
+    /// Drop line `k` (modulo the line count).
+    Delete(usize),
+    /// Give numeric line `k` (modulo their count) a new value.
+    Value(usize, String),
+    /// Overwrite bytes at `k` (modulo the length) with these.
+    Garbage(usize, Vec<u8>),
+    /// Insert bytes at `k`.
+    Insert(usize, Vec<u8>),
+}
+
+fn mutation() -> impl Strategy<Value = Mutation> {
+    prop_oneof![
+        2 => any::<usize>().prop_map(Mutation::Delete),
+        4 => (any::<usize>(), value_strategy()).prop_map(|(k, v)| Mutation::Value(k, v)),
+        1 => (any::<usize>(), proptest::collection::vec(any::<u8>(), 1..8))
+            .prop_map(|(k, b)| Mutation::Garbage(k, b)),
+        1 => (any::<usize>(), proptest::collection::vec(any::<u8>(), 1..8))
+            .prop_map(|(k, b)| Mutation::Insert(k, b)),
+    ]
+}
+
+fn apply(text: &str, muts: &[Mutation]) -> String {
+    let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
+    let mut bytes: Option<Vec<u8>> = None;
+    for m in muts {
+        match m {
+            Mutation::Delete(k) if bytes.is_none() && !lines.is_empty() => {
+                let k = k % lines.len();
+                lines.remove(k);
+            }
+            Mutation::Value(k, v) if bytes.is_none() => {
+                let joined = lines.join("\n");
+                let nums = numeric_lines(&joined);
+                if !nums.is_empty() {
+                    let i = nums[k % nums.len()];
+                    let key = lines[i].split_once('=').unwrap().0.trim().to_string();
+                    lines[i] = format!("{key} = {v}");
+                }
+            }
+            Mutation::Garbage(k, g) | Mutation::Insert(k, g) => {
+                let b = bytes.get_or_insert_with(|| lines.join("\n").into_bytes());
+                if b.is_empty() {
+                    b.extend_from_slice(g);
+                    continue;
+                }
+                let at = k % b.len();
+                if matches!(m, Mutation::Garbage(..)) {
+                    for (j, &c) in g.iter().enumerate() {
+                        if at + j < b.len() {
+                            b[at + j] = c;
+                        }
+                    }
+                } else {
+                    b.splice(at..at, g.iter().copied());
+                }
+            }
+            _ => {}
+        }
+    }
+    match bytes {
+        Some(b) => String::from_utf8_lossy(&b).into_owned(),
+        None => lines.join("\n") + "\n",
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 400, ..ProptestConfig::default() })]
+
+    #[test]
+    fn mutated_bundled_case_never_panics(muts in proptest::collection::vec(mutation(), 1..6)) {
+        let text = apply(BUNDLED[0].1, &muts);
+        exercise(&text);
+    }
+
+    #[test]
+    fn any_numeric_values_never_panic(values in proptest::collection::vec(value_strategy(), 1..30)) {
+        // Every numeric line gets a value (cycling), so combinations of bad values meet.
+        let base = BUNDLED[0].1;
+        let nums = numeric_lines(base);
+        let muts: Vec<Mutation> = nums
+            .iter()
+            .enumerate()
+            .map(|(j, _)| Mutation::Value(j, values[j % values.len()].clone()))
+            .collect();
+        exercise(&apply(base, &muts));
+    }
+}
+
+#[test]
+fn edge_values_of_each_key_never_panic() {
+    let base = BUNDLED[0].1;
+    let count = numeric_lines(base).len();
+    let edges = [
+        "nan",
+        "inf",
+        "-inf",
+        "0",
+        "-1",
+        "1e308",
+        "-1e308",
+        "5e-324",
+        "1e-300",
+        "1e-9",
+        "1e9",
+        "18446744073709551615",
+    ];
+    for k in 0..count {
+        for v in edges {
+            exercise(&apply(base, &[Mutation::Value(k, v.to_string())]));
+        }
+    }
+    for k in 0..base.lines().count() {
+        exercise(&apply(base, &[Mutation::Delete(k)]));
+    }
+}
