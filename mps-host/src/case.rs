@@ -3,7 +3,7 @@
 
 use anyhow::{bail, Context, Result};
 use mps_nostd::geometry::{self, TankLayers};
-use mps_nostd::{Collision, GradientVariant, Kind, Params, WallCondition};
+use mps_nostd::{Collision, GradientVariant, Kind, Params, PpeSource, WallCondition};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
@@ -12,6 +12,9 @@ pub const BUNDLED: &[(&str, &str)] = &[(
     "dam_break_dry",
     include_str!("../../cases/dam_break_dry.toml"),
 )];
+
+/// Largest particle count a case may have (about 1.3 kB of arena each).
+pub const MAX_PARTICLES: usize = 4_000_000;
 
 /// A whole case file.
 #[derive(Clone, Debug, Deserialize, Serialize)]
@@ -120,6 +123,10 @@ pub struct ModelSpec {
     pub restitution: f64,
     /// Factor on the PPE source term.
     pub source_relaxation: f64,
+    /// PPE source: `"density"` (eq. 12) or `"mixed"` (Tanaka & Masunaga 2010).
+    pub source: String,
+    /// Weight of the density part of the mixed source.
+    pub gamma: f64,
     /// Set negative PPE pressures to zero.
     pub clamp_negative_pressure: bool,
     /// Neighbour-list skin in l0.
@@ -138,6 +145,8 @@ impl Default for ModelSpec {
             collision_distance: 0.5,
             restitution: 0.2,
             source_relaxation: 1.0,
+            source: "density".into(),
+            gamma: 0.01,
             clamp_negative_pressure: true,
             skin: 0.3,
         }
@@ -274,7 +283,18 @@ impl Case {
         check("model.collision_distance", m.collision_distance, 0.0, 1.0)?;
         check("model.restitution", m.restitution, 0.0, 1.0)?;
         check_open("model.source_relaxation", m.source_relaxation, 1.0)?;
+        check("model.gamma", m.gamma, 0.0, 1.0)?;
+        self.source()?;
         check("model.skin", m.skin, 0.0, 5.0)?;
+        // Before anything is built or allocated: a tiny `l0` would otherwise make
+        // `counts` loop for minutes and `run` ask for an arena beyond any memory.
+        let n = self.estimated_particles();
+        if n > MAX_PARTICLES as f64 {
+            bail!(
+                "`geometry.l0` = {} gives about {n:.3e} particles: at most {MAX_PARTICLES} allowed",
+                g.l0
+            );
+        }
         let t = &self.time;
         check_open("time.dt", t.dt, 1.0)?;
         check_open("time.end", t.end, 1e6)?;
@@ -302,6 +322,20 @@ impl Case {
         Ok(())
     }
 
+    /// A cheap estimate of the particle count (columns plus tank shell), without
+    /// building the particles; about [`Case::counts`] summed.
+    pub fn estimated_particles(&self) -> f64 {
+        let g = &self.geometry;
+        let fluid: f64 = g
+            .columns
+            .iter()
+            .map(|c| (c.width / g.l0 + 1.0) * (c.height / g.l0 + 1.0))
+            .sum();
+        let nl = self.layers().total() as f64;
+        let tank = 2.0 * nl * (g.tank_height / g.l0 + nl) + nl * (g.tank_width / g.l0 + 2.0 * nl);
+        fluid + tank
+    }
+
     fn gradient(&self) -> Result<GradientVariant> {
         match self.model.gradient.as_str() {
             "koshizuka-oka" => Ok(GradientVariant::KoshizukaOka),
@@ -309,6 +343,16 @@ impl Case {
             other => {
                 bail!("`model.gradient` = \"{other}\": allowed \"koshizuka-oka\" or \"plain\"")
             }
+        }
+    }
+
+    fn source(&self) -> Result<PpeSource> {
+        match self.model.source.as_str() {
+            "density" => Ok(PpeSource::NumberDensity),
+            "mixed" => Ok(PpeSource::Mixed {
+                gamma: self.model.gamma,
+            }),
+            other => bail!("`model.source` = \"{other}\": allowed \"density\" or \"mixed\""),
         }
     }
 
@@ -372,6 +416,7 @@ impl Case {
         p.cg_tolerance = self.solver.cg_tolerance;
         p.cg_max_iterations = self.solver.cg_max_iterations;
         p.source_relaxation = self.model.source_relaxation;
+        p.source = self.source().unwrap_or(PpeSource::NumberDensity);
         p.clamp_negative_pressure = self.model.clamp_negative_pressure;
         p.gradient = self.gradient().unwrap_or(GradientVariant::KoshizukaOka);
         p.wall = self.wall().unwrap_or(WallCondition::NoSlip);

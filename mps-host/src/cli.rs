@@ -35,6 +35,16 @@ pub enum Command {
         /// No progress bar and no summary line.
         #[arg(long)]
         quiet: bool,
+        /// Write the state digest every K steps to `digests.csv`.
+        #[arg(long, value_name = "K", default_value_t = 0)]
+        digest_every: u64,
+    },
+    /// Find the first step at which two runs' `digests.csv` differ.
+    Diverge {
+        /// `digests.csv` of the first run (or its output folder).
+        a: PathBuf,
+        /// `digests.csv` of the second run (or its output folder).
+        b: PathBuf,
     },
     /// Check a case: particle counts, memory, dt and Courant estimate. Runs nothing.
     Check {
@@ -46,6 +56,43 @@ pub enum Command {
     },
     /// List the bundled cases.
     Cases,
+    /// Compare a run's `front.csv` with Koshizuka & Oka (1996) and Martin & Moyce (1952).
+    Compare {
+        /// Output folder of a run.
+        dir: PathBuf,
+        /// Lower end of the T window.
+        #[arg(long, default_value_t = 0.5)]
+        from: f64,
+        /// Upper end of the T window.
+        #[arg(long, default_value_t = 2.8)]
+        to: f64,
+    },
+    /// Draw `front.png` and `height.png` of a run's output folder, with reference data.
+    Plot {
+        /// Output folder of a run (with `front.csv`).
+        dir: PathBuf,
+        /// Also draw each `particles_*.csv` snapshot, fluid coloured by pressure.
+        #[arg(long)]
+        snapshots: bool,
+        /// Only the snapshots closest to these times in seconds (implies --snapshots).
+        #[arg(long, value_delimiter = ',')]
+        times: Option<Vec<f64>>,
+    },
+    /// Convert a `particles_NNNNNN.csv` snapshot into a textbook `.prof` file.
+    ExportProf {
+        /// Snapshot CSV.
+        snapshot: PathBuf,
+        /// `.prof` file to write.
+        out: PathBuf,
+        /// Time written on the first line (default: from `particles.pvd` or
+        /// `summary.json` beside the snapshot, else 0).
+        #[arg(long)]
+        time: Option<f64>,
+        /// Numbering of particle types: `textbook` (fluid 0, wall 2, dummy 3,
+        /// ghost -1) or `mps-basic` (fluid 1, wall 2, dummy 3, ghost 0).
+        #[arg(long, default_value = "textbook")]
+        dialect: crate::prof::Dialect,
+    },
 }
 
 fn load(case: &str, l0: Option<f64>) -> Result<Case> {
@@ -65,6 +112,7 @@ pub fn execute(cli: Cli) -> Result<()> {
             l0,
             end_time,
             quiet,
+            digest_every,
         } => {
             let c = load(&case, l0)?;
             let out = out.unwrap_or_else(|| PathBuf::from("out").join(&c.name));
@@ -74,6 +122,7 @@ pub fn execute(cli: Cli) -> Result<()> {
                     out: Some(out.clone()),
                     quiet,
                     end_time,
+                    digest_every,
                 },
             )?;
             let s = &o.summary;
@@ -125,6 +174,60 @@ pub fn execute(cli: Cli) -> Result<()> {
                 p.dt * vscale / p.l0,
                 p.courant_max,
                 p.viscosity * p.dt / (p.l0 * p.l0)
+            );
+            Ok(())
+        }
+        Command::Plot {
+            dir,
+            snapshots,
+            times,
+        } => {
+            let files = crate::plot::run(&dir, &crate::plot::PlotOptions { snapshots, times })?;
+            for f in files {
+                println!("{}", f.display());
+            }
+            Ok(())
+        }
+        Command::ExportProf {
+            snapshot,
+            out,
+            time,
+            dialect,
+        } => {
+            let snap = crate::vtk::Snapshot::read_csv(&snapshot)?;
+            let t = time.or_else(|| crate::vtk::snapshot_time(&snapshot));
+            if t.is_none() {
+                eprintln!("note: time of {} unknown, writing 0", snapshot.display());
+            }
+            let particles = crate::prof::from_snapshot(&snap);
+            crate::prof::write(&out, t.unwrap_or(0.0), &particles, dialect)?;
+            println!("{} particles written to {}", particles.len(), out.display());
+            Ok(())
+        }
+        Command::Diverge { a, b } => {
+            let file = |p: PathBuf| if p.is_dir() { p.join("digests.csv") } else { p };
+            let da = run::read_digests(&file(a))?;
+            let db = run::read_digests(&file(b))?;
+            match run::first_divergence(&da, &db) {
+                (Some(step), _) => {
+                    println!("runs diverge first at step {step}");
+                    anyhow::bail!("digests differ from step {step}")
+                }
+                (None, n) => {
+                    println!("identical at all {n} common steps");
+                    Ok(())
+                }
+            }
+        }
+        Command::Compare { dir, from, to } => {
+            let front = crate::run::read_front(&dir.join("front.csv"))?;
+            let c = crate::validation::compare_front(&front, from, to);
+            println!(
+                "T in [{from}, {to}]: max |Z - Z_KO1996| = {:.3} L; lead over Martin & Moyce Table 2: {:.1} % in position, {:.1} % in time ({} points)",
+                c.max_abs_vs_ko,
+                100.0 * c.mean_lead_vs_mm,
+                100.0 * c.mean_time_lead_vs_mm,
+                c.mm_points
             );
             Ok(())
         }

@@ -4,4 +4,8 @@
 pub mod case;
 pub mod cli;
 pub mod measure;
+pub mod plot;
+pub mod prof;
 pub mod run;
+pub mod validation;
+pub mod vtk;

@@ -19,6 +19,8 @@ pub struct RunOptions {
     pub quiet: bool,
     /// End time overriding the case's.
     pub end_time: Option<f64>,
+    /// Write the state digest every this many steps to `digests.csv` (0: never).
+    pub digest_every: u64,
 }
 
 /// One row of `front.csv`.
@@ -204,6 +206,15 @@ pub fn run(case: &Case, opts: &RunOptions) -> Result<Outcome> {
         }
         None => None,
     };
+    let mut digests = match (&opts.out, opts.digest_every > 0) {
+        (Some(dir), true) => {
+            let mut f = BufWriter::new(File::create(dir.join("digests.csv"))?);
+            writeln!(f, "step,t,digest")?;
+            writeln!(f, "0,{:e},{:016x}", s.time(), s.digest())?;
+            Some(f)
+        }
+        _ => None,
+    };
     let mut front = Vec::new();
     let mut record = |s: &Solver, iters: usize, file: &mut Option<BufWriter<File>>| -> Result<()> {
         let row = FrontRow {
@@ -225,11 +236,13 @@ pub fn run(case: &Case, opts: &RunOptions) -> Result<Outcome> {
         Ok(())
     };
     record(&s, 0, &mut front_file)?;
+    let mut vtu = crate::vtk::Series::default();
     if let (Some(dir), true) = (&opts.out, snap_dt > 0.0) {
         write_atomic(
             &dir.join("particles_000000.csv"),
             snapshot_csv(&s).as_bytes(),
         )?;
+        vtu.write(dir, 0, &s)?;
     }
 
     let bar = if opts.quiet || !std::io::stderr().is_terminal() {
@@ -255,6 +268,12 @@ pub fn run(case: &Case, opts: &RunOptions) -> Result<Outcome> {
                 cg_max = cg_max.max(st.cg_iterations);
                 let k = s.steps();
                 let t = s.time();
+                if let Some(f) = &mut digests {
+                    if k % opts.digest_every == 0 {
+                        writeln!(f, "{k},{t:e},{:016x}", s.digest())?;
+                        f.flush()?;
+                    }
+                }
                 if t >= next_out - eps || t >= end - eps {
                     record(&s, st.cg_iterations, &mut front_file)?;
                     bar.set_message(format!("T = {:.2}", t * tscale));
@@ -266,6 +285,7 @@ pub fn run(case: &Case, opts: &RunOptions) -> Result<Outcome> {
                     if let Some(dir) = &opts.out {
                         let name = format!("particles_{k:06}.csv");
                         write_atomic(&dir.join(name), snapshot_csv(&s).as_bytes())?;
+                        vtu.write(dir, k, &s)?;
                     }
                     while next_snap <= t + eps {
                         next_snap += snap_dt;
@@ -311,6 +331,7 @@ pub fn run(case: &Case, opts: &RunOptions) -> Result<Outcome> {
         parameters: case.clone(),
     };
     if let Some(dir) = &opts.out {
+        vtu.finish(dir)?;
         let json = serde_json::to_string_pretty(&summary)?;
         write_atomic(&dir.join("summary.json"), json.as_bytes())?;
     }
@@ -320,4 +341,59 @@ pub fn run(case: &Case, opts: &RunOptions) -> Result<Outcome> {
         front,
         error,
     })
+}
+
+/// Reads a `front.csv` written by [`run`].
+pub fn read_front(path: &Path) -> Result<Vec<FrontRow>> {
+    let text = fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    let mut rows = Vec::new();
+    for (k, line) in text.lines().enumerate().skip(1) {
+        let f: Vec<&str> = line.split(',').collect();
+        let num = |i: usize| -> Result<f64> {
+            f.get(i)
+                .and_then(|v| v.trim().parse().ok())
+                .with_context(|| format!("{} line {}: bad column {}", path.display(), k + 1, i + 1))
+        };
+        rows.push(FrontRow {
+            t: num(0)?,
+            t_star: num(1)?,
+            z_over_l: num(2)?,
+            h_over_h0: num(3)?,
+            cg_iters: num(4)? as usize,
+        });
+    }
+    Ok(rows)
+}
+
+/// Reads `digests.csv` (`step,t,digest`) into `(step, digest)` pairs.
+pub fn read_digests(path: &Path) -> Result<Vec<(u64, String)>> {
+    let text = fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    let mut out = Vec::new();
+    for (k, line) in text.lines().enumerate().skip(1) {
+        let f: Vec<&str> = line.split(',').collect();
+        let step = f
+            .first()
+            .and_then(|v| v.parse().ok())
+            .with_context(|| format!("{} line {}: bad step", path.display(), k + 1))?;
+        let d = f
+            .get(2)
+            .with_context(|| format!("{} line {}: no digest", path.display(), k + 1))?;
+        out.push((step, d.trim().to_string()));
+    }
+    Ok(out)
+}
+
+/// The first step present in both digest lists whose digests differ, if any, and the
+/// number of common steps compared.
+pub fn first_divergence(a: &[(u64, String)], b: &[(u64, String)]) -> (Option<u64>, usize) {
+    let mut compared = 0;
+    for (step, da) in a {
+        if let Some((_, db)) = b.iter().find(|(s, _)| s == step) {
+            compared += 1;
+            if da != db {
+                return (Some(*step), compared);
+            }
+        }
+    }
+    (None, compared)
 }

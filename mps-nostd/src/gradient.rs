@@ -67,3 +67,38 @@ pub fn at(
     let c = k.gradient_coefficient();
     [c * gx, c * gy]
 }
+
+/// Divergence model of a velocity field at particle `i` (Koshizuka & Oka 1996):
+/// `<div u>_i = d/n0 * sum_{j != i} (u_j - u_i) . r_ij / |r_ij|^2 * w(|r_ij|)`, over every
+/// neighbour but retired ones (wall and dummy particles carry the wall velocity).
+#[allow(clippy::too_many_arguments)]
+#[inline]
+pub fn divergence_at(
+    i: usize,
+    k: &KernelConstants,
+    x: &[f64],
+    y: &[f64],
+    u: &[f64],
+    v: &[f64],
+    kind: &[u32],
+    lists: &NeighbourLists,
+) -> f64 {
+    let (xi, yi) = (x[i], y[i]);
+    let re2 = k.re * k.re;
+    let mut s = 0.0;
+    for &j in lists.of(i) {
+        let j = j as usize;
+        if kind[j] == crate::particles::RETIRED {
+            continue;
+        }
+        let dx = x[j] - xi;
+        let dy = y[j] - yi;
+        let r2 = dx * dx + dy * dy;
+        if r2 >= re2 || r2 == 0.0 {
+            continue;
+        }
+        let w = weight(libm::sqrt(r2), k.re);
+        s += ((u[j] - u[i]) * dx + (v[j] - v[i]) * dy) * w / r2;
+    }
+    k.gradient_coefficient() * s
+}

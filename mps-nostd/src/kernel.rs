@@ -83,16 +83,16 @@ mod tests {
         let k = KernelConstants::on_lattice(2.1, l0);
         let s2 = libm::sqrt(2.0);
         let n0 = 4.0 * (2.1 - 1.0) + 4.0 * (2.1 / s2 - 1.0) + 4.0 * (2.1 / 2.0 - 1.0);
-        assert!((k.n0 - n0).abs() < 1e-12, "{} vs {}", k.n0, n0);
+        assert!(libm::fabs(k.n0 - n0) < 1e-12, "{} vs {}", k.n0, n0);
         let wr2 = 4.0 * (2.1 - 1.0) + 4.0 * 2.0 * (2.1 / s2 - 1.0) + 16.0 * (2.1 / 2.0 - 1.0);
-        assert!((k.lambda - wr2 / n0).abs() < 1e-12);
+        assert!(libm::fabs(k.lambda - wr2 / n0) < 1e-12);
     }
 
     #[test]
     fn lambda_scales_with_l0_squared() {
         let a = KernelConstants::on_lattice(4.0, 1.0);
         let b = KernelConstants::on_lattice(0.04, 0.01);
-        assert!((a.n0 - b.n0).abs() < 1e-9);
-        assert!((a.lambda * 1e-4 - b.lambda).abs() < 1e-12);
+        assert!(libm::fabs(a.n0 - b.n0) < 1e-9);
+        assert!(libm::fabs(a.lambda * 1e-4 - b.lambda) < 1e-12);
     }
 }

@@ -36,7 +36,7 @@ pub mod solver;
 
 pub use error::{Error, Quantity, Resource};
 pub use memory::Capacity;
-pub use params::{Collision, GradientVariant, Params, WallCondition};
+pub use params::{Collision, GradientVariant, Params, PpeSource, WallCondition};
 pub use particles::Kind;
 pub use solver::{Solver, StepStats};
 

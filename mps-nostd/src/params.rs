@@ -13,6 +13,21 @@ pub enum GradientVariant {
     KoshizukaOka,
 }
 
+/// The source term of the pressure Poisson equation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum PpeSource {
+    /// Eq. (12) as printed: `rho/dt^2 (n* - n0)/n0`, times `source_relaxation`.
+    NumberDensity,
+    /// The mixed source of Tanaka & Masunaga (2010, J. Comput. Phys. 229:4279):
+    /// `-rho/dt div(u*) + gamma rho/dt^2 (n* - n0)/n0`, the velocity divergence from the
+    /// divergence model with the small radius. A small `gamma` (they use 0.01) keeps the
+    /// density near n0 while the divergence part removes most pressure noise.
+    Mixed {
+        /// Weight of the number-density part.
+        gamma: f64,
+    },
+}
+
 /// How walls act on the viscous term (the paper's Case01 treatment).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum WallCondition {
@@ -70,6 +85,8 @@ pub struct Params {
     pub cg_max_iterations: usize,
     /// Factor on the PPE source term (1 = eq. 12 as printed).
     pub source_relaxation: f64,
+    /// Which PPE source term.
+    pub source: PpeSource,
     /// Negative pressures from the PPE are set to zero (textbook practice).
     pub clamp_negative_pressure: bool,
     /// Gradient model variant.
@@ -106,6 +123,7 @@ impl Params {
             cg_tolerance: 1.0e-7,
             cg_max_iterations: 2000,
             source_relaxation: 1.0,
+            source: PpeSource::NumberDensity,
             clamp_negative_pressure: true,
             gradient: GradientVariant::KoshizukaOka,
             wall: WallCondition::NoSlip,
@@ -168,6 +186,9 @@ impl Params {
         range("cg_tolerance", self.cg_tolerance, 1e-15, 0.1)?;
         range("cg_max_iterations", self.cg_max_iterations as f64, 1.0, 1e9)?;
         range("source_relaxation", self.source_relaxation, 1e-6, 1.0)?;
+        if let PpeSource::Mixed { gamma } = self.source {
+            range("gamma", gamma, 0.0, 1.0)?;
+        }
         if let Some(c) = self.collision {
             range("collision_distance", c.distance_ratio, 0.0, 1.0)?;
             range("restitution", c.restitution, 0.0, 1.0)?;

@@ -67,7 +67,8 @@ pub fn collect_unknowns(kind: &[u32], flags: &mut [u32], unknowns: &mut [u32]) -
     m
 }
 
-/// Fills the rows and the right-hand side `b` of every unknown, eq. (12).
+/// Fills the rows of every unknown and the number-density source of eq. (12),
+/// `b_i = source_factor * (n*_i - n0) / n0`.
 ///
 /// `source_factor` is `relaxation * rho / dt^2`; `n0` is the number density of the
 /// small radius that `nd` was computed with.

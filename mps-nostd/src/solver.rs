@@ -6,7 +6,7 @@ use crate::error::{Error, Quantity, Resource};
 use crate::grid::{self, Grid, NeighbourLists, NO_CELL};
 use crate::kernel::KernelConstants;
 use crate::memory::{take, Capacity};
-use crate::params::{Params, WallCondition};
+use crate::params::{Params, PpeSource, WallCondition};
 use crate::particles::{Kind, DUMMY, FLUID, RETIRED, SURFACE, UNKNOWN};
 use crate::{gradient, laplacian, number_density, ppe};
 
@@ -90,6 +90,12 @@ impl<'a> Solver<'a> {
                 capacity: capacity.cells,
             });
         }
+        // Whatever the arenas held before must not reach the results: the CG products
+        // read (with zero coefficients) vector entries of particles that are not
+        // unknowns, and 0 * NaN would be NaN. Zeroing once makes a run depend only on
+        // its inputs.
+        f64s.fill(0.0);
+        u32s.fill(0);
         let np = capacity.particles;
         let nk = np * capacity.neighbours;
         let mut f = f64s;
@@ -353,6 +359,23 @@ impl<'a> Solver<'a> {
             &mut rows,
             self.b,
         );
+        if let PpeSource::Mixed { gamma } = prm.source {
+            // Tanaka & Masunaga (2010): -rho/dt div u* + gamma rho/dt^2 (n*-n0)/n0.
+            for &i in &self.unknowns[..m] {
+                let i = i as usize;
+                let div = gradient::divergence_at(
+                    i,
+                    &self.small,
+                    self.x,
+                    self.y,
+                    self.u,
+                    self.v,
+                    self.kind,
+                    &self.lists,
+                );
+                self.b[i] = gamma * self.b[i] / prm.source_relaxation - prm.density / dt * div;
+            }
+        }
         stats.pinned = ppe::pin_isolated_clusters(
             &self.large,
             self.x,

@@ -1,0 +1,99 @@
+//! Reference data (copied from the shared digitisations into `cases/data/`, provenance
+//! headers kept, and compiled into the binary) and the front comparisons.
+
+use crate::measure::interpolate;
+use crate::run::FrontRow;
+
+/// Martin & Moyce (1952), n^2 = 2: front Z = z/a against T = t sqrt(2g/a).
+pub const MARTIN_MOYCE: &str = include_str!("../../cases/data/martin_moyce_n2.csv");
+/// Koshizuka & Oka (1996) MPS front and experiments.
+pub const KOSHIZUKA_OKA: &str = include_str!("../../cases/data/koshizuka_oka_1996_front.csv");
+/// Martin & Moyce (1952) Table 6: residual column height.
+pub const MARTIN_MOYCE_HEIGHT: &str = include_str!("../../cases/data/martin_moyce_n2_height.csv");
+
+/// The `(x, y)` columns `cx`, `cy` of the rows of `csv` whose first field starts with
+/// `source_prefix` (comment lines and the header skipped), sorted by x.
+pub fn series(csv: &str, source_prefix: &str, cx: usize, cy: usize) -> Vec<(f64, f64)> {
+    let mut out: Vec<(f64, f64)> = csv
+        .lines()
+        .filter(|l| !l.starts_with('#'))
+        .skip(1)
+        .filter_map(|l| {
+            let f: Vec<&str> = l.split(',').collect();
+            if !f.first()?.starts_with(source_prefix) {
+                return None;
+            }
+            Some((
+                f.get(cx)?.trim().parse().ok()?,
+                f.get(cy)?.trim().parse().ok()?,
+            ))
+        })
+        .collect();
+    out.sort_by(|a, b| a.0.total_cmp(&b.0));
+    out.dedup_by(|a, b| a.0 == b.0);
+    out
+}
+
+/// Martin & Moyce Table 2 points (T, Z), one transcription (the Ocellaris one).
+pub fn martin_moyce_table2() -> Vec<(f64, f64)> {
+    series(MARTIN_MOYCE, "MM1952_Table2_via_Ocellaris", 2, 3)
+}
+
+/// Koshizuka & Oka (1996) MPS front curve (T, Z).
+pub fn koshizuka_oka_mps() -> Vec<(f64, f64)> {
+    series(KOSHIZUKA_OKA, "KO1996_MPS_curve_via_openmps", 1, 2)
+}
+
+/// How a simulated front compares with the references over `t_range` in T.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FrontComparison {
+    /// Largest `|Z_sim - Z_KO|` against the Koshizuka & Oka MPS curve.
+    pub max_abs_vs_ko: f64,
+    /// Mean `(Z_sim - Z_exp) / Z_exp` over the Martin & Moyce Table 2 points.
+    pub mean_lead_vs_mm: f64,
+    /// Mean `(T_exp - T_sim(Z_exp)) / T_exp`: how much earlier the simulation reaches
+    /// each measured front position.
+    pub mean_time_lead_vs_mm: f64,
+    /// Number of Martin & Moyce points compared.
+    pub mm_points: usize,
+}
+
+/// Compares a simulated front with both references over `T` in `[t0, t1]`.
+pub fn compare_front(front: &[FrontRow], t0: f64, t1: f64) -> FrontComparison {
+    let ts: Vec<f64> = front.iter().map(|r| r.t_star).collect();
+    let zs: Vec<f64> = front.iter().map(|r| r.z_over_l).collect();
+    let mut max_abs: f64 = 0.0;
+    for (t, z) in koshizuka_oka_mps() {
+        if t >= t0 && t <= t1 {
+            if let Some(zsim) = interpolate(&ts, &zs, t) {
+                max_abs = max_abs.max((zsim - z).abs());
+            }
+        }
+    }
+    // Time at which the simulated (monotone envelope of the) front reaches Z.
+    let mut env = zs.clone();
+    for k in 1..env.len() {
+        env[k] = env[k].max(env[k - 1]);
+    }
+    let (mut lead, mut tlead, mut n) = (0.0, 0.0, 0usize);
+    for (t, z) in martin_moyce_table2() {
+        if t >= t0 && t <= t1 {
+            if let Some(zsim) = interpolate(&ts, &zs, t) {
+                lead += (zsim - z) / z;
+                let k = env.partition_point(|&e| e < z);
+                if k > 0 && k < env.len() {
+                    let tsim =
+                        ts[k - 1] + (ts[k] - ts[k - 1]) * (z - env[k - 1]) / (env[k] - env[k - 1]);
+                    tlead += (t - tsim) / t;
+                }
+                n += 1;
+            }
+        }
+    }
+    FrontComparison {
+        max_abs_vs_ko: max_abs,
+        mean_lead_vs_mm: if n > 0 { lead / n as f64 } else { 0.0 },
+        mean_time_lead_vs_mm: if n > 0 { tlead / n as f64 } else { 0.0 },
+        mm_points: n,
+    }
+}

@@ -1,0 +1,549 @@
+//! Physics tests of the MPS core: exact results on lattices, grid search against brute
+//! force, CG against known solutions, isolated clusters, capacities, hydrostatics.
+
+use mps_nostd::cg::{self, FixedRows, Work};
+use mps_nostd::geometry::{self, TankLayers};
+use mps_nostd::grid::NeighbourLists;
+use mps_nostd::{
+    gradient, laplacian, Capacity, Error, GradientVariant, Kind, Params, Resource, Solver,
+};
+
+/// Arenas for `capacity`.
+fn arenas(c: &Capacity) -> (Vec<f64>, Vec<u32>) {
+    (vec![0.0; c.f64_words()], vec![0; c.u32_words()])
+}
+
+fn lattice_params(l0: f64, side: f64) -> Params {
+    let mut p = Params::water(l0, 1e-4, [-side, -side], [2.0 * side, 2.0 * side]);
+    p.gravity = [0.0, 0.0];
+    p
+}
+
+/// A square block of `m x m` fluid particles with spacing `l0`, prepared.
+fn with_block<R>(m: usize, l0: f64, f: impl FnOnce(&mut Solver) -> R) -> R {
+    let side = m as f64 * l0;
+    let p = lattice_params(l0, side);
+    let cap = Capacity::for_particles(m * m, &p);
+    let (mut fa, mut ua) = arenas(&cap);
+    let mut s = Solver::new(p, cap, &mut fa, &mut ua).unwrap();
+    geometry::fluid_block(0.0, 0.0, side, side, l0, &mut |k, x, y| s.add(k, x, y)).unwrap();
+    s.prepare().unwrap();
+    f(&mut s)
+}
+
+fn centre_index(m: usize) -> usize {
+    (m / 2) * m + m / 2
+}
+
+#[test]
+fn number_density_of_an_interior_particle_is_n0() {
+    with_block(21, 0.01, |s| {
+        let i = centre_index(21);
+        let n0 = s.small_kernel().n0;
+        let n = s.number_density()[i];
+        assert!((n - n0).abs() < 1e-12 * n0, "n = {n}, n0 = {n0}");
+        // Surface particles (corners) have clearly lower density.
+        assert!(s.number_density()[0] < 0.5 * n0);
+    });
+}
+
+#[test]
+fn gradient_of_a_linear_field_is_exact_in_the_interior() {
+    with_block(21, 0.01, |s| {
+        let (a, b) = (3.5, -1.25);
+        let phi: Vec<f64> = (0..s.len())
+            .map(|i| a * s.x()[i] + b * s.y()[i] + 7.0)
+            .collect();
+        let kinds: Vec<u32> = (0..s.len()).map(|i| s.kind(i).code()).collect();
+        let i = centre_index(21);
+        let g = gradient::at(
+            i,
+            s.small_kernel(),
+            GradientVariant::Plain,
+            s.x(),
+            s.y(),
+            &phi,
+            &kinds,
+            s.neighbour_lists(),
+        );
+        assert!(
+            (g[0] - a).abs() < 1e-10 && (g[1] - b).abs() < 1e-10,
+            "{g:?}"
+        );
+    });
+}
+
+#[test]
+fn laplacian_of_a_quadratic_field_is_exact_in_the_interior() {
+    with_block(21, 0.01, |s| {
+        // phi = x^2 + 2 y^2 + x y: Laplacian 6.
+        let phi: Vec<f64> = (0..s.len())
+            .map(|i| {
+                let (x, y) = (s.x()[i], s.y()[i]);
+                x * x + 2.0 * y * y + x * y
+            })
+            .collect();
+        let i = centre_index(21);
+        for k in [s.small_kernel(), s.large_kernel()] {
+            let l = laplacian::scalar_at(i, k, s.x(), s.y(), &phi, s.neighbour_lists(), |_| true);
+            assert!((l - 6.0).abs() < 1e-9, "re = {}: {l}", k.re);
+        }
+    });
+}
+
+/// A deterministic pseudo-random sequence in [0, 1).
+struct Lcg(u64);
+impl Lcg {
+    fn next(&mut self) -> f64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+#[test]
+fn grid_neighbour_lists_equal_brute_force() {
+    let l0 = 0.01;
+    let side = 0.3;
+    let p = lattice_params(l0, side);
+    let n = 1500;
+    let cap = Capacity::for_particles(n, &p);
+    let cap = Capacity {
+        neighbours: 4 * cap.neighbours,
+        ..cap
+    };
+    let (mut fa, mut ua) = arenas(&cap);
+    let mut s = Solver::new(p, cap, &mut fa, &mut ua).unwrap();
+    let mut rng = Lcg(42);
+    for k in 0..n {
+        let kind = if k % 7 == 0 { Kind::Wall } else { Kind::Fluid };
+        s.add(kind, rng.next() * side, rng.next() * side).unwrap();
+    }
+    s.prepare().unwrap();
+    let r = s.params().list_radius();
+    let lists: &NeighbourLists = s.neighbour_lists();
+    let mut total = 0;
+    for i in 0..n {
+        let mut brute: Vec<u32> = (0..n)
+            .filter(|&j| {
+                let dx = s.x()[j] - s.x()[i];
+                let dy = s.y()[j] - s.y()[i];
+                j != i && dx * dx + dy * dy < r * r
+            })
+            .map(|j| j as u32)
+            .collect();
+        let mut grid: Vec<u32> = lists.of(i).to_vec();
+        brute.sort_unstable();
+        grid.sort_unstable();
+        assert_eq!(grid, brute, "particle {i}");
+        total += grid.len();
+    }
+    assert!(total > 10 * n, "too few pairs to mean anything: {total}");
+}
+
+#[test]
+fn cg_solves_a_1d_poisson_problem() {
+    // -u'' = 1 on (0,1), u(0)=u(1)=0, n interior points: A = tridiag(-1, 2, -1)/h^2.
+    let n = 200usize;
+    let h = 1.0 / (n as f64 + 1.0);
+    let width = 2;
+    let mut count = vec![0u32; n];
+    let mut index = vec![0u32; n * width];
+    let mut coef = vec![0.0; n * width];
+    let diag = vec![2.0 / (h * h); n];
+    for i in 0..n {
+        let mut c = 0;
+        for j in [i.wrapping_sub(1), i + 1] {
+            if j < n {
+                index[i * width + c] = j as u32;
+                coef[i * width + c] = -1.0 / (h * h);
+                c += 1;
+            }
+        }
+        count[i] = c as u32;
+    }
+    let a = FixedRows {
+        width,
+        count: &count,
+        index: &index,
+        coef: &coef,
+        diag: &diag,
+    };
+    let unknowns: Vec<u32> = (0..n as u32).collect();
+    let b = vec![1.0; n];
+    let mut x = vec![0.0; n];
+    let (mut r, mut z, mut d, mut q, mut inv) = (
+        vec![0.0; n],
+        vec![0.0; n],
+        vec![0.0; n],
+        vec![0.0; n],
+        vec![0.0; n],
+    );
+    let mut w = Work {
+        r: &mut r,
+        z: &mut z,
+        d: &mut d,
+        q: &mut q,
+        inv_diag: &mut inv,
+    };
+    let rep = cg::solve(&a, &unknowns, &b, &mut x, &mut w, 1e-12, 1000);
+    assert!(rep.converged, "{rep:?}");
+    // CG in exact arithmetic needs at most n/2 iterations on this symmetric problem.
+    assert!(rep.iterations <= n / 2 + 5, "{rep:?}");
+    for (i, xi) in x.iter().enumerate() {
+        let t = (i as f64 + 1.0) * h;
+        let exact = 0.5 * t * (1.0 - t); // the discrete solution is exact for quadratics
+        assert!((xi - exact).abs() < 1e-9, "x[{i}] = {xi}, exact {exact}");
+    }
+}
+
+/// A small dry dam break: column `w x 2w` in a tank `4w` long.
+fn dam_break_params(l0: f64, w: f64, dt: f64) -> (Params, TankLayers) {
+    let layers = TankLayers::filling(2, 4.0 * l0, l0);
+    let depth = (layers.total() as f64 + 1.0) * l0;
+    let p = Params::water(l0, dt, [-depth, -depth], [4.0 * w + depth, 3.0 * w]);
+    (p, layers)
+}
+
+fn count(
+    build: impl Fn(&mut dyn FnMut(Kind, f64, f64) -> Result<(), Error>) -> Result<(), Error>,
+) -> usize {
+    let mut n = 0;
+    build(&mut |_, _, _| {
+        n += 1;
+        Ok(())
+    })
+    .unwrap();
+    n
+}
+
+#[test]
+fn capacity_errors_name_what_overflowed() {
+    let l0 = 0.01;
+    let (p, layers) = dam_break_params(l0, 0.05, 1e-3);
+    let build = |sink: &mut dyn FnMut(Kind, f64, f64) -> Result<(), Error>| {
+        geometry::dam_break(0.05, 0.1, 0.2, 0.15, l0, layers, &mut |k, x, y| {
+            sink(k, x, y)
+        })
+    };
+    let n = count(build);
+    // Too few particle slots.
+    let cap = Capacity::for_particles(n - 1, &p);
+    let (mut fa, mut ua) = arenas(&cap);
+    let mut s = Solver::new(p, cap, &mut fa, &mut ua).unwrap();
+    let e = build(&mut |k, x, y| s.add(k, x, y)).unwrap_err();
+    assert_eq!(
+        e,
+        Error::Capacity {
+            what: Resource::Particles,
+            need: n,
+            capacity: n - 1
+        }
+    );
+    // Too few neighbour slots.
+    let cap = Capacity {
+        neighbours: 10,
+        ..Capacity::for_particles(n, &p)
+    };
+    let (mut fa, mut ua) = arenas(&cap);
+    let mut s = Solver::new(p, cap, &mut fa, &mut ua).unwrap();
+    build(&mut |k, x, y| s.add(k, x, y)).unwrap();
+    match s.prepare() {
+        Err(Error::Capacity {
+            what: Resource::NeighboursPerParticle,
+            need,
+            capacity: 10,
+        }) => assert!(need > 10),
+        other => panic!("{other:?}"),
+    }
+    // Arenas too small.
+    let cap = Capacity::for_particles(n, &p);
+    let mut fa = vec![0.0; cap.f64_words() - 1];
+    let mut ua = vec![0; cap.u32_words()];
+    assert!(matches!(
+        Solver::new(p, cap, &mut fa, &mut ua),
+        Err(Error::Capacity {
+            what: Resource::F64Words,
+            ..
+        })
+    ));
+    // Too few cells.
+    let cap = Capacity {
+        cells: 3,
+        ..Capacity::for_particles(n, &p)
+    };
+    let (mut fa, mut ua) = arenas(&cap);
+    assert!(matches!(
+        Solver::new(p, cap, &mut fa, &mut ua),
+        Err(Error::Capacity {
+            what: Resource::Cells,
+            ..
+        })
+    ));
+}
+
+#[test]
+fn bad_parameters_are_errors_naming_the_parameter() {
+    let mut p = Params::water(0.01, 1e-3, [0.0, 0.0], [1.0, 1.0]);
+    p.beta = 1.5;
+    let cap = Capacity::for_particles(10, &p);
+    let (mut fa, mut ua) = arenas(&cap);
+    match Solver::new(p, cap, &mut fa, &mut ua) {
+        Err(Error::Parameter { name: "beta", .. }) => {}
+        other => panic!("{:?}", other.err()),
+    }
+}
+
+#[test]
+fn courant_limit_is_an_error_unless_adaptive() {
+    let l0 = 0.01;
+    let (mut p, layers) = dam_break_params(l0, 0.05, 1e-3);
+    let mut fast = |adaptive: bool| {
+        p.adaptive_dt = adaptive;
+        let build = |sink: &mut dyn FnMut(Kind, f64, f64) -> Result<(), Error>| {
+            geometry::dam_break(0.05, 0.1, 0.2, 0.15, l0, layers, &mut |k, x, y| {
+                sink(k, x, y)
+            })
+        };
+        let n = count(build);
+        let cap = Capacity::for_particles(n, &p);
+        let (mut fa, mut ua) = arenas(&cap);
+        let mut s = Solver::new(p, cap, &mut fa, &mut ua).unwrap();
+        build(&mut |k, x, y| {
+            if k == Kind::Fluid {
+                s.add_moving(k, x, y, 5.0, 0.0) // Courant 0.5 at dt = 1e-3
+            } else {
+                s.add(k, x, y)
+            }
+        })
+        .unwrap();
+        s.prepare().unwrap();
+        s.step()
+    };
+    match fast(false) {
+        Err(Error::Courant { courant, limit, .. }) => {
+            assert!((courant - 0.5).abs() < 1e-9 && limit == 0.2)
+        }
+        other => panic!("{other:?}"),
+    }
+    let st = fast(true).unwrap();
+    assert!((st.dt - 0.2 * l0 / 5.0).abs() < 1e-15, "{st:?}");
+}
+
+#[test]
+fn a_fluid_group_without_free_surface_is_pinned_not_singular() {
+    // beta so small that no particle is a surface particle: the whole block would be
+    // a pure-Neumann problem. Two separate blocks give two groups.
+    let l0 = 0.01;
+    let mut p = lattice_params(l0, 0.3);
+    p.beta = 1e-6;
+    p.gravity = [0.0, -9.81];
+    let cap = Capacity::for_particles(2 * 100, &p);
+    let (mut fa, mut ua) = arenas(&cap);
+    let mut s = Solver::new(p, cap, &mut fa, &mut ua).unwrap();
+    geometry::fluid_block(0.0, 0.0, 0.1, 0.1, l0, &mut |k, x, y| s.add(k, x, y)).unwrap();
+    geometry::fluid_block(0.2, 0.0, 0.1, 0.1, l0, &mut |k, x, y| s.add(k, x, y)).unwrap();
+    s.prepare().unwrap();
+    let st = s.step().unwrap();
+    assert_eq!(st.pinned, 2, "{st:?}");
+    assert_eq!(st.unknowns, 198);
+    assert!(st.cg_residual <= p.cg_tolerance);
+    assert!(s.pressure().iter().all(|p| p.is_finite()));
+}
+
+/// Builds the PPE of the solver's current state with the core's own modules, then
+/// returns (unknowns, rows, b) so it can be solved two ways.
+#[test]
+fn cg_agrees_with_a_sparse_direct_solve_on_a_dam_break_ppe() {
+    use faer::prelude::*;
+    use faer::sparse::{SparseColMat, Triplet};
+    use mps_nostd::ppe;
+
+    let l0 = 0.01;
+    let (p, layers) = dam_break_params(l0, 0.1, 5e-4);
+    let build = |sink: &mut dyn FnMut(Kind, f64, f64) -> Result<(), Error>| {
+        geometry::dam_break(0.1, 0.2, 0.4, 0.3, l0, layers, &mut |k, x, y| sink(k, x, y))
+    };
+    let n = count(build);
+    let cap = Capacity::for_particles(n, &p);
+    let (mut fa, mut ua) = arenas(&cap);
+    let mut s = Solver::new(p, cap, &mut fa, &mut ua).unwrap();
+    build(&mut |k, x, y| s.add(k, x, y)).unwrap();
+    s.prepare().unwrap();
+    for _ in 0..20 {
+        s.step().unwrap();
+    }
+    let kind: Vec<u32> = (0..n).map(|i| s.kind(i).code()).collect();
+    let mut flags = vec![0u32; n];
+    let mut unknowns = vec![0u32; n];
+    let lists = s.neighbour_lists();
+    let small = *s.small_kernel();
+    let large = *s.large_kernel();
+    let nd: Vec<f64> = (0..n)
+        .map(|i| mps_nostd::number_density::at(i, small.re, s.x(), s.y(), &kind, lists))
+        .collect();
+    ppe::detect_free_surface(p.beta, small.n0, &kind, &nd, &mut flags);
+    let m = ppe::collect_unknowns(&kind, &mut flags, &mut unknowns);
+    let unknowns = &unknowns[..m];
+    let mut diag = vec![0.0; n];
+    let mut coef = vec![0.0; n * lists.width];
+    let mut b = vec![0.0; n];
+    let mut rows = ppe::Rows {
+        diag: &mut diag,
+        coef: &mut coef,
+    };
+    let factor = p.density / (p.dt * p.dt);
+    ppe::assemble(
+        &large,
+        factor,
+        small.n0,
+        s.x(),
+        s.y(),
+        &kind,
+        &flags,
+        &nd,
+        lists,
+        unknowns,
+        &mut rows,
+        &mut b,
+    );
+    assert!(m > 250, "{m} unknowns");
+
+    // CG.
+    let a = FixedRows {
+        width: lists.width,
+        count: lists.count,
+        index: lists.index,
+        coef: &coef,
+        diag: &diag,
+    };
+    let mut x = vec![0.0; n];
+    let mut v: Vec<Vec<f64>> = (0..5).map(|_| vec![0.0; n]).collect();
+    let [r, z, d, q, inv] = &mut v[..] else {
+        unreachable!()
+    };
+    let mut w = Work {
+        r,
+        z,
+        d,
+        q,
+        inv_diag: inv,
+    };
+    let tol = 1e-10;
+    let rep = cg::solve(&a, unknowns, &b, &mut x, &mut w, tol, 5000);
+    assert!(rep.converged, "{rep:?}");
+
+    // faer: sparse LU of the same matrix.
+    let mut pos = vec![usize::MAX; n];
+    for (k, &i) in unknowns.iter().enumerate() {
+        pos[i as usize] = k;
+    }
+    let mut trip = Vec::new();
+    let mut sym_err: f64 = 0.0;
+    for (k, &i) in unknowns.iter().enumerate() {
+        let i = i as usize;
+        trip.push(Triplet::new(k, k, diag[i]));
+        for (sl, &j) in lists.of(i).iter().enumerate() {
+            let c = coef[i * lists.width + sl];
+            if c != 0.0 {
+                trip.push(Triplet::new(k, pos[j as usize], c));
+                // symmetry: the mirror entry exists and is equal
+                let back = lists
+                    .of(j as usize)
+                    .iter()
+                    .position(|&t| t as usize == i)
+                    .unwrap();
+                let c2 = coef[j as usize * lists.width + back];
+                sym_err = sym_err.max((c - c2).abs() / c.abs());
+            }
+        }
+    }
+    assert!(sym_err < 1e-12, "PPE matrix not symmetric: {sym_err}");
+    let mat = SparseColMat::<usize, f64>::try_new_from_triplets(m, m, &trip).unwrap();
+    let rhs = Col::<f64>::from_fn(m, |k| b[unknowns[k] as usize]);
+    let lu = mat.sp_lu().unwrap();
+    let direct = lu.solve(&rhs);
+    let mut num = 0.0;
+    let mut den = 0.0;
+    for k in 0..m {
+        let e = x[unknowns[k] as usize] - direct[k];
+        num += e * e;
+        den += direct[k] * direct[k];
+    }
+    let rel = (num / den).sqrt();
+    // Relative error <= cond * residual; the PPE is well enough conditioned here.
+    assert!(rel < 1e-6, "CG vs direct: relative difference {rel:e}");
+}
+
+/// Still water in a tank: the time-averaged floor pressure must be rho g h within 5%,
+/// and the water must stay where it is (no drift of the centre of mass, no growth of the
+/// particle noise). Plain MPS (eq. 12) keeps its particles jittering at about
+/// `eps l0 / dt` (eps the number-density error it corrects each step); the bound on the
+/// rms speed below is what the paper's scheme meets, measured and stated in the README.
+#[test]
+fn hydrostatic_tank_reaches_rho_g_h_and_stays_at_rest() {
+    // Water 0.2 m deep in a tank 0.2 m wide, l0 = 0.01: 20 x 20 particles.
+    let l0 = 0.01;
+    let (w, h) = (0.2, 0.2);
+    let layers = TankLayers::filling(2, 4.0 * l0, l0);
+    let depth = (layers.total() as f64 + 1.0) * l0;
+    let dt = 1e-3;
+    let p = Params::water(l0, dt, [-depth, -depth], [w + depth, h + 0.1]);
+    let build = |sink: &mut dyn FnMut(Kind, f64, f64) -> Result<(), Error>| {
+        geometry::fluid_block(0.0, 0.0, w, h, l0, &mut |k, x, y| sink(k, x, y))?;
+        geometry::tank(w, h + 0.05, l0, layers, &mut |k, x, y| sink(k, x, y))
+    };
+    let n = count(build);
+    let cap = Capacity::for_particles(n, &p);
+    let (mut fa, mut ua) = arenas(&cap);
+    let mut s = Solver::new(p, cap, &mut fa, &mut ua).unwrap();
+    build(&mut |k, x, y| s.add(k, x, y)).unwrap();
+    s.prepare().unwrap();
+    let fluid: Vec<usize> = (0..n).filter(|&i| s.kind(i) == Kind::Fluid).collect();
+    let com = |s: &Solver| {
+        let (mut cx, mut cy) = (0.0, 0.0);
+        for &i in &fluid {
+            cx += s.x()[i];
+            cy += s.y()[i];
+        }
+        (cx / fluid.len() as f64, cy / fluid.len() as f64)
+    };
+    let (cx0, cy0) = com(&s);
+    let bottom: Vec<usize> = fluid
+        .iter()
+        .copied()
+        .filter(|&i| s.y()[i] < l0 && s.x()[i] > 3.0 * l0 && s.x()[i] < w - 3.0 * l0)
+        .collect();
+    let steps = 1000; // 1 s
+    let (mut sum, mut exact, mut v2, mut samples) = (0.0, 0.0, 0.0, 0usize);
+    for k in 0..steps {
+        s.step().unwrap();
+        if k >= steps / 2 {
+            for &i in &bottom {
+                sum += s.pressure()[i];
+                exact += p.density * 9.81 * (h - s.y()[i]);
+            }
+            for &i in &fluid {
+                v2 += s.u()[i].powi(2) + s.v()[i].powi(2);
+            }
+            samples += 1;
+        }
+    }
+    let ratio = sum / exact;
+    let vrms = (v2 / (samples * fluid.len()) as f64).sqrt();
+    let (cx, cy) = com(&s);
+    let drift = ((cx - cx0).powi(2) + (cy - cy0).powi(2)).sqrt();
+    let scale = (9.81 * h).sqrt();
+    eprintln!(
+        "hydrostatic: floor pressure / rho g h = {ratio:.4}; rms speed {vrms:.4} m/s = {:.3} sqrt(g h); centre-of-mass drift {:.3} l0; retired {}",
+        vrms / scale,
+        drift / l0,
+        s.retired()
+    );
+    assert!((ratio - 1.0).abs() < 0.05, "floor pressure ratio {ratio}");
+    assert!(drift < 0.25 * l0, "centre of mass moved {drift} m");
+    assert!(vrms < 0.15 * scale, "rms speed {vrms}");
+    assert_eq!(s.retired(), 0);
+}
