@@ -56,6 +56,18 @@ pub enum Command {
     },
     /// List the bundled cases.
     Cases,
+    /// Time the solver: particle-steps per second, time per phase, CG iterations.
+    Bench {
+        /// Case file or bundled case name.
+        #[arg(default_value = "dam_break_dry")]
+        case: String,
+        /// Spacings to run (m), comma-separated (default: about 3k, 5k, 10k, 20k particles).
+        #[arg(long, value_delimiter = ',', default_values_t = vec![0.005, 0.0038, 0.0025, 0.0017])]
+        l0: Vec<f64>,
+        /// Steps timed at each spacing (from the release).
+        #[arg(long, default_value_t = 100)]
+        steps: u64,
+    },
     /// Compare a run's `front.csv` with Koshizuka & Oka (1996) and Martin & Moyce (1952).
     Compare {
         /// Output folder of a run.
@@ -229,6 +241,15 @@ pub fn execute(cli: Cli) -> Result<()> {
                 100.0 * c.mean_time_lead_vs_mm,
                 c.mm_points
             );
+            Ok(())
+        }
+        Command::Bench { case, l0, steps } => {
+            let c = Case::load(&case)?;
+            let mut rows = Vec::new();
+            for l in l0 {
+                rows.push(crate::bench::bench(&c, l, steps)?);
+            }
+            crate::bench::print_table(&rows);
             Ok(())
         }
         Command::Cases => {

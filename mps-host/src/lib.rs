@@ -1,6 +1,7 @@
 //! Host side of mps: case files, the run loop and its output, used by the `mps` binary
 //! and by the workspace tests.
 
+pub mod bench;
 pub mod case;
 pub mod cli;
 pub mod measure;

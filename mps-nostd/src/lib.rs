@@ -38,7 +38,7 @@ pub use error::{Error, Quantity, Resource};
 pub use memory::Capacity;
 pub use params::{Collision, GradientVariant, Params, PpeSource, WallCondition};
 pub use particles::Kind;
-pub use solver::{Solver, StepStats};
+pub use solver::{Phase, Solver, StepStats};
 
 /// Number of space dimensions `d` of eqs. (4) and (9).
 pub const DIM: f64 = 2.0;

@@ -31,6 +31,54 @@ pub struct StepStats {
     pub dt: f64,
 }
 
+/// The phases of a step, in the order of Fig. 4 (reported by [`Solver::step_observed`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Phase {
+    /// Neighbour-grid sort and list build (when the lists are stale).
+    Neighbours,
+    /// Viscosity and gravity, u* and r* (eq. 11).
+    Explicit,
+    /// Collision model.
+    Collision,
+    /// Number density n* (eq. 5) and free surface (eq. 17).
+    NumberDensity,
+    /// PPE assembly (eq. 12) and the isolated-group check.
+    Assembly,
+    /// Conjugate gradient.
+    Cg,
+    /// Pressure gradient and correction (eqs. 4, 13-15).
+    Correction,
+    /// End of the step.
+    Done,
+}
+
+impl Phase {
+    /// Every phase but `Done`, in order.
+    pub const ALL: [Phase; 7] = [
+        Phase::Neighbours,
+        Phase::Explicit,
+        Phase::Collision,
+        Phase::NumberDensity,
+        Phase::Assembly,
+        Phase::Cg,
+        Phase::Correction,
+    ];
+
+    /// Lower-case name.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Phase::Neighbours => "neighbours",
+            Phase::Explicit => "viscosity+gravity",
+            Phase::Collision => "collision",
+            Phase::NumberDensity => "number density",
+            Phase::Assembly => "PPE assembly",
+            Phase::Cg => "CG",
+            Phase::Correction => "correction",
+            Phase::Done => "done",
+        }
+    }
+}
+
 /// The MPS solver working inside caller-provided arenas.
 pub struct Solver<'a> {
     params: Params,
@@ -266,6 +314,13 @@ impl<'a> Solver<'a> {
     /// collision, number density n*, free surface (eq. 17), PPE (eq. 12) by CG, and the
     /// pressure correction (eqs. 13-15).
     pub fn step(&mut self) -> Result<StepStats, Error> {
+        self.step_observed(&mut |_| {})
+    }
+
+    /// [`Solver::step`], calling `observe(phase)` as each phase begins (and
+    /// `observe(Phase::Done)` at the end), so a host can time the phases. The observer
+    /// cannot change the state: the results are the same bits as `step`.
+    pub fn step_observed(&mut self, observe: &mut impl FnMut(Phase)) -> Result<StepStats, Error> {
         if !self.prepared {
             return Err(Error::State("step before prepare"));
         }
@@ -290,7 +345,9 @@ impl<'a> Solver<'a> {
         }
 
         // 1. Viscosity and gravity: u* (into b, r), then r* (eq. 11).
+        observe(Phase::Neighbours);
         stats.list_builds += self.ensure_lists()?;
+        observe(Phase::Explicit);
         let fluid_only = prm.wall == WallCondition::FreeSlip;
         for i in 0..n {
             if self.kind[i] != FLUID {
@@ -327,11 +384,15 @@ impl<'a> Solver<'a> {
         self.moved += dt * libm::sqrt(step_move2);
 
         // 2. Collision (Koshizuka et al. 1998), on r*.
+        observe(Phase::Neighbours);
         stats.list_builds += self.ensure_lists()?;
         if let Some(col) = prm.collision {
+            observe(Phase::Collision);
             self.collide(col.distance_ratio * prm.l0, col.restitution, dt);
+            observe(Phase::Neighbours);
             stats.list_builds += self.ensure_lists()?;
         }
+        observe(Phase::NumberDensity);
 
         // 3. Number density n* (eq. 5) and free surface (eq. 17).
         self.update_number_density();
@@ -339,6 +400,7 @@ impl<'a> Solver<'a> {
             ppe::detect_free_surface(prm.beta, self.small.n0, self.kind, self.nd, self.flags);
 
         // 4. PPE (eq. 12): assemble, pin isolated groups, solve by CG.
+        observe(Phase::Assembly);
         let mut m = ppe::collect_unknowns(&self.kind[..n], self.flags, self.unknowns);
         let source = prm.source_relaxation * prm.density / (dt * dt);
         let mut rows = ppe::Rows {
@@ -399,6 +461,7 @@ impl<'a> Solver<'a> {
                 self.p[i] = 0.0;
             }
         }
+        observe(Phase::Cg);
         let matrix = FixedRows {
             width: self.lists.width,
             count: self.lists.count,
@@ -442,6 +505,7 @@ impl<'a> Solver<'a> {
         }
 
         // 5. Pressure gradient (eq. 4) and correction (eqs. 13-15).
+        observe(Phase::Correction);
         for i in 0..n {
             if self.kind[i] != FLUID {
                 continue;
@@ -477,6 +541,7 @@ impl<'a> Solver<'a> {
         self.check_finite()?;
         self.steps += 1;
         self.time += dt;
+        observe(Phase::Done);
         Ok(stats)
     }
 
