@@ -3,7 +3,7 @@
 use crate::case::Case;
 use crate::measure;
 use anyhow::{Context, Result};
-use mps_nostd::{Capacity, Kind, Solver};
+use mps_nostd::{Capacity, Solver};
 use serde::Serialize;
 use std::fs::{self, File};
 use std::io::{BufWriter, IsTerminal, Write};
@@ -335,7 +335,6 @@ pub fn run(case: &Case, opts: &RunOptions) -> Result<Outcome> {
         let json = serde_json::to_string_pretty(&summary)?;
         write_atomic(&dir.join("summary.json"), json.as_bytes())?;
     }
-    let _ = Kind::Fluid;
     Ok(Outcome {
         summary,
         front,

@@ -56,15 +56,12 @@ pub fn detect_free_surface(
 /// Builds the list of unknowns (fluid and wall particles not on the surface), sets
 /// their `UNKNOWN` flag, and returns how many there are.
 pub fn collect_unknowns(kind: &[u32], flags: &mut [u32], unknowns: &mut [u32]) -> usize {
-    let mut m = 0;
     for i in 0..kind.len() {
         if (kind[i] == FLUID || kind[i] == WALL) && flags[i] & SURFACE == 0 {
             flags[i] |= UNKNOWN;
-            unknowns[m] = i as u32;
-            m += 1;
         }
     }
-    m
+    collect_unknowns_keep_flags(kind, flags, unknowns)
 }
 
 /// Fills the rows of every unknown and the number-density source of eq. (12),

@@ -402,7 +402,13 @@ impl<'a> Solver<'a> {
         // 4. PPE (eq. 12): assemble, pin isolated groups, solve by CG.
         observe(Phase::Assembly);
         let mut m = ppe::collect_unknowns(&self.kind[..n], self.flags, self.unknowns);
-        let source = prm.source_relaxation * prm.density / (dt * dt);
+        // The number-density part of the source: eq. (12) times the relaxation, or the
+        // gamma-weighted part of the mixed source (its divergence part is added below).
+        let density_weight = match prm.source {
+            PpeSource::NumberDensity => prm.source_relaxation,
+            PpeSource::Mixed { gamma } => gamma,
+        };
+        let source = density_weight * prm.density / (dt * dt);
         let mut rows = ppe::Rows {
             diag: self.diag,
             coef: self.coef,
@@ -421,7 +427,7 @@ impl<'a> Solver<'a> {
             &mut rows,
             self.b,
         );
-        if let PpeSource::Mixed { gamma } = prm.source {
+        if let PpeSource::Mixed { .. } = prm.source {
             // Tanaka & Masunaga (2010): -rho/dt div u* + gamma rho/dt^2 (n*-n0)/n0.
             for &i in &self.unknowns[..m] {
                 let i = i as usize;
@@ -435,7 +441,7 @@ impl<'a> Solver<'a> {
                     self.kind,
                     &self.lists,
                 );
-                self.b[i] = gamma * self.b[i] / prm.source_relaxation - prm.density / dt * div;
+                self.b[i] -= prm.density / dt * div;
             }
         }
         stats.pinned = ppe::pin_isolated_clusters(
