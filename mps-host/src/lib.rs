@@ -11,12 +11,16 @@
 //! | [`reference`](mod@reference) | the bundled reference data and the comparisons against it |
 //! | [`plot`] | charts and particle pictures |
 //! | [`bench`](mod@bench) | the per-phase timing benchmark |
+//! | [`provenance`] | the build, command line, start time and input hashes of a run |
+//! | [`exit`] | the exit codes, one per kind of trouble |
 
 pub mod bench;
 pub mod case;
 pub mod cli;
+pub mod exit;
 pub mod measure;
 pub mod output;
 pub mod plot;
+pub mod provenance;
 pub mod reference;
 pub mod run;

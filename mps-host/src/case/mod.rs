@@ -140,6 +140,27 @@ impl Case {
             .unwrap_or(self.geometry.columns[0].width)
     }
 
+    /// The scheme in a few words, for titles: `mixed source (gamma 0.01), GC, mirror walls`.
+    pub fn scheme(&self) -> String {
+        let m = &self.model;
+        let mut parts = vec![match m.source {
+            Source::Density => "eq. (12) source".to_string(),
+            Source::Mixed => format!("mixed source (gamma {})", m.gamma),
+            Source::Hs if m.ecs => "HS + ECS source".to_string(),
+            Source::Hs => "HS source".to_string(),
+        }];
+        if m.gradient_correction {
+            parts.push("GC".into());
+        }
+        if m.wall_pressure == WallPressureSpec::Extrapolated {
+            parts.push("extrapolated walls".into());
+        }
+        if m.boundary == Boundary::Mirror {
+            parts.push("mirror walls".into());
+        }
+        parts.join(", ")
+    }
+
     /// The reference height H0 (the first column's height).
     pub fn reference_height(&self) -> f64 {
         self.geometry.columns[0].height

@@ -34,6 +34,9 @@ pub struct Case {
     /// PPE solver settings.
     #[serde(default)]
     pub solver: SolverSpec,
+    /// What the snapshots are written as.
+    #[serde(default)]
+    pub output: OutputSpec,
     /// Pressure probes (`[[probe]]`), sampled every step into `probes.csv`.
     #[serde(default, rename = "probe", skip_serializing_if = "Vec::is_empty")]
     pub probes: Vec<ProbeSpec>,
@@ -361,7 +364,7 @@ pub struct TimeSpec {
     /// `settle / 20`, dynamic relaxation) so the column starts from rest with its
     /// hydrostatic pressure. T in `front.csv` counts from the release. 0: released at
     /// t = 0.
-    #[serde(default, skip_serializing_if = "is_zero")]
+    #[serde(default)]
     pub settle: f64,
 }
 
@@ -372,12 +375,28 @@ impl TimeSpec {
     }
 }
 
-fn is_zero(v: &f64) -> bool {
-    *v == 0.0
-}
-
 fn default_courant() -> f64 {
     core().courant_max
+}
+
+/// `[output]`: the form of the particle snapshots.
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]
+#[serde(deny_unknown_fields, default)]
+pub struct OutputSpec {
+    /// zlib-compress the VTU data arrays (`compressor="vtkZLibDataCompressor"`, read by
+    /// ParaView and VTK's own reader).
+    pub compress: bool,
+    /// Write `particles_NNNNNN.csv` beside each `.vtu` (`mps plot` reads either).
+    pub csv_snapshots: bool,
+}
+
+impl Default for OutputSpec {
+    fn default() -> Self {
+        OutputSpec {
+            compress: false,
+            csv_snapshots: true,
+        }
+    }
 }
 
 /// `[solver]`.

@@ -1,12 +1,14 @@
 //! `mps compare` and `mps compare-zhou`: a run against the reference data.
 
 use crate::case::Case;
+use crate::exit::{tag, Exit};
 use crate::measure::monitor::Samples;
+use crate::reference::applies::Applicable;
 use crate::reference::{front, zhou};
 use crate::run::FrontRow;
 use anyhow::Result;
 use clap::Args;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 /// Arguments of `mps compare`.
 #[derive(Debug, Args)]
@@ -32,47 +34,67 @@ pub struct ZhouArgs {
     probe: String,
 }
 
-/// The case a run in `dir` ran, from its `summary.json`, if it can be read.
-fn case_of(dir: &Path) -> Option<Case> {
-    let text = std::fs::read_to_string(dir.join("summary.json")).ok()?;
-    let v: serde_json::Value = serde_json::from_str(&text).ok()?;
-    serde_json::from_value(v["parameters"].clone()).ok()
-}
-
 pub(super) fn compare(a: CompareArgs) -> Result<()> {
     let (from, to) = (a.from, a.to);
     let ordered = from < to; // false for NaN too
     if !ordered {
-        anyhow::bail!("--from {from} must be below --to {to}: the T window is empty");
+        return Err(refuse(format!(
+            "--from {from} must be below --to {to}: the T window is empty"
+        )));
     }
     let rows = FrontRow::read(&a.dir.join("front.csv"))?;
     if rows.is_empty() {
-        anyhow::bail!("{} has no rows", a.dir.join("front.csv").display());
+        return Err(refuse(format!(
+            "{} has no rows",
+            a.dir.join("front.csv").display()
+        )));
     }
-    let case = case_of(&a.dir);
-    match case.as_ref().filter(|c| c.geometry.bed_depth > 0.0) {
+    let case = crate::run::summary::case_in(&a.dir);
+    let ap = Applicable::of(case.as_ref());
+    print!("{}", ap.report());
+    match (case.as_ref(), &ap.dry_column, &ap.stoker) {
+        (Some(_), Ok(_), _) => dry(&rows, from, to)?,
         // A wet-bed run: the bore speed against Stoker (1957) where his solution holds.
-        Some(case) => bore(case, &rows)?,
-        None => {
-            let c = front::compare_front(&rows, from, to);
-            let reached = rows.last().map_or(0.0, |r| r.t_star);
-            if c.mm_points == 0 || !c.max_abs_vs_ko.is_finite() {
-                anyhow::bail!(
-                    "nothing to compare on T in [{from}, {to}]: the run's front.csv reaches T = {reached:.3} ({} rows), and Martin & Moyce's points in the window number {}",
-                    rows.len(),
-                    c.mm_points
-                );
-            }
-            println!(
-                "T in [{from}, {to}]: max |Z - Z_KO1996| = {:.3} L; lead over Martin & Moyce Table 2: {:.1} % in position, {:.1} % in time ({} points)",
-                c.max_abs_vs_ko,
-                100.0 * c.mean_lead_vs_mm,
-                100.0 * c.mean_time_lead_vs_mm,
-                c.mm_points
-            );
+        (Some(case), _, Ok(_)) => bore(case, &rows)?,
+        _ => {
+            let hint = if ap.zhou.is_ok() {
+                "; this run is compared with `mps compare-zhou DIR`"
+            } else {
+                ""
+            };
+            return Err(refuse(format!(
+                "no reference of `mps compare` applies to {}{hint}",
+                a.dir.display()
+            )));
         }
     }
     pressure_field(&rows);
+    Ok(())
+}
+
+/// A comparison that cannot be made: bad input (exit 2).
+fn refuse(message: String) -> anyhow::Error {
+    tag(Exit::BadInput, anyhow::anyhow!(message))
+}
+
+/// Prints the front of a dry column against Koshizuka & Oka and Martin & Moyce.
+fn dry(rows: &[FrontRow], from: f64, to: f64) -> Result<()> {
+    let c = front::compare_front(rows, from, to);
+    let reached = rows.last().map_or(0.0, |r| r.t_star);
+    if c.mm_points == 0 || !c.max_abs_vs_ko.is_finite() {
+        return Err(refuse(format!(
+            "nothing to compare on T in [{from}, {to}]: the run's front.csv reaches T = {reached:.3} ({} rows), and Martin & Moyce's points in the window number {}",
+            rows.len(),
+            c.mm_points
+        )));
+    }
+    println!(
+        "T in [{from}, {to}]: max |Z - Z_KO1996| = {:.3} L; lead over Martin & Moyce Table 2: {:.1} % in position, {:.1} % in time ({} points)",
+        c.max_abs_vs_ko,
+        100.0 * c.mean_lead_vs_mm,
+        100.0 * c.mean_time_lead_vs_mm,
+        c.mm_points
+    );
     Ok(())
 }
 
@@ -122,11 +144,15 @@ fn bore(case: &Case, rows: &[FrontRow]) -> Result<()> {
         st.bore_speed, st.h_mid, w.from, w.to, w.ends
     );
     if w.to <= w.from {
-        anyhow::bail!("no valid window: the bore cannot be compared with Stoker in this run");
+        return Err(refuse(
+            "no valid window: the bore cannot be compared with Stoker in this run".into(),
+        ));
     }
     let (speed, n) = front::front_speed(rows, case.reference_width(), w.from, w.to);
     if n < 2 || !speed.is_finite() {
-        anyhow::bail!("only {n} rows in the window: no bore speed");
+        return Err(refuse(format!(
+            "only {n} rows in the window: no bore speed"
+        )));
     }
     println!(
         "bore speed (water depth >= {:.4} m) on that window: {speed:.3} m/s ({n} rows); ratio {:.3}",
@@ -137,8 +163,18 @@ fn bore(case: &Case, rows: &[FrontRow]) -> Result<()> {
 }
 
 pub(super) fn zhou(a: ZhouArgs) -> Result<()> {
+    let case = crate::run::summary::case_in(&a.dir);
+    if case.is_some() {
+        let ap = Applicable::of(case.as_ref());
+        if let Err(why) = &ap.zhou {
+            return Err(refuse(format!(
+                "Zhou et al. (1999) does not apply to {}: {why}",
+                a.dir.display()
+            )));
+        }
+    }
     let samples = Samples::read(&a.dir.join("probes.csv"))?;
-    let c = zhou::compare(&samples, &a.probe)?;
+    let c = zhou::compare(&samples, &a.probe).map_err(|e| tag(Exit::BadInput, e))?;
     print!("{}", zhou::report(&c));
     Ok(())
 }

@@ -2,9 +2,8 @@
 //! code's particle file.
 
 use crate::output::prof::{self, Dialect};
-use crate::output::snapshot::Snapshot;
 use crate::output::vtk;
-use crate::plot::{self, PlotOptions};
+use crate::plot::{self, Format, PlotOptions};
 use anyhow::Result;
 use clap::Args;
 use std::path::PathBuf;
@@ -12,14 +11,28 @@ use std::path::PathBuf;
 /// Arguments of `mps plot`.
 #[derive(Debug, Args)]
 pub struct PlotArgs {
-    /// Output folder of a run (with `front.csv`).
+    /// Output folder of a run.
     dir: PathBuf,
-    /// Also draw each `particles_*.csv` snapshot, fluid coloured by pressure.
+    /// Also draw each snapshot, fluid coloured by pressure.
     #[arg(long)]
     snapshots: bool,
     /// Only the snapshots closest to these times in seconds (implies --snapshots).
-    #[arg(long, value_delimiter = ',')]
+    #[arg(long, value_delimiter = ',', allow_negative_numbers = true)]
     times: Option<Vec<f64>>,
+    /// Also write `movie.gif`: every snapshot, coloured by pressure, with its time.
+    #[arg(long)]
+    movie: bool,
+    /// Frames per second of the movie.
+    #[arg(
+        long,
+        default_value_t = 10,
+        requires = "movie",
+        allow_negative_numbers = true
+    )]
+    fps: u32,
+    /// File format of the charts and snapshot pictures.
+    #[arg(long, value_enum, default_value_t = Format::Png)]
+    format: Format,
 }
 
 /// Arguments of `mps export-prof`.
@@ -31,7 +44,7 @@ pub struct ExportProfArgs {
     out: PathBuf,
     /// Time written on the first line (default: from `particles.pvd` or `summary.json`
     /// beside the snapshot, else 0).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     time: Option<f64>,
     /// Numbering of particle types: `textbook` (fluid 0, wall 2, dummy 3, ghost -1) or
     /// `mps-basic` (fluid 1, wall 2, dummy 3, ghost 0).
@@ -43,6 +56,8 @@ pub(super) fn plot(a: PlotArgs) -> Result<()> {
     let opts = PlotOptions {
         snapshots: a.snapshots,
         times: a.times,
+        movie_fps: a.movie.then_some(a.fps),
+        format: a.format,
     };
     for f in plot::run(&a.dir, &opts)? {
         println!("{}", f.display());
@@ -51,7 +66,7 @@ pub(super) fn plot(a: PlotArgs) -> Result<()> {
 }
 
 pub(super) fn export_prof(a: ExportProfArgs) -> Result<()> {
-    let snap = Snapshot::read_csv(&a.snapshot)?;
+    let snap = crate::output::read_snapshot(&a.snapshot)?;
     let t = a.time.or_else(|| vtk::snapshot_time(&a.snapshot));
     if t.is_none() {
         eprintln!("note: time of {} unknown, writing 0", a.snapshot.display());

@@ -43,7 +43,7 @@ pub struct BenchArgs {
     #[arg(long, value_delimiter = ',', allow_negative_numbers = true, default_values_t = vec![0.005, 0.0038, 0.0025, 0.0017])]
     l0: Vec<f64>,
     /// Steps timed at each spacing (after `--warmup`).
-    #[arg(long, default_value_t = 100)]
+    #[arg(long, default_value_t = 100, allow_negative_numbers = true)]
     steps: u64,
     /// CG preconditioner (default: the case's).
     #[arg(long, value_enum)]
@@ -147,7 +147,27 @@ fn courant_estimate(c: &Case) -> Courant {
     }
 }
 
-pub(super) fn cases() -> Result<()> {
+/// Arguments of `mps cases`.
+#[derive(Debug, Args)]
+pub struct CasesArgs {
+    /// Print this bundled case's TOML (to start a case of your own from:
+    /// `mps cases --show zhou_1999 > my_case.toml`).
+    #[arg(long, value_name = "NAME")]
+    show: Option<String>,
+}
+
+pub(super) fn cases(a: CasesArgs) -> Result<()> {
+    if let Some(name) = a.show {
+        let Some((_, text)) = BUNDLED.iter().find(|(n, _)| *n == name) else {
+            let names: Vec<&str> = BUNDLED.iter().map(|(n, _)| *n).collect();
+            return Err(crate::exit::tag(
+                crate::exit::Exit::BadInput,
+                anyhow::anyhow!("no bundled case `{name}` (bundled: {})", names.join(", ")),
+            ));
+        };
+        print!("{text}");
+        return Ok(());
+    }
     for (name, text) in BUNDLED {
         let d = Case::from_toml(text)
             .map(|c| c.description)
@@ -175,11 +195,17 @@ pub(super) fn diverge(a: DivergeArgs) -> Result<()> {
 
 pub(super) fn bench(a: BenchArgs) -> Result<()> {
     if a.steps == 0 {
-        anyhow::bail!("--steps 0 times nothing: at least 1 step");
+        return Err(crate::exit::tag(
+            crate::exit::Exit::BadInput,
+            anyhow::anyhow!("--steps 0 times nothing: at least 1 step"),
+        ));
     }
     let warmup_ok = a.warmup >= 0.0 && a.warmup.is_finite();
     if !warmup_ok {
-        anyhow::bail!("--warmup {} must be 0 or more seconds", a.warmup);
+        return Err(crate::exit::tag(
+            crate::exit::Exit::BadInput,
+            anyhow::anyhow!("--warmup {} must be 0 or more seconds", a.warmup),
+        ));
     }
     let mut c = Case::load_with(&a.case, &a.sets)?;
     if let Some(p) = a.preconditioner {

@@ -11,7 +11,7 @@ use clap::{Parser, Subcommand};
 
 /// Moving Particle Semi-implicit simulations of dam breaks.
 #[derive(Debug, Parser)]
-#[command(name = "mps", version, about)]
+#[command(name = "mps", version, long_version = crate::provenance::LONG_VERSION, about)]
 pub struct Cli {
     /// What to do.
     #[command(subcommand)]
@@ -30,8 +30,8 @@ pub enum Command {
     Diverge(inspect::DivergeArgs),
     /// Check a case: particle counts, memory, dt and Courant estimate. Runs nothing.
     Check(inspect::CheckArgs),
-    /// List the bundled cases.
-    Cases,
+    /// List the bundled cases, or print one (`--show NAME`) to start from.
+    Cases(inspect::CasesArgs),
     /// Time the solver: particle-steps per second, time per phase, CG iterations.
     Bench(inspect::BenchArgs),
     /// Compare a run's `front.csv` with Koshizuka & Oka (1996) and Martin & Moyce (1952).
@@ -44,6 +44,12 @@ pub enum Command {
     Plot(export::PlotArgs),
     /// Convert a `particles_NNNNNN.csv` snapshot into a textbook `.prof` file.
     ExportProf(export::ExportProfArgs),
+    /// Print a shell completion script: `mps completions bash > ~/.local/share/bash-completion/completions/mps`.
+    Completions {
+        /// The shell.
+        #[arg(value_enum)]
+        shell: clap_complete::Shell,
+    },
 }
 
 /// Runs the parsed command; the process exit code is non-zero on `Err`.
@@ -52,21 +58,29 @@ pub fn execute(cli: Cli) -> Result<()> {
         Command::Run(a) => run::run(a),
         Command::Resume(a) => run::resume(a),
         Command::Diverge(a) => inspect::diverge(a),
-        Command::Check(a) => inspect::check(a),
-        Command::Cases => inspect::cases(),
+        // Everything `check` refuses is the input's fault.
+        Command::Check(a) => crate::exit::bad_input(inspect::check(a)),
+        Command::Cases(a) => inspect::cases(a),
         Command::Bench(a) => inspect::bench(a),
         Command::Compare(a) => compare::compare(a),
         Command::CompareZhou(a) => compare::zhou(a),
         Command::Plot(a) => export::plot(a),
         Command::ExportProf(a) => export::export_prof(a),
+        Command::Completions { shell } => {
+            let mut cmd = <Cli as clap::CommandFactory>::command();
+            clap_complete::generate(shell, &mut cmd, "mps", &mut std::io::stdout());
+            Ok(())
+        }
     }
 }
 
 /// Loads a case by path or bundled name, refined to `l0` when given.
 fn load(case: &str, l0: Option<f64>, sets: &[String]) -> Result<crate::case::Case> {
-    let mut c = crate::case::Case::load_with(case, sets)?;
-    if let Some(l0) = l0 {
-        c.refine(l0)?;
-    }
-    Ok(c)
+    crate::exit::bad_input((|| {
+        let mut c = crate::case::Case::load_with(case, sets)?;
+        if let Some(l0) = l0 {
+            c.refine(l0)?;
+        }
+        Ok(c)
+    })())
 }

@@ -1,5 +1,6 @@
 //! `mps run` and `mps resume`.
 
+use crate::exit::{tag, Exit};
 use crate::run::{self, Outcome, ResumeOptions, RunOptions};
 use anyhow::Result;
 use clap::Args;
@@ -23,15 +24,19 @@ pub struct RunArgs {
     /// written before manifests) instead of refusing.
     #[arg(long)]
     force: bool,
-    /// No progress bar and no summary line.
-    #[arg(long)]
-    quiet: bool,
+    #[command(flatten)]
+    shown: Shown,
     /// Write the state digest every K steps to `digests.csv`.
-    #[arg(long, value_name = "K", default_value_t = 0)]
+    #[arg(
+        long,
+        value_name = "K",
+        default_value_t = 0,
+        allow_negative_numbers = true
+    )]
     digest_every: u64,
     /// Write a checkpoint every K steps for `mps resume` (overrides the case's
     /// `time.checkpoint_every`; 0: none).
-    #[arg(long, value_name = "K")]
+    #[arg(long, value_name = "K", allow_negative_numbers = true)]
     checkpoint_every: Option<u64>,
     /// Start from the particles (and velocities) of this `.prof` file instead of the
     /// case's columns and tank (overrides `geometry.initial`).
@@ -48,32 +53,69 @@ pub struct RunArgs {
 pub struct ResumeArgs {
     /// Output folder of the run (with `checkpoint_NNNNNN.bin`).
     dir: PathBuf,
+    #[command(flatten)]
+    shown: Shown,
+}
+
+/// What a run or resume shows while it runs.
+#[derive(Debug, Args)]
+pub struct Shown {
     /// No progress bar and no summary line.
     #[arg(long)]
     quiet: bool,
+    /// Seconds between progress lines when stderr is not a terminal (a batch job's
+    /// log); 0 for none.
+    #[arg(
+        long,
+        value_name = "SECONDS",
+        default_value_t = 5.0,
+        allow_negative_numbers = true
+    )]
+    progress_every: f64,
+}
+
+/// `--progress-every` must be a number of seconds, 0 or more.
+fn check_every(s: f64) -> Result<()> {
+    if s.is_finite() && s >= 0.0 {
+        return Ok(());
+    }
+    Err(tag(
+        Exit::BadInput,
+        anyhow::anyhow!("--progress-every {s}: allowed 0 (none) or more seconds"),
+    ))
 }
 
 pub(super) fn run(a: RunArgs) -> Result<()> {
+    check_every(a.shown.progress_every)?;
     let c = super::load(&a.case, a.l0, &a.sets)?;
     let out = a.out.unwrap_or_else(|| PathBuf::from("out").join(&c.name));
     let o = run::run(
         &c,
         &RunOptions {
             out: Some(out.clone()),
-            quiet: a.quiet,
+            quiet: a.shown.quiet,
+            progress_every: a.shown.progress_every,
             end_time: a.end_time,
             digest_every: a.digest_every,
             checkpoint_every: a.checkpoint_every,
             initial: a.initial,
             force: a.force,
+            inputs: crate::provenance::case_input(&a.case).into_iter().collect(),
         },
     )?;
-    report(&o, &out, a.quiet)
+    report(&o, &out, a.shown.quiet)
 }
 
 pub(super) fn resume(a: ResumeArgs) -> Result<()> {
-    let o = run::resume(&a.dir, &ResumeOptions { quiet: a.quiet })?;
-    report(&o, &a.dir, a.quiet)
+    check_every(a.shown.progress_every)?;
+    let o = run::resume(
+        &a.dir,
+        &ResumeOptions {
+            quiet: a.shown.quiet,
+            progress_every: a.shown.progress_every,
+        },
+    )?;
+    report(&o, &a.dir, a.shown.quiet)
 }
 
 /// Prints the summary line of a run and turns a failed run into an error.
@@ -104,7 +146,13 @@ fn report(o: &Outcome, out: &Path, quiet: bool) -> Result<()> {
         println!("output in {}", out.display());
     }
     if let Some(e) = &o.error {
-        anyhow::bail!("run stopped: {e}; output so far kept in {}", out.display());
+        let kind = if o.stopped_by_output {
+            Exit::Io
+        } else {
+            Exit::RunFailed
+        };
+        let e = anyhow::anyhow!("run stopped: {e}; output so far kept in {}", out.display());
+        return Err(tag(kind, e));
     }
     Ok(())
 }

@@ -20,9 +20,15 @@ pub struct Samples {
 }
 
 impl Samples {
-    /// The column called `name`, if there is one.
+    /// The column called `name` (`t`, `p_P2`, `F_<load>`, `I_<load>`, `h_<gauge>`),
+    /// written with its unit (`p_P2_Pa`) or without it (files of older runs).
     pub fn column(&self, name: &str) -> Option<Vec<f64>> {
-        let k = self.columns.iter().position(|c| c == name)?;
+        let with_unit = with_unit(name);
+        let k = self
+            .columns
+            .iter()
+            .position(|c| *c == with_unit)
+            .or_else(|| self.columns.iter().position(|c| c == name))?;
         Some(self.rows.iter().map(|r| r[k]).collect())
     }
 
@@ -39,6 +45,36 @@ impl Samples {
             columns: t.columns().to_vec(),
             rows,
         })
+    }
+}
+
+/// The unit of a `probes.csv` column by its prefix: `t` s, `p_` Pa, `F_` N/m (per metre
+/// of depth in 2D), `I_` N s/m, `h_` m.
+fn unit_of(name: &str) -> &'static str {
+    match name.split('_').next() {
+        Some("t") => "s",
+        Some("p") => "Pa",
+        Some("F") => "N_per_m",
+        Some("I") => "N_s_per_m",
+        Some("h") => "m",
+        _ => "",
+    }
+}
+
+/// `name` with its unit appended, as the header of `probes.csv` writes it: `p_P2_Pa`.
+pub fn with_unit(name: &str) -> String {
+    match unit_of(name) {
+        "" => name.to_string(),
+        u => format!("{name}_{u}"),
+    }
+}
+
+/// The name of a `probes.csv` column without its unit: `p_P2_Pa` -> `p_P2`.
+pub fn without_unit(column: &str) -> &str {
+    let u = unit_of(column);
+    match column.strip_suffix(u).and_then(|c| c.strip_suffix('_')) {
+        Some(c) if !u.is_empty() && !c.is_empty() => c,
+        _ => column,
     }
 }
 
@@ -70,6 +106,7 @@ impl Monitor {
             columns.push(format!("I_{}", w.name));
         }
         columns.extend(case.gauges.iter().map(|h| format!("h_{}", h.name)));
+        let columns: Vec<String> = columns.iter().map(|c| with_unit(c)).collect();
         let file = match out {
             Some(dir) => Some(RowFile::create(
                 &dir.join("probes.csv"),
@@ -191,5 +228,35 @@ impl Monitor {
     /// The samples so far.
     pub fn finish(self) -> Samples {
         self.series
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn columns_are_found_with_or_without_their_unit() {
+        assert_eq!(with_unit("t"), "t_s");
+        assert_eq!(with_unit("p_P2"), "p_P2_Pa");
+        assert_eq!(with_unit("F_wall"), "F_wall_N_per_m");
+        assert_eq!(with_unit("I_wall"), "I_wall_N_s_per_m");
+        assert_eq!(with_unit("h_H1"), "h_H1_m");
+        for c in ["t", "p_P2", "F_wall", "I_wall", "h_H1", "p_x_s"] {
+            assert_eq!(without_unit(&with_unit(c)), c);
+        }
+        let old = Samples {
+            columns: vec!["t".into(), "p_P2".into()],
+            rows: vec![vec![0.0, 1.0], vec![0.1, 2.0]],
+        };
+        let new = Samples {
+            columns: vec!["t_s".into(), "p_P2_Pa".into()],
+            ..old.clone()
+        };
+        for s in [&old, &new] {
+            assert_eq!(s.column("t"), Some(vec![0.0, 0.1]));
+            assert_eq!(s.column("p_P2"), Some(vec![1.0, 2.0]));
+            assert_eq!(s.column("h_H1"), None);
+        }
     }
 }

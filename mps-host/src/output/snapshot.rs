@@ -8,7 +8,8 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 /// The header of a snapshot CSV.
-pub const HEADER: &str = "id,kind,x,y,u,v,p,n,surface";
+/// Units in the names (m, m/s, Pa); `n` is the particle number density (1).
+pub const HEADER: &str = "id,kind,x_m,y_m,u_m_s,v_m_s,p_Pa,n,surface";
 
 /// The particle columns of one snapshot.
 #[derive(Clone, Debug, Default, PartialEq)]

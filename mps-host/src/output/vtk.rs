@@ -8,30 +8,50 @@ use anyhow::{Context, Result};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
+/// Bytes per zlib block of a compressed array (VTK's own default).
+const BLOCK: usize = 1 << 15;
+
 /// Standard base64 with padding.
 pub fn base64(bytes: &[u8]) -> String {
-    const A: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    let mut out = String::with_capacity(bytes.len().div_ceil(3) * 4);
-    for c in bytes.chunks(3) {
-        let b = [c[0], *c.get(1).unwrap_or(&0), *c.get(2).unwrap_or(&0)];
-        let w = (u32::from(b[0]) << 16) | (u32::from(b[1]) << 8) | u32::from(b[2]);
-        for k in 0..4 {
-            if k <= c.len() {
-                out.push(A[((w >> (18 - 6 * k)) & 63) as usize] as char);
-            } else {
-                out.push('=');
-            }
-        }
-    }
-    out
+    use base64::Engine as _;
+    base64::engine::general_purpose::STANDARD.encode(bytes)
 }
 
-/// One `<DataArray format="binary">`: a UInt64 byte count, then the raw little-endian
-/// values, base64-encoded together.
-fn data_array(out: &mut String, ty: &str, name: &str, comps: usize, raw: &[u8]) {
-    let mut block = Vec::with_capacity(raw.len() + 8);
-    block.extend_from_slice(&(raw.len() as u64).to_le_bytes());
-    block.extend_from_slice(raw);
+/// The base64 text of one binary data array: uncompressed, a UInt64 byte count then the
+/// raw values, encoded together; compressed (`vtkZLibDataCompressor`), the UInt64 header
+/// `[blocks, block size, last block size, compressed size of each block]` encoded on its
+/// own, then the zlib blocks encoded together.
+fn encode_array(raw: &[u8], compress: bool) -> String {
+    if !compress {
+        let mut block = Vec::with_capacity(raw.len() + 8);
+        block.extend_from_slice(&(raw.len() as u64).to_le_bytes());
+        block.extend_from_slice(raw);
+        return base64(&block);
+    }
+    let chunks: Vec<&[u8]> = raw.chunks(BLOCK).collect();
+    let last = chunks.last().map_or(0, |c| c.len());
+    let mut header = vec![chunks.len() as u64, BLOCK as u64, last as u64];
+    let mut body = Vec::new();
+    for c in &chunks {
+        let z = zlib(c);
+        header.push(z.len() as u64);
+        body.extend_from_slice(&z);
+    }
+    let header: Vec<u8> = header.iter().flat_map(|w| w.to_le_bytes()).collect();
+    base64(&header) + &base64(&body)
+}
+
+/// `bytes` zlib-compressed (default level).
+fn zlib(bytes: &[u8]) -> Vec<u8> {
+    use std::io::Write as _;
+    let mut e = flate2::write::ZlibEncoder::new(Vec::new(), flate2::Compression::default());
+    // Writing into a Vec cannot fail.
+    let _ = e.write_all(bytes);
+    e.finish().unwrap_or_default()
+}
+
+/// One `<DataArray format="binary">` of `raw` little-endian values.
+fn data_array(out: &mut String, ty: &str, name: &str, comps: usize, raw: &[u8], compress: bool) {
     let _ = write!(out, "        <DataArray type=\"{ty}\"");
     if !name.is_empty() {
         let _ = write!(out, " Name=\"{name}\"");
@@ -40,7 +60,7 @@ fn data_array(out: &mut String, ty: &str, name: &str, comps: usize, raw: &[u8]) 
         let _ = write!(out, " NumberOfComponents=\"{comps}\"");
     }
     let _ = writeln!(out, " format=\"binary\">");
-    let _ = writeln!(out, "          {}", base64(&block));
+    let _ = writeln!(out, "          {}", encode_array(raw, compress));
     out.push_str("        </DataArray>\n");
 }
 
@@ -48,14 +68,26 @@ fn le_f64(values: impl Iterator<Item = f64>) -> Vec<u8> {
     values.flat_map(f64::to_le_bytes).collect()
 }
 
-/// The text of a `.vtu` file of `snap` at time `time`.
-pub fn vtu(snap: &Snapshot, time: f64) -> String {
+/// The text of a `.vtu` file of `snap` at time `time`, its arrays zlib-compressed
+/// when `compress`. Point data: `id` (the particle's index, constant through the run,
+/// for ParaView's particle paths), `kind`, `velocity`, `pressure`, `number_density`,
+/// `surface`.
+pub fn vtu(snap: &Snapshot, time: f64, compress: bool) -> String {
     let n = snap.len();
     let mut out = String::with_capacity(n * 120 + 2048);
     out.push_str("<?xml version=\"1.0\"?>\n");
-    out.push_str(
-        "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n",
+    let compressor = if compress {
+        " compressor=\"vtkZLibDataCompressor\""
+    } else {
+        ""
+    };
+    let _ = writeln!(
+        out,
+        "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\"{compressor}>"
     );
+    let array = |out: &mut String, ty: &str, name: &str, comps: usize, raw: &[u8]| {
+        data_array(out, ty, name, comps, raw, compress);
+    };
     out.push_str("  <UnstructuredGrid>\n    <FieldData>\n");
     let _ = writeln!(
         out,
@@ -67,22 +99,24 @@ pub fn vtu(snap: &Snapshot, time: f64) -> String {
         "    <Piece NumberOfPoints=\"{n}\" NumberOfCells=\"{n}\">"
     );
     out.push_str("      <PointData Scalars=\"pressure\" Vectors=\"velocity\">\n");
+    let ids: Vec<u8> = (0..n as i64).flat_map(i64::to_le_bytes).collect();
+    array(&mut out, "Int64", "id", 1, &ids);
     let kind: Vec<u8> = snap
         .kind
         .iter()
         .flat_map(|k| (k.code() as i32).to_le_bytes())
         .collect();
-    data_array(&mut out, "Int32", "kind", 1, &kind);
+    array(&mut out, "Int32", "kind", 1, &kind);
     let vel = le_f64((0..n).flat_map(|i| [snap.u[i], snap.v[i], 0.0]));
-    data_array(&mut out, "Float64", "velocity", 3, &vel);
-    data_array(
+    array(&mut out, "Float64", "velocity", 3, &vel);
+    array(
         &mut out,
         "Float64",
         "pressure",
         1,
         &le_f64(snap.p.iter().copied()),
     );
-    data_array(
+    array(
         &mut out,
         "Float64",
         "number_density",
@@ -90,17 +124,17 @@ pub fn vtu(snap: &Snapshot, time: f64) -> String {
         &le_f64(snap.n.iter().copied()),
     );
     let surf: Vec<u8> = snap.surface.iter().map(|&b| u8::from(b)).collect();
-    data_array(&mut out, "UInt8", "surface", 1, &surf);
+    array(&mut out, "UInt8", "surface", 1, &surf);
     out.push_str("      </PointData>\n      <Points>\n");
     let pts = le_f64((0..n).flat_map(|i| [snap.x[i], snap.y[i], 0.0]));
-    data_array(&mut out, "Float64", "", 3, &pts);
+    array(&mut out, "Float64", "", 3, &pts);
     out.push_str("      </Points>\n      <Cells>\n");
     let conn: Vec<u8> = (0..n as i64).flat_map(i64::to_le_bytes).collect();
-    data_array(&mut out, "Int64", "connectivity", 1, &conn);
+    array(&mut out, "Int64", "connectivity", 1, &conn);
     let offs: Vec<u8> = (1..=n as i64).flat_map(i64::to_le_bytes).collect();
-    data_array(&mut out, "Int64", "offsets", 1, &offs);
+    array(&mut out, "Int64", "offsets", 1, &offs);
     // 1 = VTK_VERTEX.
-    data_array(&mut out, "UInt8", "types", 1, &vec![1u8; n]);
+    array(&mut out, "UInt8", "types", 1, &vec![1u8; n]);
     out.push_str("      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n");
     out
 }
@@ -169,16 +203,24 @@ pub fn snapshot_time(path: &Path) -> Option<f64> {
     Some(step as f64 * dt)
 }
 
-/// The `particles_*.csv` snapshots in `dir`, sorted by step.
+/// The snapshots in `dir`, sorted by step: each step's `particles_NNNNNN.csv`, or its
+/// `.vtu` when the run wrote no CSV snapshots (`output.csv_snapshots = false`).
 pub fn snapshot_files(dir: &Path) -> Result<Vec<PathBuf>> {
-    let mut v: Vec<(u64, PathBuf)> = std::fs::read_dir(dir)
+    let mut v: Vec<(u64, bool, PathBuf)> = std::fs::read_dir(dir)
         .with_context(|| format!("reading folder {}", dir.display()))?
         .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|e| e == "csv"))
-        .filter_map(|p| snapshot_step(&p).map(|k| (k, p)))
+        .filter_map(|p| {
+            let vtu = match p.extension()?.to_str()? {
+                "csv" => false,
+                "vtu" => true,
+                _ => return None,
+            };
+            snapshot_step(&p).map(|k| (k, vtu, p))
+        })
         .collect();
     v.sort();
-    Ok(v.into_iter().map(|(_, p)| p).collect())
+    v.dedup_by_key(|(k, _, _)| *k);
+    Ok(v.into_iter().map(|(_, _, p)| p).collect())
 }
 
 #[cfg(test)]
@@ -186,29 +228,10 @@ mod tests {
     use super::*;
 
     fn decode64(s: &str) -> Vec<u8> {
-        let val = |c: u8| -> u32 {
-            match c {
-                b'A'..=b'Z' => u32::from(c - b'A'),
-                b'a'..=b'z' => u32::from(c - b'a') + 26,
-                b'0'..=b'9' => u32::from(c - b'0') + 52,
-                b'+' => 62,
-                b'/' => 63,
-                _ => panic!("bad base64 byte {c}"),
-            }
-        };
-        let s = s.trim().as_bytes();
-        assert_eq!(s.len() % 4, 0, "base64 length");
-        let mut out = Vec::new();
-        for q in s.chunks(4) {
-            let pad = q.iter().filter(|&&c| c == b'=').count();
-            let mut w = 0u32;
-            for &c in q {
-                w = (w << 6) | if c == b'=' { 0 } else { val(c) };
-            }
-            let b = [(w >> 16) as u8, (w >> 8) as u8, w as u8];
-            out.extend_from_slice(&b[..3 - pad]);
-        }
-        out
+        use base64::Engine as _;
+        base64::engine::general_purpose::STANDARD
+            .decode(s.trim())
+            .unwrap()
     }
 
     #[test]
@@ -225,7 +248,7 @@ mod tests {
     fn vtu_parses_back_with_declared_lengths() {
         let snap = Snapshot::sample();
         let n = snap.len();
-        let text = vtu(&snap, 0.125);
+        let text = vtu(&snap, 0.125, false);
         let doc = roxmltree::Document::parse(&text).expect("well-formed XML");
         let root = doc.root_element();
         assert_eq!(root.tag_name().name(), "VTKFile");
@@ -267,6 +290,7 @@ mod tests {
         assert_eq!(
             names,
             [
+                "id",
                 "kind",
                 "velocity",
                 "pressure",
@@ -299,7 +323,9 @@ mod tests {
 
     #[test]
     fn empty_vtu_is_well_formed() {
-        let text = vtu(&Snapshot::default(), 0.0);
+        let text = vtu(&Snapshot::default(), 0.0, false);
+        roxmltree::Document::parse(&text).expect("well-formed XML");
+        let text = vtu(&Snapshot::default(), 0.0, true);
         roxmltree::Document::parse(&text).expect("well-formed XML");
     }
 

@@ -1,198 +1,166 @@
-//! The charts of `mps plot`: `front.png` (Z/L against T = t sqrt(2g/L), with Martin &
-//! Moyce 1952 Table 2 and the MPS curve of Koshizuka & Oka 1996) and `height.png`
-//! (H/H0 at the back wall, with Martin & Moyce Table 6).
+//! The line chart every time series of `mps plot` is drawn as: a title naming the case,
+//! its spacing and scheme, lines and marker series with a legend.
 
-use crate::output::files::write_atomic;
-use crate::reference::{koshizuka_oka_mps, martin_moyce_table2, martin_moyce_table6};
-use crate::run::FrontRow;
-use anyhow::{bail, Context, Result};
+use super::canvas::{perr, Picture, FAMILY};
+use anyhow::Result;
 use plotters::coord::Shift;
 use plotters::prelude::*;
-use std::path::{Path, PathBuf};
 
-static FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
-pub(super) const FAMILY: &str = "sans-serif";
+/// The colour of the run's own curves.
+pub const RUN: RGBColor = RGBColor(0, 90, 200);
+/// The colour of a numerical reference.
+pub const NUMERICAL: RGBColor = RGBColor(220, 50, 32);
+/// The colour of measurements.
+pub const MEASURED: RGBColor = BLACK;
 
-fn register_font() -> Result<()> {
-    static DONE: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
-    let ok = *DONE
-        .get_or_init(|| plotters::style::register_font(FAMILY, FontStyle::Normal, FONT).is_ok());
-    if ok {
-        Ok(())
-    } else {
-        bail!("the bundled font could not be loaded")
+/// How a series is drawn.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Style {
+    /// A line 2 px wide.
+    Line,
+    /// A line 1 px wide (a raw signal under its mean).
+    Thin,
+    /// Dots (measurements).
+    Markers,
+}
+
+/// One series of a chart.
+#[derive(Clone, Debug)]
+pub struct Line {
+    /// Legend text.
+    pub label: String,
+    /// `(x, y)` points.
+    pub points: Vec<(f64, f64)>,
+    /// Colour.
+    pub color: RGBColor,
+    /// Line or dots.
+    pub style: Style,
+}
+
+impl Line {
+    /// A series.
+    pub fn new(
+        label: impl Into<String>,
+        points: Vec<(f64, f64)>,
+        color: RGBColor,
+        style: Style,
+    ) -> Self {
+        Line {
+            label: label.into(),
+            points,
+            color,
+            style,
+        }
     }
 }
 
-pub(super) fn perr<E: std::fmt::Display>(e: E) -> anyhow::Error {
-    anyhow::anyhow!("drawing: {e}")
+/// A chart: title, axes, series.
+#[derive(Clone, Debug)]
+pub struct Chart {
+    /// Title (what is drawn and of which run).
+    pub title: String,
+    /// x-axis label.
+    pub xlabel: String,
+    /// y-axis label.
+    pub ylabel: String,
+    /// The series.
+    pub lines: Vec<Line>,
+    /// x range; points outside it are left out.
+    pub x: (f64, f64),
+    /// The y range always includes this value (0 for depths and pressures).
+    pub y_includes: f64,
+    /// Where the legend goes.
+    pub legend: SeriesLabelPosition,
 }
 
-/// Draws into a `w x h` RGB buffer and writes it as PNG to `path`.
-pub(super) fn render(
-    path: &Path,
-    (w, h): (u32, u32),
-    draw: impl FnOnce(&DrawingArea<BitMapBackend, Shift>) -> Result<()>,
-) -> Result<()> {
-    register_font()?;
-    let mut buf = vec![255u8; w as usize * h as usize * 3];
-    {
-        let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
-        root.fill(&WHITE).map_err(perr)?;
-        draw(&root)?;
-        root.present().map_err(perr)?;
+impl Chart {
+    /// The x range covering every finite point of the series `which` (indices into
+    /// `lines`), or `(0, 1)` when they have none.
+    pub fn x_of(lines: &[Line], which: &[usize]) -> (f64, f64) {
+        let xs = which
+            .iter()
+            .flat_map(|&k| lines[k].points.iter().map(|p| p.0))
+            .filter(|x| x.is_finite());
+        let (lo, hi) = xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
+            (a.min(x), b.max(x))
+        });
+        if lo < hi {
+            (lo, hi)
+        } else {
+            (0.0, 1.0)
+        }
     }
-    let mut png_bytes = Vec::new();
-    {
-        let mut enc = png::Encoder::new(&mut png_bytes, w, h);
-        enc.set_color(png::ColorType::Rgb);
-        enc.set_depth(png::BitDepth::Eight);
-        let mut wr = enc.write_header().context("encoding PNG")?;
-        wr.write_image_data(&buf).context("encoding PNG")?;
+
+    fn y_range(&self) -> (f64, f64) {
+        let (x0, x1) = self.x;
+        let (mut lo, mut hi) = (self.y_includes, self.y_includes);
+        for &(x, y) in self.lines.iter().flat_map(|l| l.points.iter()) {
+            if x.is_finite() && y.is_finite() && x >= x0 && x <= x1 {
+                lo = lo.min(y);
+                hi = hi.max(y);
+            }
+        }
+        if hi - lo < 1e-12 {
+            hi = lo + 1.0;
+        }
+        let pad = 0.05 * (hi - lo);
+        (lo - pad, hi + pad)
     }
-    write_atomic(path, &png_bytes)
 }
 
-/// One line or marker series of a chart.
-struct Line<'a> {
-    label: &'a str,
-    points: &'a [(f64, f64)],
-    color: RGBColor,
-    markers: bool,
-}
-
-/// Draws a chart; the T axis runs to `xmax`, points beyond it are left out.
-fn chart(
-    path: &Path,
-    title: &str,
-    ylabel: &str,
-    series: &[Line],
-    (xmax, yfloor): (f64, f64),
-    legend: SeriesLabelPosition,
-) -> Result<()> {
-    let inside = |&&(x, y): &&(f64, f64)| x.is_finite() && y.is_finite() && x <= xmax;
-    let (mut ymin, mut ymax) = (yfloor, yfloor + 0.1);
-    for &(_, y) in series.iter().flat_map(|s| s.points.iter()).filter(inside) {
-        ymin = ymin.min(y);
-        ymax = ymax.max(y);
+impl Picture for Chart {
+    fn size(&self) -> (u32, u32) {
+        (1000, 660)
     }
-    let pad = 0.05 * (ymax - ymin);
-    let (ymin, ymax) = (ymin - pad, ymax + pad);
-    render(path, (900, 640), |root| {
+
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()> {
+        let (x0, x1) = self.x;
+        let (y0, y1) = self.y_range();
+        let inside = |&&(x, y): &&(f64, f64)| x.is_finite() && y.is_finite() && x >= x0 && x <= x1;
         let mut c = ChartBuilder::on(root)
-            .caption(title, (FAMILY, 24))
+            .caption(&self.title, (FAMILY, 19))
             .margin(18)
             .x_label_area_size(50)
-            .y_label_area_size(65)
-            .build_cartesian_2d(0f64..xmax, ymin..ymax)
+            .y_label_area_size(75)
+            .build_cartesian_2d(x0..x1, y0..y1)
             .map_err(perr)?;
         c.configure_mesh()
-            .x_desc("T = t sqrt(2g/L)")
-            .y_desc(ylabel)
+            .x_desc(&self.xlabel)
+            .y_desc(&self.ylabel)
             .label_style((FAMILY, 16))
             .axis_desc_style((FAMILY, 18))
             .light_line_style(RGBColor(235, 235, 235))
             .draw()
             .map_err(perr)?;
-        for s in series {
+        for s in &self.lines {
             let color = s.color;
-            if s.markers {
-                c.draw_series(
-                    s.points
-                        .iter()
-                        .filter(inside)
-                        .map(|&p| Circle::new(p, 4, color.filled())),
-                )
-                .map_err(perr)?
-                .label(s.label)
-                .legend(move |(x, y)| Circle::new((x + 10, y), 4, color.filled()));
-            } else {
-                c.draw_series(LineSeries::new(
-                    s.points.iter().filter(inside).copied(),
-                    color.stroke_width(2),
-                ))
-                .map_err(perr)?
-                .label(s.label)
-                .legend(move |(x, y)| {
+            let pts = s.points.iter().filter(inside);
+            let drawn = match s.style {
+                Style::Markers => c
+                    .draw_series(pts.map(|&p| Circle::new(p, 4, color.filled())))
+                    .map_err(perr)?,
+                Style::Line | Style::Thin => {
+                    let w = if s.style == Style::Line { 2 } else { 1 };
+                    c.draw_series(LineSeries::new(pts.copied(), color.stroke_width(w)))
+                        .map_err(perr)?
+                }
+            };
+            match s.style {
+                Style::Markers => drawn
+                    .label(&s.label)
+                    .legend(move |(x, y)| Circle::new((x + 10, y), 4, color.filled())),
+                _ => drawn.label(&s.label).legend(move |(x, y)| {
                     PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
-                });
-            }
+                }),
+            };
         }
         c.configure_series_labels()
-            .position(legend)
-            .label_font((FAMILY, 16))
+            .position(self.legend.clone())
+            .label_font((FAMILY, 15))
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK)
             .draw()
             .map_err(perr)?;
         Ok(())
-    })
-}
-
-/// Draws `front.png` and `height.png` of `rows` (from `front.csv`) into `dir`.
-pub fn front_charts(dir: &Path, rows: &[FrontRow]) -> Result<Vec<PathBuf>> {
-    let z: Vec<(f64, f64)> = rows.iter().map(|r| (r.t_star, r.z_over_l)).collect();
-    let h: Vec<(f64, f64)> = rows.iter().map(|r| (r.t_star, r.h_over_h0)).collect();
-    let mm = martin_moyce_table2();
-    let ko = koshizuka_oka_mps();
-    let mmh = martin_moyce_table6();
-    // The references go further than a run usually does (Table 6 to T = 10): the
-    // axis covers the run and at least T = 3.2, the range of Koshizuka & Oka's figure.
-    let tmax = rows
-        .iter()
-        .map(|r| r.t_star)
-        .filter(|t| t.is_finite())
-        .fold(3.2, f64::max);
-    let xmax = 1.04 * tmax;
-    let front = dir.join("front.png");
-    chart(
-        &front,
-        "Dam break: surge front position",
-        "Z/L",
-        &[
-            Line {
-                label: "Koshizuka & Oka (1996), MPS",
-                points: &ko,
-                color: RGBColor(220, 50, 32),
-                markers: false,
-            },
-            Line {
-                label: "Martin & Moyce (1952), Table 2",
-                points: &mm,
-                color: BLACK,
-                markers: true,
-            },
-            Line {
-                label: "this run",
-                points: &z,
-                color: RGBColor(0, 90, 200),
-                markers: false,
-            },
-        ],
-        (xmax, 1.0),
-        SeriesLabelPosition::UpperLeft,
-    )?;
-    let height = dir.join("height.png");
-    chart(
-        &height,
-        "Dam break: residual column height at the back wall",
-        "H/H0",
-        &[
-            Line {
-                label: "Martin & Moyce (1952), Table 6",
-                points: &mmh,
-                color: BLACK,
-                markers: true,
-            },
-            Line {
-                label: "this run",
-                points: &h,
-                color: RGBColor(0, 90, 200),
-                markers: false,
-            },
-        ],
-        (xmax, 0.0),
-        SeriesLabelPosition::UpperRight,
-    )?;
-    Ok(vec![front, height])
+    }
 }

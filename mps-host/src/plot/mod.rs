@@ -1,32 +1,36 @@
-//! `mps plot DIR`: charts of a run's output with the reference data built in
-//! ([`charts`]) and pictures of its particle snapshots ([`snapshot`]).
+//! `mps plot DIR`: the charts a run's case can be compared with ([`figures`], drawn as
+//! [`charts`]), pictures of its particle snapshots ([`snapshot`]) and a movie of them
+//! ([`movie`]), as PNG or SVG ([`canvas`]).
 //!
 //! Text is drawn with the DejaVu Sans font (fonts-dejavu-core 2.37) compiled into the
 //! binary (`assets/fonts/`, Bitstream Vera licence beside it), so no system font or
 //! fontconfig is needed.
 
+pub mod canvas;
 pub mod charts;
+pub mod figures;
+pub mod movie;
 pub mod snapshot;
 
-use crate::output::snapshot::Snapshot;
+use crate::exit::{tag, Exit};
+use crate::measure::monitor::Samples;
 use crate::output::vtk;
 use crate::run::FrontRow;
 use anyhow::{bail, Context, Result};
+pub use canvas::Format;
 use std::path::{Path, PathBuf};
 
-/// What `mps plot` draws besides `front.png` and `height.png`.
+/// What `mps plot` draws besides the charts.
 #[derive(Clone, Debug, Default)]
 pub struct PlotOptions {
     /// Also draw particle snapshots.
     pub snapshots: bool,
     /// Only the snapshots closest to these times (s); implies `snapshots`.
     pub times: Option<Vec<f64>>,
-}
-
-fn summary_l0(dir: &Path) -> Option<f64> {
-    let text = std::fs::read_to_string(dir.join("summary.json")).ok()?;
-    let json: serde_json::Value = serde_json::from_str(&text).ok()?;
-    json.pointer("/parameters/geometry/l0")?.as_f64()
+    /// `movie.gif` of the snapshots, at this many frames per second.
+    pub movie_fps: Option<u32>,
+    /// PNG or SVG (the movie is a GIF either way).
+    pub format: Format,
 }
 
 /// The snapshots to draw: all, or the closest to each of `times`.
@@ -60,30 +64,84 @@ fn choose(files: Vec<PathBuf>, times: Option<&[f64]>) -> Result<Vec<(PathBuf, Op
     Ok(out)
 }
 
+/// What the folder holds for the charts.
+fn read_run(dir: &Path) -> Result<figures::RunData> {
+    let front = dir.join("front.csv");
+    let probes = dir.join("probes.csv");
+    Ok(figures::RunData {
+        case: crate::run::summary::case_in(dir),
+        front: front
+            .is_file()
+            .then(|| FrontRow::read(&front))
+            .transpose()?,
+        samples: probes
+            .is_file()
+            .then(|| Samples::read(&probes))
+            .transpose()?,
+    })
+}
+
 /// `mps plot DIR`: returns the files written.
 pub fn run(dir: &Path, opts: &PlotOptions) -> Result<Vec<PathBuf>> {
-    let mut written = Vec::new();
-    let front = dir.join("front.csv");
-    let snapshots = opts.snapshots || opts.times.is_some();
-    if front.is_file() {
-        let rows = FrontRow::read(&front)?;
-        written.extend(charts::front_charts(dir, &rows)?);
-    } else if !snapshots {
-        bail!("no front.csv in {}", dir.display());
+    if !dir.is_dir() {
+        return Err(tag(
+            Exit::BadInput,
+            anyhow::anyhow!("{} is not a folder", dir.display()),
+        ));
     }
-    if snapshots {
-        let files = vtk::snapshot_files(dir)?;
-        if files.is_empty() {
-            bail!("no particles_*.csv snapshots in {}", dir.display());
+    let data = read_run(dir)?;
+    let pictures = opts.snapshots || opts.times.is_some() || opts.movie_fps.is_some();
+    if data.front.is_none() && data.samples.is_none() && !pictures {
+        return Err(tag(
+            Exit::BadInput,
+            anyhow::anyhow!(
+                "no front.csv or probes.csv in {}: not a run's output folder",
+                dir.display()
+            ),
+        ));
+    }
+    let mut written = Vec::new();
+    for (stem, chart) in figures::figures(&data) {
+        written.push(canvas::save(&dir.join(stem), opts.format, &chart)?);
+    }
+    if !pictures {
+        return Ok(written);
+    }
+    let files = vtk::snapshot_files(dir)?;
+    if files.is_empty() {
+        return Err(tag(
+            Exit::BadInput,
+            anyhow::anyhow!(
+                "no particles_*.csv or .vtu snapshots in {} (time.snapshot_interval = 0?)",
+                dir.display()
+            ),
+        ));
+    }
+    let l0 = data.case.as_ref().map(|c| c.geometry.l0);
+    let name = figures::run_tag(data.case.as_ref());
+    if opts.snapshots || opts.times.is_some() {
+        for (file, t) in choose(files.clone(), opts.times.as_deref())? {
+            let snap = crate::output::read_snapshot(&file)?;
+            let title = match t {
+                Some(t) => format!("t = {t:.4} s: {name}"),
+                None => name.clone(),
+            };
+            let pic = snapshot::SnapshotPicture {
+                frame: snapshot::Frame::of(&snap, l0)?,
+                snap: &snap,
+                title,
+                plot_width: 900.0,
+            };
+            let stem = file.with_extension("");
+            let out = canvas::save(&stem, opts.format, &pic)
+                .with_context(|| format!("drawing {}", file.display()))?;
+            written.push(out);
         }
-        let l0 = summary_l0(dir);
-        for (csv, t) in choose(files, opts.times.as_deref())? {
-            let snap = Snapshot::read_csv(&csv)?;
-            let png = csv.with_extension("png");
-            snapshot::snapshot_png(&png, &snap, t, l0)
-                .with_context(|| format!("drawing {}", png.display()))?;
-            written.push(png);
-        }
+    }
+    if let Some(fps) = opts.movie_fps {
+        let all = choose(files, None)?;
+        let gif = movie::write_gif(&dir.join("movie.gif"), &all, &name, l0, fps)?;
+        written.push(gif);
     }
     Ok(written)
 }
@@ -93,7 +151,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn draws_pngs() {
+    fn draws_charts_and_snapshots_of_a_folder_without_a_summary() {
         let dir = std::env::temp_dir().join(format!("mps-plot-test-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
         std::fs::write(
@@ -110,11 +168,15 @@ mod tests {
             &dir,
             &PlotOptions {
                 snapshots: true,
-                times: None,
+                ..Default::default()
             },
         )
         .unwrap();
-        assert_eq!(files.len(), 3);
+        let names: Vec<String> = files
+            .iter()
+            .map(|f| f.file_name().unwrap().to_string_lossy().into_owned())
+            .collect();
+        assert_eq!(names, ["front.png", "height.png", "particles_000000.png"]);
         for f in &files {
             let bytes = std::fs::read(f).unwrap();
             assert_eq!(&bytes[1..4], b"PNG", "{}", f.display());

@@ -1,12 +1,12 @@
-//! Particle snapshots as pictures: fluid coloured by pressure, walls and dummies grey.
+//! Particle snapshots as pictures: fluid coloured by pressure, wall and dummy particles
+//! in two greys named in the legend.
 
-use super::charts::{perr, render, FAMILY};
+use super::canvas::{perr, Picture, FAMILY};
 use crate::output::snapshot::Snapshot;
 use anyhow::{bail, Result};
 use mps_nostd::Kind;
 use plotters::coord::Shift;
 use plotters::prelude::*;
-use std::path::Path;
 
 /// Viridis, from five control points.
 pub fn colormap(s: f64) -> RGBColor {
@@ -32,42 +32,45 @@ pub fn colormap(s: f64) -> RGBColor {
     )
 }
 
-/// The extent, spacing and colour scale of a snapshot picture.
-struct Frame {
-    /// Particles drawn (not retired, finite position).
-    live: Vec<usize>,
+/// The extent, spacing and colour scale of a snapshot picture (one movie keeps one).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Frame {
     /// `(x0, x1, y0, y1)`, one spacing beyond the particles.
-    bounds: (f64, f64, f64, f64),
+    pub bounds: (f64, f64, f64, f64),
     /// Particle spacing (m).
-    l0: f64,
+    pub l0: f64,
     /// The pressure of the top colour: the 98th percentile of the fluid pressures.
-    pscale: f64,
+    pub pscale: f64,
+}
+
+/// The particles drawn: not retired, at a finite position.
+fn live(snap: &Snapshot) -> impl Iterator<Item = usize> + '_ {
+    (0..snap.len()).filter(|&i| {
+        snap.kind[i] != Kind::Retired && snap.x[i].is_finite() && snap.y[i].is_finite()
+    })
 }
 
 impl Frame {
-    fn of(snap: &Snapshot, l0: Option<f64>) -> Result<Self> {
-        let live: Vec<usize> = (0..snap.len())
-            .filter(|&i| {
-                snap.kind[i] != Kind::Retired && snap.x[i].is_finite() && snap.y[i].is_finite()
-            })
-            .collect();
-        if live.is_empty() {
-            bail!("snapshot has no particles to draw");
-        }
+    /// The frame that fits `snap`; `l0` from the case when known.
+    pub fn of(snap: &Snapshot, l0: Option<f64>) -> Result<Self> {
         let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
-        for &i in &live {
+        let mut count = 0usize;
+        for i in live(snap) {
             x0 = x0.min(snap.x[i]);
             x1 = x1.max(snap.x[i]);
             y0 = y0.min(snap.y[i]);
             y1 = y1.max(snap.y[i]);
+            count += 1;
         }
-        let l0 = l0.unwrap_or_else(|| ((x1 - x0) * (y1 - y0) / live.len() as f64).sqrt());
+        if count == 0 {
+            bail!("snapshot has no particles to draw");
+        }
+        let l0 = l0.unwrap_or_else(|| ((x1 - x0) * (y1 - y0) / count as f64).sqrt());
         // Colour scale to the 98th percentile of the fluid pressures, so that a few
         // spikes do not wash out the field (higher values get the top colour).
-        let mut ps: Vec<f64> = live
-            .iter()
-            .filter(|&&i| snap.kind[i] == Kind::Fluid && snap.p[i].is_finite())
-            .map(|&i| snap.p[i])
+        let mut ps: Vec<f64> = live(snap)
+            .filter(|&i| snap.kind[i] == Kind::Fluid && snap.p[i].is_finite())
+            .map(|i| snap.p[i])
             .collect();
         ps.sort_by(f64::total_cmp);
         let pmax = ps
@@ -75,55 +78,79 @@ impl Frame {
             .copied()
             .unwrap_or(0.0);
         Ok(Frame {
-            live,
             bounds: (x0 - l0, x1 + l0, y0 - l0, y1 + l0),
             l0,
             pscale: if pmax > 0.0 { pmax } else { 1.0 },
         })
+    }
+
+    /// The smallest frame holding both; the colour scale of `self`.
+    pub fn union(self, o: Frame) -> Frame {
+        let (a, b) = (self.bounds, o.bounds);
+        Frame {
+            bounds: (a.0.min(b.0), a.1.max(b.1), a.2.min(b.2), a.3.max(b.3)),
+            ..self
+        }
     }
 }
 
 /// Margins of the picture (px): colour bar width, left, bottom, top.
 const MARGINS: (u32, u32, u32, u32) = (150, 80, 55, 60);
 
-/// Draws one snapshot, fluid coloured by pressure, into `path`.
-pub fn snapshot_png(
-    path: &Path,
-    snap: &Snapshot,
-    time: Option<f64>,
-    l0: Option<f64>,
-) -> Result<()> {
-    let frame = Frame::of(snap, l0)?;
-    let (x0, x1, y0, y1) = frame.bounds;
-    // Plot area ~900 px wide with equal scales on both axes.
-    let plot_w = 900.0;
-    let plot_h = (plot_w * (y1 - y0) / (x1 - x0)).clamp(200.0, 1400.0);
-    let (bar_w, left, bottom, top) = MARGINS;
-    let w = plot_w as u32 + left + 30 + bar_w;
-    let h = plot_h as u32 + bottom + top;
-    let radius = ((0.5 * frame.l0 * plot_w / (x1 - x0)).round() as i32).max(1);
-    let title = match time {
-        Some(t) => format!("Particles at t = {t:.4} s, fluid coloured by pressure"),
-        None => "Particles, fluid coloured by pressure".to_string(),
-    };
-    render(path, (w, h), |root| {
-        let (main, bar) = root.split_horizontally(w - bar_w);
-        draw_particles(&main, snap, &frame, &title, radius)?;
-        draw_colour_bar(&bar, frame.pscale)
-    })
+/// One snapshot drawn: fluid coloured by pressure, wall and dummy particles in two
+/// labelled greys, a colour bar.
+pub struct SnapshotPicture<'a> {
+    /// The particles.
+    pub snap: &'a Snapshot,
+    /// Extent and colour scale.
+    pub frame: Frame,
+    /// Title.
+    pub title: String,
+    /// Width of the plot area (px); the height follows at equal scales.
+    pub plot_width: f64,
 }
+
+impl SnapshotPicture<'_> {
+    fn plot_height(&self) -> f64 {
+        let (x0, x1, y0, y1) = self.frame.bounds;
+        (self.plot_width * (y1 - y0) / (x1 - x0)).clamp(200.0, 1400.0)
+    }
+}
+
+impl Picture for SnapshotPicture<'_> {
+    fn size(&self) -> (u32, u32) {
+        let (bar_w, left, bottom, top) = MARGINS;
+        (
+            self.plot_width as u32 + left + 30 + bar_w,
+            self.plot_height() as u32 + bottom + top,
+        )
+    }
+
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()> {
+        let (w, _) = self.size();
+        let (x0, x1, _, _) = self.frame.bounds;
+        let radius = ((0.5 * self.frame.l0 * self.plot_width / (x1 - x0)).round() as i32).max(1);
+        let (main, bar) = root.split_horizontally(w - MARGINS.0);
+        draw_particles(&main, self, radius)?;
+        draw_colour_bar(&bar, self.frame.pscale)
+    }
+}
+
+/// The grey of wall particles.
+pub const WALL_GREY: RGBColor = RGBColor(110, 110, 110);
+/// The grey of dummy particles.
+pub const DUMMY_GREY: RGBColor = RGBColor(205, 205, 205);
 
 fn draw_particles<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
-    snap: &Snapshot,
-    frame: &Frame,
-    title: &str,
+    pic: &SnapshotPicture,
     radius: i32,
 ) -> Result<()> {
+    let (snap, frame) = (pic.snap, &pic.frame);
     let (x0, x1, y0, y1) = frame.bounds;
     let (_, left, bottom, _) = MARGINS;
     let mut c = ChartBuilder::on(area)
-        .caption(title, (FAMILY, 22))
+        .caption(&pic.title, (FAMILY, 19))
         .margin_top(10)
         .margin_left(12)
         .margin_right(30)
@@ -139,22 +166,31 @@ fn draw_particles<DB: DrawingBackend>(
         .axis_desc_style((FAMILY, 17))
         .draw()
         .map_err(perr)?;
-    let walls = frame.live.iter().filter(|&&i| snap.kind[i] != Kind::Fluid);
-    c.draw_series(walls.map(|&i| {
-        let col = if snap.kind[i] == Kind::Wall {
-            RGBColor(120, 120, 120)
-        } else {
-            RGBColor(200, 200, 200)
-        };
-        Circle::new((snap.x[i], snap.y[i]), radius, col.filled())
-    }))
-    .map_err(perr)?;
-    let fluid = frame.live.iter().filter(|&&i| snap.kind[i] == Kind::Fluid);
-    c.draw_series(fluid.map(|&i| {
+    for (kind, col, label) in [
+        (Kind::Wall, WALL_GREY, "wall particles"),
+        (Kind::Dummy, DUMMY_GREY, "dummy particles"),
+    ] {
+        let of_kind = live(snap).filter(|&i| snap.kind[i] == kind);
+        c.draw_series(of_kind.map(|i| Circle::new((snap.x[i], snap.y[i]), radius, col.filled())))
+            .map_err(perr)?
+            .label(label)
+            .legend(move |(x, y)| Circle::new((x + 8, y), 5, col.filled()));
+    }
+    let fluid = live(snap).filter(|&i| snap.kind[i] == Kind::Fluid);
+    c.draw_series(fluid.map(|i| {
         let col = colormap(snap.p[i] / frame.pscale);
         Circle::new((snap.x[i], snap.y[i]), radius, col.filled())
     }))
-    .map_err(perr)?;
+    .map_err(perr)?
+    .label("fluid, coloured by pressure")
+    .legend(|(x, y)| Circle::new((x + 8, y), 5, colormap(0.6).filled()));
+    c.configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .label_font((FAMILY, 14))
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()
+        .map_err(perr)?;
     Ok(())
 }
 

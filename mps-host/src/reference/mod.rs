@@ -4,6 +4,7 @@
 //! comparisons against them: fronts and bores ([`front`]) and the Zhou et al. (1999)
 //! wall pressure ([`zhou`]).
 
+pub mod applies;
 pub mod front;
 pub mod zhou;
 

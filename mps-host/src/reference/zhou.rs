@@ -136,6 +136,9 @@ pub struct ZhouComparison {
     /// Simulated onset: first time the smoothed P2 reaches [`ZHOU_ONSET_PA`] (s from the
     /// release).
     pub sim_onset: f64,
+    /// The seconds subtracted from the data's times to put them on the run's time base
+    /// (their first rises coincide).
+    pub data_shift: f64,
     /// The VOF reference (Abdolmaleki et al. 2004) under the same definitions: onset,
     /// rise (s from the release), first-impact peak and plateau (Pa).
     pub vof: VofReference,
@@ -242,6 +245,7 @@ pub fn compare(s: &Samples, probe: &str) -> Result<ZhouComparison> {
         h2_rms,
         h_points,
         sim_onset,
+        data_shift: shift,
         vof: vof_reference(),
     })
 }

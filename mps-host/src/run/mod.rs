@@ -3,6 +3,7 @@
 //! ([`summary`]), and the front and digest rows it writes ([`rows`]).
 
 pub mod arenas;
+pub mod progress;
 pub mod rows;
 pub mod session;
 pub mod summary;
@@ -12,10 +13,12 @@ pub use rows::{first_divergence, read_digests, FrontRow};
 pub use summary::Summary;
 
 use crate::case::Case;
+use crate::exit::{bad_input, tag, Exit};
 use crate::measure::monitor::{Monitor, Samples};
 use crate::output::files::RowFile;
 use crate::output::{checkpoint, folder};
-use anyhow::{bail, Context, Result};
+use crate::provenance::{self, Input, Provenance};
+use anyhow::{Context, Result};
 use mps_nostd::{Capacity, Solver};
 use session::Session;
 use std::path::{Path, PathBuf};
@@ -27,6 +30,8 @@ pub struct RunOptions {
     pub out: Option<PathBuf>,
     /// No progress bar and no notes on stderr.
     pub quiet: bool,
+    /// Seconds between plain progress lines when stderr is not a terminal (0: none).
+    pub progress_every: f64,
     /// End time overriding the case's.
     pub end_time: Option<f64>,
     /// Write the state digest every this many steps to `digests.csv` (0: never).
@@ -37,6 +42,9 @@ pub struct RunOptions {
     pub initial: Option<PathBuf>,
     /// Delete output files in `out` that no mps manifest lists instead of refusing.
     pub force: bool,
+    /// The input files given on the command line (the case file), hashed into the
+    /// summary; the `.prof` file of `geometry.initial` is added by the run.
+    pub inputs: Vec<Input>,
 }
 
 impl RunOptions {
@@ -59,6 +67,8 @@ pub struct Outcome {
     pub front: Vec<FrontRow>,
     /// The error that stopped the run early, if any.
     pub error: Option<String>,
+    /// The run stopped because an output could not be written (not the physics).
+    pub stopped_by_output: bool,
     /// Probe, wall-load and gauge samples, one per step (`None` when the case has none).
     pub probes: Option<Samples>,
 }
@@ -69,23 +79,27 @@ pub struct Outcome {
 /// A run that fails part-way keeps what it wrote, writes the summary with the reason
 /// and returns `Ok` with [`Outcome::error`] set.
 pub fn run(case: &Case, opts: &RunOptions) -> Result<Outcome> {
-    let case = with_options(case, opts)?;
-    let mut arenas = arenas_for(&case)?;
+    let case = bad_input(with_options(case, opts))?;
+    let mut arenas = bad_input(arenas_for(&case))?;
     let capacity = arenas.capacity;
-    let mut s = start(&case, &mut arenas)?;
+    let mut s = bad_input(start(&case, &mut arenas))?;
     // Held until the run returns: one writer per folder.
     let claim = match &opts.out {
-        Some(dir) => Some(folder::claim(dir)?),
+        Some(dir) => Some(folder::claim(dir).map_err(|e| tag(Exit::Io, e))?),
         None => None,
     };
     let (front_file, digests) = match &claim {
         Some(c) => {
-            folder::start_new_run(c, opts.force)?;
+            folder::start_new_run(c, opts.force).map_err(|e| tag(Exit::Io, e))?;
+            write_case(&c.dir, &case)?;
             open_outputs(&c.dir, opts.digest_every, &s)?
         }
         None => (None, None),
     };
+    let mut inputs = opts.inputs.clone();
+    inputs.extend(provenance::initial_input(&case)?);
     let mut session = Session::start(case, opts, capacity, &s, front_file, digests)?;
+    session.provenance = Provenance::now(inputs);
     session.monitor = Monitor::new(&session.case, opts.out.as_deref())?;
     session.first_rows(&s)?;
     session.drive(&mut s)
@@ -136,6 +150,19 @@ fn with_options(case: &Case, opts: &RunOptions) -> Result<Case> {
     Ok(case)
 }
 
+/// `case.toml` in `dir`: the case as run, every default filled in, runnable as it is.
+fn write_case(dir: &Path, case: &Case) -> Result<()> {
+    let text = format!(
+        "# The case as run by mps {}, every default filled in.\n\
+         # `mps run case.toml` runs it again (into out/{}; --out DIR for another folder).\n\
+         # Keys: cases/README.md.\n\n{}",
+        crate::provenance::BUILD.version_line(),
+        case.name,
+        toml::to_string(case).context("writing the case as TOML")?
+    );
+    crate::output::files::write_atomic(&dir.join("case.toml"), text.as_bytes())
+}
+
 /// The row files of a new run in its claimed, emptied folder.
 fn open_outputs(
     dir: &Path,
@@ -158,6 +185,8 @@ fn open_outputs(
 pub struct ResumeOptions {
     /// No progress bar and no notes on stderr.
     pub quiet: bool,
+    /// Seconds between plain progress lines when stderr is not a terminal (0: none).
+    pub progress_every: f64,
 }
 
 /// Continues the run whose output folder is `dir` from its newest checkpoint that
@@ -167,15 +196,21 @@ pub struct ResumeOptions {
 /// to, so they end as those of an uninterrupted run.
 pub fn resume(dir: &Path, opts: &ResumeOptions) -> Result<Outcome> {
     if !dir.is_dir() {
-        bail!("{} is not a folder", dir.display());
+        return Err(tag(
+            Exit::BadInput,
+            anyhow::anyhow!("{} is not a folder", dir.display()),
+        ));
     }
-    let _claim = folder::claim(dir)?;
+    let _claim = folder::claim(dir).map_err(|e| tag(Exit::Io, e))?;
     let list = checkpoint::list(dir)?;
     if list.is_empty() {
-        bail!(
+        return Err(tag(
+            Exit::BadInput,
+            anyhow::anyhow!(
             "no checkpoint_*.bin in {}: run with `time.checkpoint_every` or --checkpoint-every K",
             dir.display()
-        );
+        ),
+        ));
     }
     let mut refused = Vec::new();
     for (step, path) in &list {
@@ -221,12 +256,18 @@ pub fn resume(dir: &Path, opts: &ResumeOptions) -> Result<Outcome> {
                 s.time()
             );
         }
-        let session = Session::resume(dir, case, ck, *step, capacity, &s, opts)?;
+        let mut inputs = vec![Input::of_file("checkpoint", path)?];
+        inputs.extend(provenance::initial_input(&case)?);
+        let mut session = Session::resume(dir, case, ck, *step, capacity, &s, opts)?;
+        session.provenance = Provenance::now(inputs);
         return session.drive(&mut s);
     }
-    bail!(
-        "no valid checkpoint in {}: {}",
-        dir.display(),
-        refused.join("; ")
-    )
+    Err(tag(
+        Exit::BadInput,
+        anyhow::anyhow!(
+            "no valid checkpoint in {}: {}",
+            dir.display(),
+            refused.join("; ")
+        ),
+    ))
 }

@@ -1,6 +1,7 @@
 //! The step loop of a run and the outputs it writes as it goes: front rows, digests,
 //! probe rows, snapshots, checkpoints, and at the end the summary.
 
+use super::progress::Progress;
 use super::rows::{digest_row, FrontRow};
 use super::{Outcome, ResumeOptions, RunOptions, Summary};
 use crate::case::{Case, Counts};
@@ -10,10 +11,10 @@ use crate::output::checkpoint::{self, Checkpoint, HostState};
 use crate::output::files::{write_atomic, RowFile};
 use crate::output::snapshot::Snapshot;
 use crate::output::vtk::{self, Collection};
+use crate::provenance::Provenance;
 use anyhow::{Context, Result};
 use mps_nostd::{Capacity, Solver, StepStats};
 use std::fs;
-use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -25,6 +26,7 @@ pub struct Session {
     case_text: String,
     out: Option<PathBuf>,
     quiet: bool,
+    progress_every: f64,
     digest_every: u64,
     counts: Counts,
     capacity: Capacity,
@@ -40,6 +42,7 @@ pub struct Session {
     wall_before: f64,
     resumed_from_step: Option<u64>,
     pub(super) monitor: Option<Monitor>,
+    pub(super) provenance: Provenance,
 }
 
 impl Session {
@@ -53,12 +56,14 @@ impl Session {
         digests: Option<RowFile>,
     ) -> Result<Self> {
         Ok(Session {
+            provenance: Provenance::now(Vec::new()),
             case_text: toml::to_string(&case).context("writing the case as TOML")?,
             next_out: case.time.output_interval,
             next_snap: case.time.snapshot_interval,
             case,
             out: opts.out.clone(),
             quiet: opts.quiet,
+            progress_every: opts.progress_every,
             digest_every: opts.digest_every,
             counts: Counts::of_solver(s),
             capacity,
@@ -108,6 +113,7 @@ impl Session {
         let front = FrontRow::read(&dir.join("front.csv"))?;
         let monitor = Monitor::resume(&case, dir, h.probes_len, &h.impulses)?;
         let session = Session {
+            provenance: Provenance::now(Vec::new()),
             case_text: ck.case_text,
             next_out: h.next_out,
             next_snap: h.next_snap,
@@ -115,6 +121,7 @@ impl Session {
             case,
             out: Some(dir.to_path_buf()),
             quiet: opts.quiet,
+            progress_every: opts.progress_every,
             digest_every: h.digest_every,
             capacity,
             front_file: Some(front_file),
@@ -159,9 +166,12 @@ impl Session {
     fn snapshot(&mut self, s: &Solver) -> Result<()> {
         let Some(dir) = &self.out else { return Ok(()) };
         let k = s.steps();
-        let csv = Snapshot::csv_of(s);
-        write_atomic(&dir.join(format!("particles_{k:06}.csv")), csv.as_bytes())?;
-        let vtu = vtk::vtu(&Snapshot::from_solver(s), s.time());
+        let form = self.case.output;
+        if form.csv_snapshots {
+            let csv = Snapshot::csv_of(s);
+            write_atomic(&dir.join(format!("particles_{k:06}.csv")), csv.as_bytes())?;
+        }
+        let vtu = vtk::vtu(&Snapshot::from_solver(s), s.time(), form.compress);
         write_atomic(&dir.join(vtk_name(k)), vtu.as_bytes())?;
         self.snapshots.push((s.time(), k));
         // The collection is rewritten after every snapshot, so that it lists what
@@ -221,9 +231,11 @@ impl Session {
         // Output times are multiples of the intervals; a step "reaches" a time within a
         // millionth of a step (so fixed-step runs hit every multiple exactly once).
         let eps = 1e-6 * dt;
-        let bar = self.progress_bar((end / dt).round() as u64);
+        let total = (end / dt).round() as u64;
+        let mut bar = Progress::new(&self.case.name, total, self.quiet, self.progress_every);
         let started = Instant::now();
         let mut error = None;
+        let mut by_output = false;
         let mut retired = s.retired();
         while s.time() < end - eps {
             let t0 = s.time();
@@ -252,6 +264,7 @@ impl Session {
             // instability: the reason names the file, and the summary is still tried.
             let wall = started.elapsed().as_secs_f64();
             if let Err(e) = self.outputs_after(s, &st, wall) {
+                by_output = true;
                 error = Some(format!(
                     "{e:#} at step {}, t = {:.6} s",
                     s.steps(),
@@ -260,12 +273,14 @@ impl Session {
                 break;
             }
             let release = self.case.release_time();
-            bar.set_message(format!("T = {:.2}", (s.time() - release) * self.tscale()));
-            bar.set_position((s.time() / dt).round() as u64);
+            let t_star = (s.time() - release) * self.tscale();
+            bar.update((s.time() / dt).round() as u64, total, s.time(), t_star);
         }
-        bar.finish_and_clear();
+        bar.finish();
         let wall = self.wall_before + started.elapsed().as_secs_f64();
-        self.finish(s, wall, error)
+        let mut o = self.finish(s, wall, error)?;
+        o.stopped_by_output = by_output;
+        Ok(o)
     }
 
     /// The probe samples and the outputs due after a step.
@@ -316,20 +331,6 @@ impl Session {
         Ok(())
     }
 
-    fn progress_bar(&self, total_steps: u64) -> indicatif::ProgressBar {
-        if self.quiet || !std::io::stderr().is_terminal() {
-            return indicatif::ProgressBar::hidden();
-        }
-        let b = indicatif::ProgressBar::new(total_steps);
-        b.set_style(
-            indicatif::ProgressStyle::with_template(
-                "{bar:40} {pos}/{len} steps  {elapsed_precise} (eta {eta})  {msg}",
-            )
-            .expect("static template"),
-        );
-        b
-    }
-
     /// The summary of the run (written as `summary.json` when there is an output
     /// folder) and the outcome.
     fn finish(self, s: &Solver, wall: f64, error: Option<String>) -> Result<Outcome> {
@@ -357,13 +358,19 @@ impl Session {
             coarse_fallbacks: self.coarse_fallbacks,
             digest: format!("{:016x}", s.digest()),
             resumed_from_step: self.resumed_from_step,
+            provenance: self.provenance,
             parameters: self.case,
         };
         if let Some(dir) = &self.out {
             let json = serde_json::to_string_pretty(&summary)?;
             let written = write_atomic(&dir.join("summary.json"), json.as_bytes());
             if let (Err(e), Some(reason)) = (&written, &error) {
-                anyhow::bail!("run stopped: {reason}; and the summary could not be written: {e:#}");
+                return Err(crate::exit::tag(
+                    crate::exit::Exit::Io,
+                    anyhow::anyhow!(
+                        "run stopped: {reason}; and the summary could not be written: {e:#}"
+                    ),
+                ));
             }
             written?;
         }
@@ -371,6 +378,7 @@ impl Session {
             summary,
             front: self.front,
             error,
+            stopped_by_output: false,
             probes: self.monitor.map(Monitor::finish),
         })
     }

@@ -2,6 +2,7 @@
 
 use crate::case::{Case, Counts};
 use crate::measure::census::FluidCensus;
+use crate::provenance::Provenance;
 use serde::Serialize;
 
 /// What a run did (`summary.json`).
@@ -47,6 +48,16 @@ pub struct Summary {
     /// The step of the checkpoint this session resumed from (`mps resume`), if any.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub resumed_from_step: Option<u64>,
+    /// The build, command line, start time (UTC) and input hashes of this session.
+    #[serde(flatten)]
+    pub provenance: Provenance,
     /// The case as run (after overrides).
     pub parameters: Case,
+}
+
+/// The case the run in `dir` ran, from its `summary.json`, if it can be read.
+pub fn case_in(dir: &std::path::Path) -> Option<Case> {
+    let text = std::fs::read_to_string(dir.join("summary.json")).ok()?;
+    let v: serde_json::Value = serde_json::from_str(&text).ok()?;
+    serde_json::from_value(v["parameters"].clone()).ok()
 }

@@ -25,10 +25,23 @@ fn run(args: &[&str]) -> Output {
     mps(&a)
 }
 
-/// A failed command: exit 1, an `error:` line containing every needle, no panic.
+/// Exit code of bad input.
+const BAD_INPUT: i32 = 2;
+/// Exit code of a run that failed.
+const RUN_FAILED: i32 = 3;
+/// Exit code of I/O trouble.
+const IO: i32 = 4;
+
+/// A command refused as bad input (exit 2): an `error:` line containing every needle,
+/// no panic.
 fn refused(o: &Output, needles: &[&str]) -> String {
+    failed(o, BAD_INPUT, needles)
+}
+
+/// A failed command: exit `code`, an `error:` line containing every needle, no panic.
+fn failed(o: &Output, code: i32, needles: &[&str]) -> String {
     let e = stderr(o);
-    assert_eq!(o.status.code(), Some(1), "exit {:?}: {e}", o.status);
+    assert_eq!(o.status.code(), Some(code), "exit {:?}: {e}", o.status);
     assert!(!e.contains("panicked"), "{e}");
     for n in needles {
         assert!(e.contains(n), "stderr does not contain {n:?}: {e}");
@@ -82,7 +95,7 @@ fn a_run_that_loses_all_its_fluid_fails_and_writes_no_infinity() {
         "--set",
         "time.snapshot_interval=0",
     ]);
-    refused(&o, &["no fluid left in the tank"]);
+    failed(&o, RUN_FAILED, &["no fluid left in the tank"]);
     assert!(summary(&out).contains("\"status\": \"failed: no fluid left"));
     for f in ["front.csv", "summary.json"] {
         let text = std::fs::read_to_string(out.join(f)).unwrap().to_lowercase();
@@ -131,9 +144,9 @@ fn a_second_writer_on_one_folder_is_refused_with_the_holders_pid() {
     let mut first = start_and_wait(&args, &out.join("checkpoint_000020.bin"));
     let pid = first.id().to_string();
     let second = run(&args);
-    refused(&second, &["being written by another mps process", &pid]);
+    failed(&second, IO, &["being written by another mps process", &pid]);
     let resume = run(&["resume", p(&out)]);
-    refused(&resume, &[&pid]);
+    failed(&resume, IO, &[&pid]);
     first.kill().unwrap();
     first.wait().unwrap();
     // The lock died with its holder: resume now works.
@@ -183,7 +196,7 @@ fn a_reused_folder_keeps_nothing_of_the_earlier_run() {
         p(&out),
         p(&case),
     ]);
-    refused(&c, &["no mps manifest lists", "front.csv", "--force"]);
+    failed(&c, IO, &["no mps manifest lists", "front.csv", "--force"]);
     let d = run(&[
         "run",
         "--quiet",
@@ -365,8 +378,9 @@ fn a_full_disk_mid_run_names_the_file_and_still_writes_the_summary() {
         p(&out),
         p(&case),
     ]);
-    refused(
+    failed(
         &o,
+        IO,
         &["checkpoint_000040.bin.mps-tmp", "No space left on device"],
     );
     let s = summary(&out);

@@ -2,6 +2,7 @@
 //! and no panic; kill and resume; and, in [`hostile`], the defects a hostile user found.
 
 mod hostile;
+mod outputs;
 
 use std::path::PathBuf;
 use std::process::Command;
@@ -20,7 +21,11 @@ fn check_refused(stem: &str, key: &str) {
         .expect("running mps");
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(!out.status.success(), "{stem}: exit status {}", out.status);
-    assert_eq!(out.status.code(), Some(1), "{stem}: {stderr}");
+    assert_eq!(
+        out.status.code(),
+        Some(2),
+        "{stem}: {stderr} (2: bad input)"
+    );
     assert!(
         stderr.contains(key),
         "{stem}: stderr does not name `{key}`: {stderr}"
@@ -284,7 +289,7 @@ fn a_killed_run_resumes_to_the_uninterrupted_digest_and_outputs() {
 fn resume_refuses_a_folder_without_checkpoints() {
     let (dir, _) = scratch("resume-none", str::to_string);
     let out = mps(&["resume".as_ref(), dir.as_os_str()]);
-    assert_eq!(out.status.code(), Some(1));
+    assert_eq!(out.status.code(), Some(2));
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(stderr.contains("no checkpoint_*.bin"), "{stderr}");
     std::fs::remove_dir_all(&dir).unwrap();
@@ -387,7 +392,11 @@ fn check_failure(name: &str, edit: impl Fn(&str) -> String, needles: &[&str]) {
         case.as_os_str(),
     ]);
     let stderr = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(1), "{name}: {stderr}");
+    assert_eq!(
+        out.status.code(),
+        Some(3),
+        "{name}: {stderr} (3: the run failed)"
+    );
     assert!(!stderr.contains("panicked"), "{stderr}");
     let s = summary(&out_dir);
     assert!(s.contains("\"status\": \"failed: "), "{s}");
@@ -451,10 +460,20 @@ fn zhou_run_writes_probes_csv_and_compare_zhou_refuses_a_short_run() {
         String::from_utf8_lossy(&out.stderr)
     );
     let s = mps_host::measure::monitor::Samples::read(&dir.join("probes.csv")).unwrap();
+    // Units in the header; the columns are found by their names without them too.
     assert_eq!(
         s.columns,
-        ["t", "p_P2", "F_downstream", "I_downstream", "h_H1", "h_H2"]
+        [
+            "t_s",
+            "p_P2_Pa",
+            "F_downstream_N_per_m",
+            "I_downstream_N_s_per_m",
+            "h_H1_m",
+            "h_H2_m"
+        ]
     );
+    assert_eq!(s.column("p_P2"), s.column("p_P2_Pa"));
+    assert!(s.column("p_P2").is_some());
     let summary = std::fs::read_to_string(dir.join("summary.json")).unwrap();
     let steps = summary
         .split("\"steps\": ")
@@ -470,7 +489,7 @@ fn zhou_run_writes_probes_csv_and_compare_zhou_refuses_a_short_run() {
         .output()
         .expect("running mps");
     let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(!out.status.success());
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
     assert!(stderr.contains("never reaches"), "{stderr}");
     std::fs::remove_dir_all(&dir).unwrap();
 }

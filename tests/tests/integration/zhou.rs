@@ -17,7 +17,14 @@ fn zhou_p2_arrival_peak_and_plateau_at_coarse_resolution() {
     let series = out.probes.expect("the case has probes");
     assert_eq!(
         series.columns,
-        ["t", "p_P2", "F_downstream", "I_downstream", "h_H1", "h_H2"]
+        [
+            "t_s",
+            "p_P2_Pa",
+            "F_downstream_N_per_m",
+            "I_downstream_N_s_per_m",
+            "h_H1_m",
+            "h_H2_m"
+        ]
     );
     assert_eq!(series.rows.len() as u64, out.summary.steps + 1);
     let c = zhou::compare(&series, "P2").unwrap();
