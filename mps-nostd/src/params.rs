@@ -256,24 +256,7 @@ impl Params {
         for x in [domain_min[0], domain_min[1], domain_max[0], domain_max[1]] {
             h.float(x);
         }
-        for m in motions {
-            option(
-                &mut h,
-                m.map(|m| [m.start, m.end, m.velocity[0], m.velocity[1]]),
-            );
-            h.word(match m.map(|m| m.after) {
-                None => 0,
-                Some(AfterMotion::Hold) => 1,
-                Some(AfterMotion::Remove) => 2,
-            });
-        }
-        for p in planes {
-            option(
-                &mut h,
-                p.map(|p| [p.a[0], p.a[1], p.b[0], p.b[1], p.normal[0], p.normal[1]]),
-            );
-            h.word(p.and_then(|p| p.motion).map_or(0, |k| k as u64 + 1));
-        }
+        boundaries(&mut h, &motions, &planes);
         h.0
     }
 
@@ -385,6 +368,29 @@ fn validate_motion(m: &Motion) -> Result<(), Error> {
     range(Param::MotionEnd, m.end, m.start, FAR)?;
     range(Param::MotionVelocityX, m.velocity[0], -1e6, 1e6)?;
     range(Param::MotionVelocityY, m.velocity[1], -1e6, 1e6)
+}
+
+/// The gate motions and mirror planes of [`Params::fingerprint`], in order.
+fn boundaries(
+    h: &mut Fnv1a,
+    motions: &[Option<Motion>; MAX_MOTIONS],
+    planes: &[Option<Plane>; MAX_PLANES],
+) {
+    for &m in motions {
+        option(h, m.map(|m| [m.start, m.end, m.velocity[0], m.velocity[1]]));
+        h.word(match m.map(|m| m.after) {
+            None => 0,
+            Some(AfterMotion::Hold) => 1,
+            Some(AfterMotion::Remove) => 2,
+        });
+    }
+    for &p in planes {
+        option(
+            h,
+            p.map(|p| [p.a[0], p.a[1], p.b[0], p.b[1], p.normal[0], p.normal[1]]),
+        );
+        h.word(p.and_then(|p| p.motion).map_or(0, |k| k as u64 + 1));
+    }
 }
 
 /// Feeds `None` as the word 0, `Some(values)` as 1 and the values' bits.

@@ -3,9 +3,9 @@
 use crate::case::Case;
 use crate::exit::{tag, Exit};
 use crate::measure::monitor::Samples;
+use crate::output::rows::FrontRow;
 use crate::reference::applies::Applicable;
 use crate::reference::{front, zhou};
-use crate::run::FrontRow;
 use anyhow::Result;
 use clap::Args;
 use std::path::PathBuf;

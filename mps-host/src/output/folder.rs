@@ -133,7 +133,7 @@ pub fn start_new_run(claim: &Claim, force: bool) -> Result<()> {
         .lock()
         .map_err(|_| anyhow::anyhow!("manifest registry poisoned"))?
         .retain(|k| !k.starts_with(&manifest));
-    super::files::write_atomic(
+    super::durable::replace(
         &manifest,
         b"# files written by mps into this folder; the next run into it removes them\n",
     )

@@ -1,13 +1,17 @@
-//! Everything the host writes and reads back: the atomic file write and the append-only
-//! row file ([`files`]), the one CSV reader ([`csv`]), particle snapshots
-//! ([`snapshot`]), ParaView files ([`vtk`], read back by [`vtu_read`]), textbook `.prof` files ([`prof`]) and
-//! checkpoints ([`checkpoint`]); the lock and manifest of an output folder ([`folder`]).
+//! Everything the host writes and reads back: the durable replace ([`durable`]), the
+//! atomic file write and the append-only row file ([`files`]), the one CSV reader
+//! ([`csv`]), the rows of `front.csv` and `digests.csv` ([`rows`]), particle snapshots
+//! ([`snapshot`]), ParaView files ([`vtk`], read back by [`vtu_read`]), textbook `.prof`
+//! files ([`prof`]) and checkpoints ([`checkpoint`]); the lock and manifest of an output
+//! folder ([`folder`]).
 
 pub mod checkpoint;
 pub mod csv;
+pub mod durable;
 pub mod files;
 pub mod folder;
 pub mod prof;
+pub mod rows;
 pub mod snapshot;
 pub mod vtk;
 pub mod vtu_read;

@@ -7,9 +7,9 @@
 use super::charts::{Chart, Line, Style, MEASURED, NUMERICAL, RUN};
 use crate::case::Case;
 use crate::measure::monitor::{without_unit, Samples};
+use crate::output::rows::FrontRow;
 use crate::reference::applies::Applicable;
 use crate::reference::{self as refdata, front, zhou};
-use crate::run::FrontRow;
 use plotters::prelude::SeriesLabelPosition;
 
 /// What `mps plot` knows of a run.

@@ -14,8 +14,8 @@ pub mod snapshot;
 
 use crate::exit::{tag, Exit};
 use crate::measure::monitor::Samples;
+use crate::output::rows::FrontRow;
 use crate::output::vtk;
-use crate::run::FrontRow;
 use anyhow::{bail, Context, Result};
 pub use canvas::Format;
 use std::path::{Path, PathBuf};

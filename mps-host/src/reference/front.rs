@@ -2,7 +2,7 @@
 //! (1952), and the bore of a wet one against Stoker (1957).
 
 use super::{interpolate, koshizuka_oka_mps, martin_moyce_table2};
-use crate::run::FrontRow;
+use crate::output::rows::FrontRow;
 
 /// How a simulated front compares with the references over `t_range` in T.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -1,15 +1,15 @@
 //! Running a case: arenas sized once ([`Arenas`]), a run or a resumed run
 //! ([`run`], [`resume`]), the step loop and its outputs ([`session`]), what a run did
-//! ([`summary`]), and the front and digest rows it writes ([`rows`]).
+//! ([`summary`]), and the front and digest rows it writes ([`crate::output::rows`]).
 
 pub mod arenas;
 pub mod progress;
-pub mod rows;
 pub mod session;
 pub mod summary;
 
+use crate::output::rows;
+pub use crate::output::rows::{first_divergence, read_digests, FrontRow};
 pub use arenas::Arenas;
-pub use rows::{first_divergence, read_digests, FrontRow};
 pub use summary::Summary;
 
 use crate::case::Case;

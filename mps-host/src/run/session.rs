@@ -2,13 +2,13 @@
 //! probe rows, snapshots, checkpoints, and at the end the summary.
 
 use super::progress::Progress;
-use super::rows::{digest_row, FrontRow};
 use super::{Outcome, ResumeOptions, RunOptions, Summary};
 use crate::case::{Case, Counts};
 use crate::measure::monitor::Monitor;
 use crate::measure::{census, front, rest};
 use crate::output::checkpoint::{self, Checkpoint, HostState};
 use crate::output::files::{write_atomic, RowFile};
+use crate::output::rows::{digest_row, FrontRow};
 use crate::output::snapshot::Snapshot;
 use crate::output::vtk::{self, Collection};
 use crate::provenance::Provenance;
