@@ -1,5 +1,8 @@
 //! `mps bench`: particle-steps per second, time per phase and CG iterations per step on
-//! a case at several resolutions (single thread).
+//! a case at several resolutions (single thread); [`spmv`], the PPE's product against
+//! the memory-bandwidth limit.
+
+pub mod spmv;
 
 use crate::case::{Case, ModelSpec, Source, WallPressureSpec};
 use crate::run::Arenas;

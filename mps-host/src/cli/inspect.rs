@@ -61,6 +61,10 @@ pub struct BenchArgs {
     /// Seconds of untimed flow before the timed steps (default 0: from the start).
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     warmup: f64,
+    /// Time one product of the PPE matrix (after `--steps` steps) against a streaming
+    /// copy of the same bytes at each spacing: how far CG is from the bandwidth limit.
+    #[arg(long, conflicts_with = "schemes")]
+    spmv: bool,
 }
 
 pub(super) fn check(a: CheckArgs) -> Result<()> {
@@ -215,6 +219,14 @@ pub(super) fn bench(a: BenchArgs) -> Result<()> {
         c.solver.cg_tolerance = t;
     }
     c.validate()?;
+    if a.spmv {
+        let rows: Vec<_> =
+            a.l0.iter()
+                .map(|&l| crate::bench::spmv::spmv_limit(&c, l, a.steps))
+                .collect::<Result<_>>()?;
+        crate::bench::spmv::print_table(&rows);
+        return Ok(());
+    }
     let mut rows = Vec::new();
     if a.schemes {
         rows = crate::bench::bench_schemes(&c, a.l0[0], a.warmup, a.steps)?;

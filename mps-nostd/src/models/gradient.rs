@@ -113,10 +113,11 @@ pub fn at(
             ghost_min(i, k, walls, view, lists, pmin)
         }
     };
-    let real = sums(i, k, model, side, base, view, lists);
-    let [gx, gy] = ghost_sums(i, k, base, walls, view, lists, real);
-    if model.corrected && view.flags[i] & SURFACE == 0 {
-        if let Some(c) = corrective_matrix(i, k, model, walls, view, lists) {
+    let moments = model.corrected && view.flags[i] & SURFACE == 0;
+    let real = sums(i, k, model, side, view, lists, (base, moments));
+    let Sums { g: [gx, gy], m } = ghost_sums(i, k, walls, view, lists, real, (base, moments));
+    if moments {
+        if let Some(c) = corrective_matrix(m, k) {
             return [
                 (c[0] * gx + c[1] * gy) / k.n0,
                 (c[1] * gx + c[2] * gy) / k.n0,
@@ -158,23 +159,49 @@ pub fn neighbour_min(
     pmin
 }
 
-/// The sums of eq. (4) over the real neighbours with pressure, before the factor
-/// `d / n0`: `sum (P_j - base) / r^2 * r_ij * w`.
+/// The sums of eq. (4) before the factor `d / n0`, `g = sum (P_j - base) / r^2 * r_ij *
+/// w`, and (when asked) those of the corrective matrix, `m = sum w r_ij (x) r_ij / r^2`
+/// as `[xx, xy, yy]`: one pass over the same neighbours, each sum in neighbour order.
+#[derive(Clone, Copy, Debug, Default)]
+struct Sums {
+    g: [f64; 2],
+    m: [f64; 3],
+}
+
+impl Sums {
+    /// Adds the neighbour at `(dx, dy)`, `r2` away, whose pressure exceeds the base by
+    /// `dp`; its moments too when `moments`.
+    #[inline]
+    fn add(&mut self, (dx, dy, r2): (f64, f64, f64), re: f64, dp: f64, moments: bool) {
+        let w = weight(libm::sqrt(r2), re);
+        let f = dp * w / r2;
+        self.g[0] += f * dx;
+        self.g[1] += f * dy;
+        if moments {
+            let wm = w / r2;
+            self.m[0] += wm * dx * dx;
+            self.m[1] += wm * dx * dy;
+            self.m[2] += wm * dy * dy;
+        }
+    }
+}
+
+/// [`Sums`] over the real neighbours with pressure, about `base`, with the moments when
+/// `moments`.
 #[inline]
-pub fn sums(
+fn sums(
     i: usize,
     k: &KernelConstants,
     model: GradientModel,
     side: Option<&WallSide>,
-    base: f64,
     view: &View,
     lists: &NeighbourLists,
-) -> [f64; 2] {
+    (base, moments): (f64, bool),
+) -> Sums {
     let View { x, y, kind, .. } = *view;
     let (xi, yi) = (x[i], y[i]);
     let re2 = k.re * k.re;
-    let mut gx = 0.0;
-    let mut gy = 0.0;
+    let mut s = Sums::default();
     for &j in lists.within(i, k.re) {
         let j = j as usize;
         if !model.carries(kind[j]) {
@@ -186,12 +213,10 @@ pub fn sums(
         if r2 >= re2 || r2 == 0.0 {
             continue;
         }
-        let w = weight(libm::sqrt(r2), k.re);
-        let f = (model.pressure_of(view, side, i, j, (dx, dy)) - base) * w / r2;
-        gx += f * dx;
-        gy += f * dy;
+        let pj = model.pressure_of(view, side, i, j, (dx, dy));
+        s.add((dx, dy, r2), k.re, pj - base, moments);
     }
-    [gx, gy]
+    s
 }
 
 /// The mirror part of `P_min,i`: the least of `pmin` and the ghost pressures
@@ -218,18 +243,17 @@ fn ghost_min(
     pmin
 }
 
-/// The mirror part of the sums of eq. (4), added to the real neighbours' `sums`: the
-/// ghosts with `P_dum = P_j + rho g h`.
+/// The mirror part of the [`Sums`], added to the real neighbours' `s`: the ghosts with
+/// `P_dum = P_j + rho g h`.
 fn ghost_sums(
     i: usize,
     k: &KernelConstants,
-    base: f64,
     walls: &Walls,
     view: &View,
     lists: &NeighbourLists,
-    sums: [f64; 2],
-) -> [f64; 2] {
-    let [mut gx, mut gy] = sums;
+    mut s: Sums,
+    (base, moments): (f64, bool),
+) -> Sums {
     let View { x, y, p, .. } = *view;
     let (xi, yi) = (x[i], y[i]);
     let re2 = k.re * k.re;
@@ -239,47 +263,16 @@ fn ghost_sums(
         if r2 >= re2 || r2 == 0.0 {
             return;
         }
-        let wt = weight(libm::sqrt(r2), k.re);
-        let f = (p[j] + walls.hydrostatic(hx - x[j], hy - y[j]) - base) * wt / r2;
-        gx += f * dx;
-        gy += f * dy;
+        let dp = p[j] + walls.hydrostatic(hx - x[j], hy - y[j]) - base;
+        s.add((dx, dy, r2), k.re, dp, moments);
     });
-    [gx, gy]
+    s
 }
 
-/// `C_i = [(1/n0) sum_j w_ij r_ij (x) r_ij / r_ij^2]^{-1}` as `[cxx, cxy, cyy]`, over the
-/// real neighbours with pressure and the ghosts; `None` when the moment matrix is not
-/// well conditioned ([`WELL_CONDITIONED`]).
-fn corrective_matrix(
-    i: usize,
-    k: &KernelConstants,
-    model: GradientModel,
-    walls: &Walls,
-    view: &View,
-    lists: &NeighbourLists,
-) -> Option<[f64; 3]> {
-    let View { x, y, kind, .. } = *view;
-    let (xi, yi) = (x[i], y[i]);
-    let re2 = k.re * k.re;
-    let mut m = [0.0; 3];
-    let mut add = |dx: f64, dy: f64| {
-        let r2 = dx * dx + dy * dy;
-        if r2 < re2 && r2 > 0.0 {
-            let w = weight(libm::sqrt(r2), k.re) / r2;
-            m[0] += w * dx * dx;
-            m[1] += w * dx * dy;
-            m[2] += w * dy * dy;
-        }
-    };
-    for &j in lists.within(i, k.re) {
-        let j = j as usize;
-        if model.carries(kind[j]) {
-            add(x[j] - xi, y[j] - yi);
-        }
-    }
-    walls.for_each_ghost(i, k.re, view, lists, |_, gx, gy, _, _| {
-        add(gx - xi, gy - yi)
-    });
+/// `C_i = [(1/n0) m]^{-1}` as `[cxx, cxy, cyy]` from the moment sums `m` of [`Sums`]
+/// (the real neighbours with pressure and the ghosts); `None` when the moment matrix is
+/// not well conditioned ([`WELL_CONDITIONED`]).
+fn corrective_matrix(m: [f64; 3], k: &KernelConstants) -> Option<[f64; 3]> {
     let [a, b, c] = [m[0] / k.n0, m[1] / k.n0, m[2] / k.n0];
     let det = a * c - b * b;
     let half_trace = 0.5 * (a + c);

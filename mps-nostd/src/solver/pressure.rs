@@ -29,6 +29,13 @@ impl PpeBuffers<'_> {
 }
 
 impl Solver<'_> {
+    /// The PPE matrix of the last step (eq. 12 as CG solved it) over its `m =
+    /// StepStats::unknowns + StepStats::pinned` unknowns, for benchmarks of the product;
+    /// `None` when `m` exceeds the capacity.
+    pub fn last_matrix(&self, m: usize) -> Option<Upper<'_>> {
+        (m < self.ppe.start.len() && m <= self.ppe.diag.len()).then(|| self.ppe.matrix(m))
+    }
+
     /// With extrapolated wall pressure, the pressure of every wall and dummy particle
     /// from its fluid neighbours' ([`walls::extrapolate`], with the velocities `u*`
     /// before the correction): what the probes and wall loads read. Nothing otherwise.
