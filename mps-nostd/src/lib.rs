@@ -16,6 +16,7 @@
 //! | wall and dummy particles, section 3.5 (Case01) | [`particles::geometry`] |
 //! | mirror walls, eq. (16) (Case02); moving walls (section 4.1) | [`boundary`] |
 //! | fixed-radius neighbour search | [`neighbours`] |
+//! | per-particle phases on any number of threads, same bits | [`parallel`] |
 //!
 //! Memory is fixed: the caller hands in two arenas sized by [`Capacity`] and nothing is
 //! allocated afterwards ([`memory`]). Every floating-point operation is a plain IEEE-754
@@ -31,6 +32,7 @@ pub mod linalg;
 pub mod memory;
 pub mod models;
 pub mod neighbours;
+pub mod parallel;
 pub mod params;
 pub mod particles;
 pub mod pressure;
@@ -44,6 +46,7 @@ pub use memory::Capacity;
 pub use models::collision::Collision;
 pub use models::gradient::GradientVariant;
 pub use models::laplacian::WallCondition;
+pub use parallel::{Executor, Sequential};
 pub use params::{Damping, Params};
 pub use particles::{geometry, Kind};
 pub use pressure::source::PpeSource;

@@ -5,6 +5,7 @@
 pub mod spmv;
 
 use crate::case::{Case, ModelSpec, Source, WallPressureSpec};
+use crate::run::threads::Threads;
 use crate::run::Arenas;
 use anyhow::Result;
 use mps_nostd::Phase;
@@ -32,28 +33,35 @@ pub struct BenchRow {
 }
 
 /// Runs `steps` steps of `case` refined to `l0` and times them.
-pub fn bench(case: &Case, l0: f64, steps: u64) -> Result<BenchRow> {
+pub fn bench(case: &Case, l0: f64, steps: u64, exec: &Threads) -> Result<BenchRow> {
     let mut c = case.clone();
     c.refine(l0)?;
     let mut arenas = Arenas::for_case(&c)?;
     let mut s = arenas.solver(&c)?;
-    timed(&mut s, format!("{l0}"), l0, steps)
+    timed(&mut s, format!("{l0}"), l0, steps, exec)
 }
 
 /// Times `steps` steps of `s`, phase by phase.
-fn timed(s: &mut mps_nostd::Solver, label: String, l0: f64, steps: u64) -> Result<BenchRow> {
+fn timed(
+    s: &mut mps_nostd::Solver,
+    label: String,
+    l0: f64,
+    steps: u64,
+    exec: &Threads,
+) -> Result<BenchRow> {
     let mut phase_s = [0.0f64; Phase::ALL.len()];
     let mut cg = 0usize;
     let started = Instant::now();
     for _ in 0..steps {
         let mut last: Option<(usize, Instant)> = None;
-        let st = s.step_observed(&mut |p| {
+        let mut observe = |p| {
             let now = Instant::now();
             if let Some((k, t)) = last {
                 phase_s[k] += (now - t).as_secs_f64();
             }
             last = Phase::ALL.iter().position(|q| *q == p).map(|k| (k, now));
-        })?;
+        };
+        let st = exec.install(|| s.step_observed_on(exec, &mut observe))?;
         cg += st.cg_iterations;
     }
     let wall = started.elapsed().as_secs_f64();
@@ -118,13 +126,19 @@ pub const SCHEMES: &[(&str, SchemeChange)] = &[
 
 /// Times `steps` steps of `case` at `l0` with each of [`SCHEMES`], after `warmup`
 /// seconds of flow so the timing sees a moving, splashing state rather than the lattice.
-pub fn bench_schemes(case: &Case, l0: f64, warmup: f64, steps: u64) -> Result<Vec<BenchRow>> {
+pub fn bench_schemes(
+    case: &Case,
+    l0: f64,
+    warmup: f64,
+    steps: u64,
+    exec: &Threads,
+) -> Result<Vec<BenchRow>> {
     let mut rows = Vec::new();
     for (name, apply) in SCHEMES {
         let mut c = case.clone();
         apply(&mut c.model);
         c.validate()?;
-        let mut row = bench_after(&c, l0, warmup, steps)?;
+        let mut row = bench_after(&c, l0, warmup, steps, exec)?;
         row.label = (*name).to_string();
         rows.push(row);
     }
@@ -132,18 +146,24 @@ pub fn bench_schemes(case: &Case, l0: f64, warmup: f64, steps: u64) -> Result<Ve
 }
 
 /// [`bench()`] after `warmup` seconds of untimed steps.
-pub fn bench_after(case: &Case, l0: f64, warmup: f64, steps: u64) -> Result<BenchRow> {
+pub fn bench_after(
+    case: &Case,
+    l0: f64,
+    warmup: f64,
+    steps: u64,
+    exec: &Threads,
+) -> Result<BenchRow> {
     if warmup <= 0.0 {
-        return bench(case, l0, steps);
+        return bench(case, l0, steps, exec);
     }
     let mut c = case.clone();
     c.refine(l0)?;
     let mut arenas = Arenas::for_case(&c)?;
     let mut s = arenas.solver(&c)?;
     while s.time() < warmup {
-        s.step()?;
+        s.step_on(exec)?;
     }
-    timed(&mut s, format!("{l0}"), l0, steps)
+    timed(&mut s, format!("{l0}"), l0, steps, exec)
 }
 
 /// Prints the table of [`bench()`] rows as Markdown.

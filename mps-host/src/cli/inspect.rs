@@ -65,6 +65,8 @@ pub struct BenchArgs {
     /// copy of the same bytes at each spacing: how far CG is from the bandwidth limit.
     #[arg(long, conflicts_with = "schemes")]
     spmv: bool,
+    #[command(flatten)]
+    threads: super::run::ThreadsArg,
 }
 
 pub(super) fn check(a: CheckArgs) -> Result<()> {
@@ -227,12 +229,14 @@ pub(super) fn bench(a: BenchArgs) -> Result<()> {
         crate::bench::spmv::print_table(&rows);
         return Ok(());
     }
+    let exec = crate::run::threads::Threads::new(a.threads.count()?.unwrap_or(1))?;
+    println!("{} thread(s)", exec.count());
     let mut rows = Vec::new();
     if a.schemes {
-        rows = crate::bench::bench_schemes(&c, a.l0[0], a.warmup, a.steps)?;
+        rows = crate::bench::bench_schemes(&c, a.l0[0], a.warmup, a.steps, &exec)?;
     } else {
         for l in a.l0 {
-            rows.push(crate::bench::bench_after(&c, l, a.warmup, a.steps)?);
+            rows.push(crate::bench::bench_after(&c, l, a.warmup, a.steps, &exec)?);
         }
     }
     crate::bench::print_table(&rows);

@@ -26,6 +26,8 @@ pub struct RunArgs {
     force: bool,
     #[command(flatten)]
     shown: Shown,
+    #[command(flatten)]
+    threads: ThreadsArg,
     /// Write the state digest every K steps to `digests.csv`.
     #[arg(
         long,
@@ -55,6 +57,31 @@ pub struct ResumeArgs {
     dir: PathBuf,
     #[command(flatten)]
     shown: Shown,
+    #[command(flatten)]
+    threads: ThreadsArg,
+}
+
+/// `--threads N`.
+#[derive(Debug, Args)]
+pub struct ThreadsArg {
+    /// Threads for the per-particle phases (default: the machine's cores from 10 000
+    /// particles on, else 1); the results are the same bits for any number.
+    #[arg(long, value_name = "N", allow_negative_numbers = true)]
+    threads: Option<i64>,
+}
+
+impl ThreadsArg {
+    /// The count asked for (`None`: the run's default); bad input below 1 or above 1024.
+    pub fn count(&self) -> Result<Option<usize>> {
+        match self.threads {
+            None => Ok(None),
+            Some(n @ 1..=1024) => Ok(Some(n as usize)),
+            Some(n) => Err(tag(
+                Exit::BadInput,
+                anyhow::anyhow!("--threads {n}: allowed 1 to 1024"),
+            )),
+        }
+    }
 }
 
 /// What a run or resume shows while it runs.
@@ -101,6 +128,7 @@ pub(super) fn run(a: RunArgs) -> Result<()> {
             initial: a.initial,
             force: a.force,
             inputs: crate::provenance::case_input(&a.case).into_iter().collect(),
+            threads: a.threads.count()?,
         },
     )?;
     report(&o, &out, a.shown.quiet)
@@ -113,6 +141,7 @@ pub(super) fn resume(a: ResumeArgs) -> Result<()> {
         &ResumeOptions {
             quiet: a.shown.quiet,
             progress_every: a.shown.progress_every,
+            threads: a.threads.count()?,
         },
     )?;
     report(&o, &a.dir, a.shown.quiet)

@@ -6,6 +6,7 @@ pub mod arenas;
 pub mod progress;
 pub mod session;
 pub mod summary;
+pub mod threads;
 
 use crate::output::rows;
 pub use crate::output::rows::{first_divergence, read_digests, FrontRow};
@@ -45,6 +46,10 @@ pub struct RunOptions {
     /// The input files given on the command line (the case file), hashed into the
     /// summary; the `.prof` file of `geometry.initial` is added by the run.
     pub inputs: Vec<Input>,
+    /// Threads for the per-particle phases; `None`: every core from
+    /// [`threads::AUTO_MIN_PARTICLES`] particles on, else one. The results are the same
+    /// bits for any count.
+    pub threads: Option<usize>,
 }
 
 impl RunOptions {
@@ -53,6 +58,7 @@ impl RunOptions {
         RunOptions {
             quiet: true,
             end_time: Some(end_time),
+            threads: Some(1),
             ..Default::default()
         }
     }
@@ -99,6 +105,7 @@ pub fn run(case: &Case, opts: &RunOptions) -> Result<Outcome> {
     let mut inputs = opts.inputs.clone();
     inputs.extend(provenance::initial_input(&case)?);
     let mut session = Session::start(case, opts, capacity, &s, front_file, digests)?;
+    session.threads = threads::Threads::for_run(opts.threads, s.len())?;
     session.provenance = Provenance::now(inputs);
     session.monitor = Monitor::new(&session.case, opts.out.as_deref())?;
     session.first_rows(&s)?;
@@ -187,6 +194,8 @@ pub struct ResumeOptions {
     pub quiet: bool,
     /// Seconds between plain progress lines when stderr is not a terminal (0: none).
     pub progress_every: f64,
+    /// Threads for the per-particle phases (as [`RunOptions::threads`]).
+    pub threads: Option<usize>,
 }
 
 /// Continues the run whose output folder is `dir` from its newest checkpoint that
@@ -259,6 +268,7 @@ pub fn resume(dir: &Path, opts: &ResumeOptions) -> Result<Outcome> {
         let mut inputs = vec![Input::of_file("checkpoint", path)?];
         inputs.extend(provenance::initial_input(&case)?);
         let mut session = Session::resume(dir, case, ck, *step, capacity, &s, opts)?;
+        session.threads = threads::Threads::for_run(opts.threads, s.len())?;
         session.provenance = Provenance::now(inputs);
         return session.drive(&mut s);
     }

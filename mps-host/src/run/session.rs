@@ -2,6 +2,7 @@
 //! probe rows, snapshots, checkpoints, and at the end the summary.
 
 use super::progress::Progress;
+use super::threads::Threads;
 use super::{Outcome, ResumeOptions, RunOptions, Summary};
 use crate::case::{Case, Counts};
 use crate::measure::monitor::Monitor;
@@ -43,6 +44,7 @@ pub struct Session {
     resumed_from_step: Option<u64>,
     pub(super) monitor: Option<Monitor>,
     pub(super) provenance: Provenance,
+    pub(super) threads: Threads,
 }
 
 impl Session {
@@ -57,6 +59,7 @@ impl Session {
     ) -> Result<Self> {
         Ok(Session {
             provenance: Provenance::now(Vec::new()),
+            threads: Threads::new(1)?,
             case_text: toml::to_string(&case).context("writing the case as TOML")?,
             next_out: case.time.output_interval,
             next_snap: case.time.snapshot_interval,
@@ -114,6 +117,7 @@ impl Session {
         let monitor = Monitor::resume(&case, dir, h.probes_len, &h.impulses)?;
         let session = Session {
             provenance: Provenance::now(Vec::new()),
+            threads: Threads::new(1)?,
             case_text: ck.case_text,
             next_out: h.next_out,
             next_snap: h.next_snap,
@@ -239,7 +243,8 @@ impl Session {
         let mut retired = s.retired();
         while s.time() < end - eps {
             let t0 = s.time();
-            let st = match s.step() {
+            let threads = &self.threads;
+            let st = match threads.install(|| s.step_on(threads)) {
                 Ok(st) => st,
                 Err(e) => {
                     error = Some(format!("{e}, t = {t0:.6} s"));
@@ -358,6 +363,7 @@ impl Session {
             coarse_fallbacks: self.coarse_fallbacks,
             digest: format!("{:016x}", s.digest()),
             resumed_from_step: self.resumed_from_step,
+            threads: self.threads.count(),
             provenance: self.provenance,
             parameters: self.case,
         };

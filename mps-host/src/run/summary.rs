@@ -45,6 +45,8 @@ pub struct Summary {
     pub coarse_fallbacks: u64,
     /// FNV-1a digest of the final state, hex.
     pub digest: String,
+    /// Threads that ran the per-particle phases (the results do not depend on it).
+    pub threads: usize,
     /// The step of the checkpoint this session resumed from (`mps resume`), if any.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub resumed_from_step: Option<u64>,

@@ -433,9 +433,19 @@ fn exit_codes_tell_bad_input_from_a_failed_run_and_completions_are_printed() {
         "clap"
     );
     assert_eq!(run(&["plot", "/nonexistent-folder"]).status.code(), Some(2));
+    assert_eq!(
+        run(&["run", "dam_break_dry", "--threads", "0"])
+            .status
+            .code(),
+        Some(2)
+    );
     let dir = scratch("exit");
     let dry = dry_run(&dir, "dry", &[]);
     assert_eq!(run(&["compare-zhou", p(&dry)]).status.code(), Some(2));
+    // Two threads: the same digest, and the summary says how many ran.
+    let two = dry_run(&dir, "two", &["--threads", "2"]);
+    assert_eq!(json(&two)["digest"], json(&dry)["digest"]);
+    assert_eq!(json(&two)["threads"], 2);
     let said = ok(&run(&["compare", p(&dry)]));
     assert!(said.starts_with("applies: Koshizuka & Oka"), "{said}");
     for shell in ["bash", "zsh", "fish"] {

@@ -29,6 +29,7 @@ use crate::boundary::mirror::Walls;
 use crate::models::kernel::KernelConstants;
 use crate::models::{divergence, number_density};
 use crate::neighbours::NeighbourLists;
+use crate::parallel::{each_block, Executor};
 use crate::particles::flags::walls_of;
 use crate::particles::View;
 
@@ -108,27 +109,28 @@ impl PpeSource {
         lists: &NeighbourLists,
         unknowns: &[u32],
         start: Option<StartOfStep>,
-        b: &mut [f64],
+        (b, exec): (&mut [f64], &dyn Executor),
     ) {
+        let b = &mut b[..unknowns.len()];
         match self {
             PpeSource::NumberDensity => {}
-            PpeSource::Mixed { .. } => {
-                add_divergence(density, dt, large, walls, view, lists, unknowns, b)
-            }
-            PpeSource::HigherOrder { ecs } => {
+            PpeSource::Mixed { .. } => each_block(exec, 0, b, &|first, b| {
+                let rows = &unknowns[first..first + b.len()];
+                add_divergence(density, dt, large, walls, view, lists, rows, b)
+            }),
+            PpeSource::HigherOrder { ecs } => each_block(exec, 0, b, &|first, b| {
                 let (n0, to_b) = (large.n0, density / (large.n0 * dt));
-                for (k, &i) in unknowns.iter().enumerate() {
+                for (b, &i) in b.iter_mut().zip(&unknowns[first..]) {
                     let i = i as usize;
-                    b[k] +=
-                        to_b * number_density::rate_of_particle(i, large.re, walls, view, lists);
+                    *b += to_b * number_density::rate_of_particle(i, large.re, walls, view, lists);
                     if let (true, Some(s)) = (ecs, start) {
                         let alpha = libm::fabs(s.n[i] - n0) / n0;
                         let beta = libm::fabs(dt * s.rate[i]) / n0;
-                        b[k] += alpha * to_b * s.rate[i];
-                        b[k] += beta * density / (dt * dt) * (s.n[i] - n0) / n0;
+                        *b += alpha * to_b * s.rate[i];
+                        *b += beta * density / (dt * dt) * (s.n[i] - n0) / n0;
                     }
                 }
-            }
+            }),
         }
     }
 }

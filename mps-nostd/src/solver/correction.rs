@@ -4,6 +4,7 @@
 use super::{view, Solver};
 use crate::boundary::mirror::keep_inside;
 use crate::models::gradient::{self, GradientModel};
+use crate::parallel::{each_particle2, Executor};
 use crate::particles::FLUID;
 use crate::pressure::walls::WallPressure;
 
@@ -11,7 +12,7 @@ impl Solver<'_> {
     /// `u' = -dt/rho grad P` (eq. 4 with the projection's radius, see
     /// [`crate::pressure::source`]), `u = u* + u'`, `r = r* + dt u'` for every fluid
     /// particle; returns how many fluid particles were put back across a mirror wall.
-    pub(super) fn correct(&mut self, dt: f64) -> usize {
+    pub(super) fn correct(&mut self, dt: f64, exec: &dyn Executor) -> usize {
         let (n, prm) = (self.n, self.params);
         let gk = prm.source.projection_kernel(&self.small, &self.large);
         let model = GradientModel {
@@ -23,15 +24,16 @@ impl Solver<'_> {
             )),
         };
         let view = view!(self.f, n);
-        let (cu, cv) = (&mut *self.vec.b, &mut *self.vec.r);
-        for i in 0..n {
-            if view.kind[i] != FLUID {
-                continue;
+        let (cu, cv) = (&mut self.vec.b[..n], &mut self.vec.r[..n]);
+        let (walls, lists) = (&self.walls, &self.lists);
+        each_particle2(exec, cu, cv, |i, cu, cv| {
+            if view.kind[i] == FLUID {
+                let g = gradient::at(i, &gk, model, walls, &view, lists);
+                *cu = -dt / prm.density * g[0];
+                *cv = -dt / prm.density * g[1];
             }
-            let g = gradient::at(i, &gk, model, &self.walls, &view, &self.lists);
-            cu[i] = -dt / prm.density * g[0];
-            cv[i] = -dt / prm.density * g[1];
-        }
+        });
+        let (cu, cv) = (&*self.vec.b, &*self.vec.r);
         let f = &mut self.f;
         let mut corr2: f64 = 0.0;
         for i in 0..n {

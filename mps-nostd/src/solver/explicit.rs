@@ -5,26 +5,27 @@ use super::{view, Solver};
 use crate::boundary::mirror::update_masks;
 use crate::models::collision::{self, Collision};
 use crate::models::laplacian;
+use crate::parallel::{each_particle2, Executor};
 use crate::particles::FLUID;
 
 impl Solver<'_> {
     /// `u* = u + dt (nu lap u + g)` with the viscous Laplacian of eq. (9) (and its mirror
     /// ghosts), then `r* = r + dt u*` (eq. 11), for every fluid particle.
-    pub(super) fn viscosity_and_gravity(&mut self, dt: f64) {
+    pub(super) fn viscosity_and_gravity(&mut self, dt: f64, exec: &dyn Executor) {
         let (n, prm) = (self.n, self.params);
         let f = &mut self.f;
         update_masks(&self.walls, f.x, f.y, &f.kind[..n], f.flags);
         let view = view!(self.f, n);
-        let (us, vs) = (&mut *self.vec.b, &mut *self.vec.r);
-        for i in 0..n {
-            if view.kind[i] != FLUID {
-                continue;
+        let (us, vs) = (&mut self.vec.b[..n], &mut self.vec.r[..n]);
+        let (small, walls, lists) = (&self.small, &self.walls, &self.lists);
+        each_particle2(exec, us, vs, |i, us, vs| {
+            if view.kind[i] == FLUID {
+                let lap = laplacian::viscous_at(i, small, prm.wall, walls, &view, lists);
+                *us = view.u[i] + dt * (prm.viscosity * lap[0] + prm.gravity[0]);
+                *vs = view.v[i] + dt * (prm.viscosity * lap[1] + prm.gravity[1]);
             }
-            let lap =
-                laplacian::viscous_at(i, &self.small, prm.wall, &self.walls, &view, &self.lists);
-            us[i] = view.u[i] + dt * (prm.viscosity * lap[0] + prm.gravity[0]);
-            vs[i] = view.v[i] + dt * (prm.viscosity * lap[1] + prm.gravity[1]);
-        }
+        });
+        let (us, vs) = (&*self.vec.b, &*self.vec.r);
         let f = &mut self.f;
         let mut step_move2: f64 = 0.0;
         for i in 0..n {
@@ -47,26 +48,21 @@ impl Solver<'_> {
     /// collisions is computed from the velocities before any of them (gathered in `z`,
     /// `d`), so the result does not depend on the particle order; positions move by
     /// `dt` times the velocity change.
-    pub(super) fn collide(&mut self, c: Collision, dt: f64) {
+    pub(super) fn collide(&mut self, c: Collision, dt: f64, exec: &dyn Executor) {
         let n = self.n;
         let distance = c.distance_ratio * self.params.l0;
         let f = &mut self.f;
         update_masks(&self.walls, f.x, f.y, &f.kind[..n], f.flags);
         let view = view!(self.f, n);
-        let (cu, cv) = (&mut *self.vec.z, &mut *self.vec.d);
-        for i in 0..n {
-            if view.kind[i] != FLUID {
-                continue;
+        let (cu, cv) = (&mut self.vec.z[..n], &mut self.vec.d[..n]);
+        let (walls, lists) = (&self.walls, &self.lists);
+        each_particle2(exec, cu, cv, |i, cu, cv| {
+            if view.kind[i] == FLUID {
+                (*cu, *cv) =
+                    collision::velocity_after(i, distance, c.restitution, walls, &view, lists);
             }
-            (cu[i], cv[i]) = collision::velocity_after(
-                i,
-                distance,
-                c.restitution,
-                &self.walls,
-                &view,
-                &self.lists,
-            );
-        }
+        });
+        let (cu, cv) = (&*self.vec.z, &*self.vec.d);
         let f = &mut self.f;
         let mut moved2: f64 = 0.0;
         for i in 0..n {

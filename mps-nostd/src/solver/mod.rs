@@ -213,7 +213,7 @@ impl<'a> Solver<'a> {
         self.prepared = true;
         self.ensure_lists()?;
         self.update_walls(0.0, self.params.dt);
-        self.update_number_density();
+        self.update_number_density(&crate::parallel::Sequential);
         Ok(())
     }
 

@@ -9,6 +9,7 @@ use crate::linalg::deflation::{self, CoarseSpace};
 use crate::linalg::Upper;
 use crate::memory::PpeBuffers;
 use crate::models::number_density;
+use crate::parallel::{each_particle, each_particle2, Executor};
 use crate::particles::flags::UNKNOWN;
 use crate::particles::Points;
 use crate::pressure::assembly::{self, Assembled, DensitySource, Neumann};
@@ -69,21 +70,21 @@ impl Solver<'_> {
     }
 
     /// `n*` of every particle, eq. (5), with the ghosts of the mirror walls it sees.
-    pub(super) fn update_number_density(&mut self) {
+    pub(super) fn update_number_density(&mut self, exec: &dyn Executor) {
         let n = self.n;
         let f = &mut self.f;
         update_masks(&self.walls, f.x, f.y, &f.kind[..n], f.flags);
         let view = view!(self.f, n);
-        for i in 0..n {
-            self.f.nd[i] =
-                number_density::of_particle(i, self.small.re, &self.walls, &view, &self.lists);
-        }
+        let (re, walls, lists) = (self.small.re, &self.walls, &self.lists);
+        each_particle(exec, &mut self.f.nd[..n], |i, nd| {
+            *nd = number_density::of_particle(i, re, walls, &view, lists);
+        });
     }
 
     /// The number density `n^k` and its rate `(Dn/Dt)^k` at the PPE's radius at the start
     /// of the step, kept in the `q` and `inv_diag` vectors until the assembly reads them
     /// (the error-compensating source; nothing for the other sources).
-    pub(super) fn start_of_step(&mut self) {
+    pub(super) fn start_of_step(&mut self, exec: &dyn Executor) {
         if !self.params.source.needs_start_of_step() {
             return;
         }
@@ -91,12 +92,12 @@ impl Solver<'_> {
         let f = &mut self.f;
         update_masks(&self.walls, f.x, f.y, &f.kind[..n], f.flags);
         let view = view!(self.f, n);
-        let re = self.large.re;
-        for i in 0..n {
-            self.vec.q[i] = number_density::with_ghosts(i, re, &self.walls, &view, &self.lists);
-            self.vec.inv_diag[i] =
-                number_density::rate_of_particle(i, re, &self.walls, &view, &self.lists);
-        }
+        let (re, walls, lists) = (self.large.re, &self.walls, &self.lists);
+        let (q, rate) = (&mut self.vec.q[..n], &mut self.vec.inv_diag[..n]);
+        each_particle2(exec, q, rate, |i, q, rate| {
+            *q = number_density::with_ghosts(i, re, walls, &view, lists);
+            *rate = number_density::rate_of_particle(i, re, walls, &view, lists);
+        });
     }
 
     /// The free surface of eq. (17), with the count test when the case asks for it;
@@ -132,6 +133,7 @@ impl Solver<'_> {
         &mut self,
         dt: f64,
         stats: &mut StepStats,
+        exec: &dyn Executor,
     ) -> Result<usize, Error> {
         let (n, prm) = (self.n, self.params);
         let (f, ppe) = (&mut self.f, &mut self.ppe);
@@ -179,8 +181,17 @@ impl Solver<'_> {
             rate: &*self.vec.inv_diag,
         });
         let (rho, b) = (prm.density, &mut *sys.b);
-        prm.source
-            .add_velocity_part(rho, dt, large, walls, &view, lists, unknowns, start, b);
+        prm.source.add_velocity_part(
+            rho,
+            dt,
+            large,
+            walls,
+            &view,
+            lists,
+            unknowns,
+            start,
+            (b, exec),
+        );
         assembly::add_mirror_ghosts(large, walls, &view, lists, unknowns, ppe.label, &mut sys)?;
         let f = &mut self.f;
         stats.pinned = pinning::pin_isolated_groups(

@@ -2,6 +2,7 @@
 
 use super::{Solver, StepStats};
 use crate::error::{Error, StateError};
+use crate::parallel::{Executor, Sequential};
 
 /// The phases of a step, in the order of Fig. 4 (reported by [`Solver::step_observed`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -60,13 +61,28 @@ impl Solver<'_> {
     /// collision, number density n*, free surface (eq. 17), PPE (eq. 12) by CG, and the
     /// pressure correction (eqs. 13-15).
     pub fn step(&mut self) -> Result<StepStats, Error> {
-        self.step_observed(&mut |_| {})
+        self.step_observed_on(&Sequential, &mut |_| {})
+    }
+
+    /// [`Solver::step`] with the per-particle phases run by `exec` (a host's thread
+    /// pool): the same bits as `step` for any executor ([`crate::parallel`]).
+    pub fn step_on(&mut self, exec: &dyn Executor) -> Result<StepStats, Error> {
+        self.step_observed_on(exec, &mut |_| {})
     }
 
     /// [`Solver::step`], calling `observe(phase)` as each phase begins (and
     /// `observe(Phase::Done)` at the end), so a host can time the phases. The observer
     /// cannot change the state: the results are the same bits as `step`.
     pub fn step_observed(&mut self, observe: &mut impl FnMut(Phase)) -> Result<StepStats, Error> {
+        self.step_observed_on(&Sequential, observe)
+    }
+
+    /// [`Solver::step_observed`] with the per-particle phases run by `exec`.
+    pub fn step_observed_on(
+        &mut self,
+        exec: &dyn Executor,
+        observe: &mut impl FnMut(Phase),
+    ) -> Result<StepStats, Error> {
         if !self.prepared {
             return Err(Error::State(StateError::StepBeforePrepare));
         }
@@ -76,23 +92,23 @@ impl Solver<'_> {
 
         observe(Phase::Neighbours);
         stats.list_builds += self.ensure_lists()?;
-        self.start_of_step();
+        self.start_of_step(exec);
         observe(Phase::Explicit);
-        self.viscosity_and_gravity(dt);
+        self.viscosity_and_gravity(dt, exec);
         observe(Phase::Neighbours);
         stats.list_builds += self.ensure_lists()?;
         if let Some(collision) = self.params.collision {
             observe(Phase::Collision);
-            self.collide(collision, dt);
+            self.collide(collision, dt, exec);
             observe(Phase::Neighbours);
             stats.list_builds += self.ensure_lists()?;
         }
 
         observe(Phase::NumberDensity);
-        self.update_number_density();
+        self.update_number_density(exec);
         stats.surface = self.free_surface();
         observe(Phase::Assembly);
-        let m = self.assemble_pressure_equation(dt, &mut stats)?;
+        let m = self.assemble_pressure_equation(dt, &mut stats, exec)?;
         observe(Phase::Coarse);
         self.factor_coarse_space(m, &mut stats);
         observe(Phase::Cg);
@@ -100,7 +116,7 @@ impl Solver<'_> {
 
         observe(Phase::Correction);
         self.extrapolate_wall_pressure(dt);
-        stats.put_back = self.correct(dt);
+        stats.put_back = self.correct(dt, exec);
         self.check_finite()?;
         self.steps += 1;
         self.time += dt;

@@ -50,24 +50,71 @@ fn expected(name: &str) -> String {
         .unwrap_or_else(|| panic!("{name} is not in expected.txt"))
 }
 
+/// Each matrix case run on `threads` threads: `(name, digest, particles)`.
+fn matrix_digests(threads: usize) -> Vec<(&'static str, String, usize)> {
+    MATRIX
+        .iter()
+        .map(|&(name, file, l0, end)| {
+            let path = dir().join(file);
+            let mut case = Case::load(path.to_str().unwrap()).unwrap();
+            if let Some(l0) = l0 {
+                case.refine(l0).unwrap();
+            }
+            let end = end.unwrap_or(case.time.end);
+            let opts = RunOptions {
+                threads: Some(threads),
+                ..RunOptions::quiet(end)
+            };
+            let out = run(&case, &opts).unwrap();
+            assert!(out.error.is_none(), "{name}: {:?}", out.error);
+            (name, out.summary.digest, out.summary.counts.total)
+        })
+        .collect()
+}
+
+/// The matrix entries whose digest is not the one recorded.
+fn wrong(digests: &[(&str, String, usize)]) -> Vec<String> {
+    digests
+        .iter()
+        .filter(|(name, d, _)| *d != expected(name))
+        .map(|(name, d, _)| format!("{name}: {d} (expected {})", expected(name)))
+        .collect()
+}
+
 #[test]
 fn every_run_of_the_digest_matrix_ends_with_its_recorded_digest() {
-    let mut wrong = Vec::new();
-    for &(name, file, l0, end) in MATRIX {
-        let path = dir().join(file);
-        let mut case = Case::load(path.to_str().unwrap()).unwrap();
-        if let Some(l0) = l0 {
-            case.refine(l0).unwrap();
-        }
-        let end = end.unwrap_or(case.time.end);
-        let out = run(&case, &RunOptions::quiet(end)).unwrap();
-        assert!(out.error.is_none(), "{name}: {:?}", out.error);
-        let want = expected(name);
-        if out.summary.digest != want {
-            wrong.push(format!("{name}: {} (expected {want})", out.summary.digest));
-        }
+    let bad = wrong(&matrix_digests(1));
+    assert!(bad.is_empty(), "digests differ:\n{}", bad.join("\n"));
+}
+
+/// The per-particle phases on 2, 3 and 8 threads (`mps run --threads N`) give the
+/// digests of one thread, which are the firmware's (the golden case): the blocks of
+/// `mps_nostd::parallel::BLOCK` particles do not depend on the thread count.
+#[test]
+fn the_digest_matrix_is_the_same_on_2_3_and_8_threads() {
+    let blocks = mps_nostd::parallel::BLOCK;
+    for threads in [2, 3, 8] {
+        let digests = matrix_digests(threads);
+        // The golden case and most of the matrix fit in one or two blocks; three cases
+        // (and the bundled dry case below, 12 blocks) split further.
+        let split = digests.iter().filter(|d| d.2 > 2 * blocks).count();
+        assert!(split >= 3, "only {split} cases span more than two blocks");
+        let bad = wrong(&digests);
+        assert!(bad.is_empty(), "{threads} threads:\n{}", bad.join("\n"));
     }
-    assert!(wrong.is_empty(), "digests differ:\n{}", wrong.join("\n"));
+    let case = Case::load("dam_break_dry").unwrap();
+    let one = run(&case, &RunOptions::quiet(0.05)).unwrap().summary.digest;
+    for threads in [2, 8] {
+        let opts = RunOptions {
+            threads: Some(threads),
+            ..RunOptions::quiet(0.05)
+        };
+        let d = run(&case, &opts).unwrap().summary.digest;
+        assert_eq!(
+            d, one,
+            "bundled dry case (3032 particles), {threads} threads"
+        );
+    }
 }
 
 #[test]

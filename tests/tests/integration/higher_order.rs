@@ -194,7 +194,7 @@ fn hs_rhs(s: &Solver, ecs: bool, u: &[f64], v: &[f64], nk: &[f64], rate: &[f64])
         s.neighbour_lists(),
         &unknowns,
         Some(StartOfStep { n: nk, rate }),
-        &mut b,
+        (&mut b, &mps_nostd::Sequential),
     );
     b
 }
