@@ -1,7 +1,8 @@
-//! Case files: the TOML schema ([`schema`], every key documented in `cases/README.md`),
-//! its checks ([`validate`]), the translation into core parameters ([`to_core`]) and
-//! the particles a case starts from ([`particles`]).
+//! Case files: the TOML schema ([`schema`], every key documented in `cases/README.md`;
+//! the snapshot form in [`output`]), its checks ([`validate`]), the translation into
+//! core parameters ([`to_core`]) and the particles a case starts from ([`particles`]).
 
+pub mod output;
 pub mod particles;
 pub mod schema;
 pub mod to_core;

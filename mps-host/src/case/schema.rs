@@ -3,6 +3,7 @@
 //! spelling; every default is read from the core's [`Params::water`] where the core has
 //! the parameter, so each default is written once.
 
+pub use super::output::OutputSpec;
 use mps_nostd::{GradientVariant, Params, Preconditioner, WallCondition};
 use serde::{Deserialize, Serialize};
 
@@ -377,26 +378,6 @@ impl TimeSpec {
 
 fn default_courant() -> f64 {
     core().courant_max
-}
-
-/// `[output]`: the form of the particle snapshots.
-#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]
-#[serde(deny_unknown_fields, default)]
-pub struct OutputSpec {
-    /// zlib-compress the VTU data arrays (`compressor="vtkZLibDataCompressor"`, read by
-    /// ParaView and VTK's own reader).
-    pub compress: bool,
-    /// Write `particles_NNNNNN.csv` beside each `.vtu` (`mps plot` reads either).
-    pub csv_snapshots: bool,
-}
-
-impl Default for OutputSpec {
-    fn default() -> Self {
-        OutputSpec {
-            compress: false,
-            csv_snapshots: true,
-        }
-    }
 }
 
 /// `[solver]`.
