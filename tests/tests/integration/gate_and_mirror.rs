@@ -18,6 +18,7 @@ use mps_nostd::Kind;
 fn closed_gate(boundary: Boundary) {
     let mut case = Case::load("dam_break_dry_gate").unwrap();
     case.model.boundary = boundary;
+    case.time.settle = 0.0; // undamped: the scheme's own rest
     case.geometry.gate.as_mut().unwrap().start = 10.0;
     case.refine(0.01).unwrap();
     let l0 = case.geometry.l0;
@@ -205,9 +206,11 @@ fn gated_dry_dam_break_leads_martin_moyce_within_5_points_of_the_instant_release
     // The front starts at the gate face and, while the gate is down, cannot move.
     assert!((a.front[0].z_over_l - 1.0).abs() < 1e-9);
     assert!(ca.mm_points >= 10 && cb.mm_points >= 10);
-    // A gate lifted at 1.5 m/s holds the water back a little: the water front (not the
-    // furthest particle) leads the experiment by a few points more than the instant
-    // release. Measured at L/20: 16.5 % against 13.6 %; at L/30 18.7 % against 15.5 %.
+    // A gate lifted at 1.5 m/s from a column settled behind it (the bundled case) holds
+    // the water back a little: the water front (not the furthest particle) leads the
+    // experiment by a few points more than the instant release. Measured with `mps
+    // compare` at L/20: 16.3 % against 13.6 % (0.120 L from K&O); at L/30 16.9 % against
+    // 15.8 % (0.144 L).
     let extra = ca.mean_lead_vs_mm - cb.mean_lead_vs_mm;
     assert!(
         extra.abs() <= 0.05,
@@ -226,6 +229,7 @@ fn gated_dry_dam_break_leads_martin_moyce_within_5_points_of_the_instant_release
 #[test]
 fn a_gate_faster_than_the_courant_limit_stops_the_run_naming_the_wall() {
     let mut case = Case::load("dam_break_dry_gate").unwrap();
+    case.time.settle = 0.0;
     case.refine(0.01).unwrap();
     case.time.adaptive_dt = false;
     // 0.30 m in 3 ms: 100 m/s, a Courant number of 5 at dt = 5e-4 s before any water moves.
@@ -239,6 +243,9 @@ fn a_gate_faster_than_the_courant_limit_stops_the_run_naming_the_wall() {
 #[test]
 fn removed_gate_is_retired_and_counted() {
     let mut case = Case::load("dam_break_dry_gate").unwrap();
+    // The gate's mechanics from t = 0 (without the settling, whose holders would count
+    // as walls of the gate-less case below).
+    case.time.settle = 0.0;
     case.geometry.gate.as_mut().unwrap().after = GateAfter::Remove;
     case.refine(0.01).unwrap();
     let gate_particles = case.counts().wall - {
