@@ -21,7 +21,7 @@ use crate::output::{checkpoint, folder};
 use crate::provenance::{self, Input, Provenance};
 use anyhow::{Context, Result};
 use mps_nostd::{Capacity, Solver};
-use session::Session;
+use session::{Session, Setup};
 use std::path::{Path, PathBuf};
 
 /// Options of one run.
@@ -104,9 +104,11 @@ pub fn run(case: &Case, opts: &RunOptions) -> Result<Outcome> {
     };
     let mut inputs = opts.inputs.clone();
     inputs.extend(provenance::initial_input(&case)?);
-    let mut session = Session::start(case, opts, capacity, &s, front_file, digests)?;
-    session.threads = threads::Threads::for_run(opts.threads, s.len())?;
-    session.provenance = Provenance::now(inputs);
+    let setup = Setup {
+        provenance: Provenance::now(inputs),
+        threads: threads::Threads::for_run(opts.threads, s.len())?,
+    };
+    let mut session = Session::start(case, opts, capacity, &s, (front_file, digests), setup)?;
     session.monitor = Monitor::new(&session.case, opts.out.as_deref())?;
     session.first_rows(&s)?;
     session.drive(&mut s)
@@ -267,9 +269,11 @@ pub fn resume(dir: &Path, opts: &ResumeOptions) -> Result<Outcome> {
         }
         let mut inputs = vec![Input::of_file("checkpoint", path)?];
         inputs.extend(provenance::initial_input(&case)?);
-        let mut session = Session::resume(dir, case, ck, *step, capacity, &s, opts)?;
-        session.threads = threads::Threads::for_run(opts.threads, s.len())?;
-        session.provenance = Provenance::now(inputs);
+        let setup = Setup {
+            provenance: Provenance::now(inputs),
+            threads: threads::Threads::for_run(opts.threads, s.len())?,
+        };
+        let session = Session::resume(dir, case, (ck, *step), capacity, &s, opts, setup)?;
         return session.drive(&mut s);
     }
     Err(tag(

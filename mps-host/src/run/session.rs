@@ -43,23 +43,30 @@ pub struct Session {
     wall_before: f64,
     resumed_from_step: Option<u64>,
     pub(super) monitor: Option<Monitor>,
-    pub(super) provenance: Provenance,
-    pub(super) threads: Threads,
+    provenance: Provenance,
+    threads: Threads,
+}
+
+/// What a session is started with besides the case and the solver: its provenance and
+/// its threads.
+pub(super) struct Setup {
+    pub provenance: Provenance,
+    pub threads: Threads,
 }
 
 impl Session {
-    /// A new run's session, its row files already created.
+    /// A new run's session, its row files (front, digests) already created.
     pub(super) fn start(
         case: Case,
         opts: &RunOptions,
         capacity: Capacity,
         s: &Solver,
-        front_file: Option<RowFile>,
-        digests: Option<RowFile>,
+        (front_file, digests): (Option<RowFile>, Option<RowFile>),
+        setup: Setup,
     ) -> Result<Self> {
         Ok(Session {
-            provenance: Provenance::now(Vec::new()),
-            threads: Threads::new(1)?,
+            provenance: setup.provenance,
+            threads: setup.threads,
             case_text: toml::to_string(&case).context("writing the case as TOML")?,
             next_out: case.time.output_interval,
             next_snap: case.time.snapshot_interval,
@@ -100,11 +107,11 @@ impl Session {
     pub(super) fn resume(
         dir: &Path,
         case: Case,
-        ck: Checkpoint,
-        step: u64,
+        (ck, step): (Checkpoint, u64),
         capacity: Capacity,
         s: &Solver,
         opts: &ResumeOptions,
+        setup: Setup,
     ) -> Result<Self> {
         let h = ck.host;
         let front_file = RowFile::resume(&dir.join("front.csv"), h.front_len)?;
@@ -116,8 +123,8 @@ impl Session {
         let front = FrontRow::read(&dir.join("front.csv"))?;
         let monitor = Monitor::resume(&case, dir, h.probes_len, &h.impulses)?;
         let session = Session {
-            provenance: Provenance::now(Vec::new()),
-            threads: Threads::new(1)?,
+            provenance: setup.provenance,
+            threads: setup.threads,
             case_text: ck.case_text,
             next_out: h.next_out,
             next_snap: h.next_snap,
