@@ -2,8 +2,7 @@
 //! chooses; this file only gathers them.
 
 use crate::boundary::mirror::{Plane, MAX_PLANES};
-use crate::boundary::motion::{AfterMotion, Motion, MAX_MOTIONS};
-use crate::digest::Fnv1a;
+use crate::boundary::motion::{Motion, MAX_MOTIONS};
 use crate::error::{Error, Param};
 use crate::linalg::cg::Preconditioner;
 use crate::models::collision::Collision;
@@ -171,95 +170,6 @@ impl Params {
         (re + self.skin_ratio) * self.l0
     }
 
-    /// FNV-1a over the bits of every field (each float's bits, each choice's variant
-    /// number and its values): two parameter sets that differ in any bit differ here
-    /// (up to hash collisions). A checkpoint carries it. The fields are destructured
-    /// without `..`, so a field added to `Params` does not compile until it is hashed.
-    pub fn fingerprint(&self) -> u64 {
-        let Params {
-            l0,
-            re_small_ratio,
-            re_large_ratio,
-            skin_ratio,
-            density,
-            viscosity,
-            gravity,
-            beta,
-            surface_count_ratio,
-            dt,
-            courant_max,
-            adaptive_dt,
-            cg_tolerance,
-            cg_max_iterations,
-            preconditioner,
-            source_relaxation,
-            source,
-            clamp_negative_pressure,
-            gradient,
-            gradient_correction,
-            wall_pressure,
-            damping,
-            wall,
-            collision,
-            domain_min,
-            domain_max,
-            motions,
-            planes,
-        } = *self;
-        let mut h = Fnv1a::default();
-        for x in [
-            l0,
-            re_small_ratio,
-            re_large_ratio,
-            skin_ratio,
-            density,
-            viscosity,
-        ] {
-            h.float(x);
-        }
-        for x in [gravity[0], gravity[1], beta] {
-            h.float(x);
-        }
-        option(&mut h, surface_count_ratio.map(|r| [r]));
-        for x in [dt, courant_max, cg_tolerance, source_relaxation] {
-            h.float(x);
-        }
-        h.word(
-            u64::from(adaptive_dt)
-                | u64::from(clamp_negative_pressure) << 1
-                | u64::from(gradient_correction) << 2
-                | u64::from(wall_pressure == WallPressure::Extrapolated) << 3,
-        );
-        h.word(cg_max_iterations as u64);
-        h.word(match preconditioner {
-            Preconditioner::Jacobi => 0,
-            Preconditioner::Deflation => 1,
-        });
-        match source {
-            PpeSource::NumberDensity => h.word(0),
-            PpeSource::Mixed { gamma } => {
-                h.word(1);
-                h.float(gamma);
-            }
-            PpeSource::HigherOrder { ecs } => h.word(2 + u64::from(ecs)),
-        }
-        h.word(match gradient {
-            GradientVariant::Plain => 0,
-            GradientVariant::KoshizukaOka => 1,
-        });
-        h.word(match wall {
-            WallCondition::NoSlip => 0,
-            WallCondition::FreeSlip => 1,
-        });
-        option(&mut h, collision.map(|c| [c.distance_ratio, c.restitution]));
-        option(&mut h, damping.map(|d| [d.until, d.time_constant]));
-        for x in [domain_min[0], domain_min[1], domain_max[0], domain_max[1]] {
-            h.float(x);
-        }
-        boundaries(&mut h, &motions, &planes);
-        h.0
-    }
-
     /// The neighbour grid over the domain, with cells of the list radius.
     pub fn grid(&self) -> Grid {
         Grid::new(self.domain_min, self.domain_max, self.list_radius())
@@ -368,40 +278,4 @@ fn validate_motion(m: &Motion) -> Result<(), Error> {
     range(Param::MotionEnd, m.end, m.start, FAR)?;
     range(Param::MotionVelocityX, m.velocity[0], -1e6, 1e6)?;
     range(Param::MotionVelocityY, m.velocity[1], -1e6, 1e6)
-}
-
-/// The gate motions and mirror planes of [`Params::fingerprint`], in order.
-fn boundaries(
-    h: &mut Fnv1a,
-    motions: &[Option<Motion>; MAX_MOTIONS],
-    planes: &[Option<Plane>; MAX_PLANES],
-) {
-    for &m in motions {
-        option(h, m.map(|m| [m.start, m.end, m.velocity[0], m.velocity[1]]));
-        h.word(match m.map(|m| m.after) {
-            None => 0,
-            Some(AfterMotion::Hold) => 1,
-            Some(AfterMotion::Remove) => 2,
-        });
-    }
-    for &p in planes {
-        option(
-            h,
-            p.map(|p| [p.a[0], p.a[1], p.b[0], p.b[1], p.normal[0], p.normal[1]]),
-        );
-        h.word(p.and_then(|p| p.motion).map_or(0, |k| k as u64 + 1));
-    }
-}
-
-/// Feeds `None` as the word 0, `Some(values)` as 1 and the values' bits.
-fn option<const N: usize>(h: &mut Fnv1a, values: Option<[f64; N]>) {
-    match values {
-        None => h.word(0),
-        Some(v) => {
-            h.word(1);
-            for x in v {
-                h.float(x);
-            }
-        }
-    }
 }

@@ -36,6 +36,7 @@ use crate::error::{CheckpointError as Refused, Error};
 use crate::memory::Capacity;
 use words::{Reader, Writer};
 
+mod fingerprint;
 mod words;
 
 /// First word of a checkpoint stream: `"MPSCKPT\0"` read as little-endian.
