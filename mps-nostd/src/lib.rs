@@ -13,7 +13,7 @@
 //! | PPE, eq. (12): source, free surface eq. (17), matrix | [`pressure`] |
 //! | CG and its deflation | [`linalg`] |
 //! | the step of Fig. 4, eqs. (11), (13)-(15) | [`solver`] |
-//! | wall and dummy particles, section 3.5 (Case01) | [`particles::geometry`] |
+//! | wall and dummy particles, section 3.5 (Case01) | [`particles::geometry`], [`particles::solids`] |
 //! | mirror walls, eq. (16) (Case02); moving walls (section 4.1) | [`boundary`] |
 //! | fixed-radius neighbour search | [`neighbours`] |
 //! | per-particle phases on any number of threads, same bits | [`parallel`] |
@@ -48,6 +48,7 @@ pub use models::gradient::GradientVariant;
 pub use models::laplacian::WallCondition;
 pub use parallel::{Executor, Sequential};
 pub use params::{Damping, Params};
+pub use particles::solids::{Solid, Solids};
 pub use particles::{geometry, Kind};
 pub use pressure::source::PpeSource;
 pub use pressure::walls::WallPressure;

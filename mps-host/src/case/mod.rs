@@ -2,14 +2,18 @@
 //! the snapshot form in [`output`]), its checks ([`validate`]), the translation into
 //! core parameters ([`to_core`]) and the particles a case starts from ([`particles`]).
 
+pub mod bodies;
 pub mod output;
 pub mod particles;
+pub mod range;
 pub mod schema;
+pub mod solids;
 pub mod to_core;
 pub mod validate;
 
 pub use particles::Counts;
 pub use schema::*;
+pub use solids::{ObstacleSpec, PolygonSpec};
 
 use anyhow::{bail, Context, Result};
 use std::path::Path;
@@ -38,6 +42,10 @@ pub const BUNDLED: &[(&str, &str)] = &[
         include_str!("../../../cases/dam_break_wet_janosi.toml"),
     ),
     ("zhou_1999", include_str!("../../../cases/zhou_1999.toml")),
+    (
+        "kleefsman_2005_2d",
+        include_str!("../../../cases/kleefsman_2005_2d.toml"),
+    ),
 ];
 
 impl Case {
@@ -225,23 +233,38 @@ impl Case {
         self.model.boundary == Boundary::Mirror
     }
 
-    /// The tank face a point lies on, as the unit tangent `(tx, ty)` of the face line
-    /// through it: `None` when no face (left `x = 0`, right `x = tank_width`, floor
-    /// `y = 0`) is within `l0 / 2` of the point, or when two are (a corner).
-    pub fn tank_face(&self, x: f64, y: f64) -> Option<(f64, f64)> {
+    /// The wall face a point lies on, as the unit tangent `(tx, ty)` of the face line
+    /// through it: `None` when no face (the tank's left `x = 0`, right `x = tank_width`
+    /// and floor `y = 0`, an obstacle's side, a polygon's edge) is within `l0 / 2` of the
+    /// point, or when two are (a corner).
+    pub fn wall_face(&self, x: f64, y: f64) -> Option<(f64, f64)> {
         let g = &self.geometry;
         let tol = 0.5 * g.l0;
-        let faces = [
-            (x.abs(), (0.0, 1.0)),
-            ((x - g.tank_width).abs(), (0.0, 1.0)),
-            (y.abs(), (1.0, 0.0)),
-        ];
-        let mut near = faces.iter().filter(|f| f.0 <= tol);
+        let (w, h) = (g.tank_width, g.tank_height);
+        let mut faces = vec![[0.0, 0.0, 0.0, h], [w, 0.0, w, h], [0.0, 0.0, w, 0.0]];
+        faces.extend(self.solid_faces());
+        let mut near = faces.iter().filter(|f| segment_distance(f, x, y) <= tol);
         match (near.next(), near.next()) {
-            (Some(one), None) => Some(one.1),
+            (Some(f), None) => {
+                let (tx, ty) = (f[2] - f[0], f[3] - f[1]);
+                let len = tx.hypot(ty);
+                Some((tx / len, ty / len))
+            }
             _ => None,
         }
     }
+}
+
+/// The distance from `(x, y)` to the segment `[x0, y0, x1, y1]`.
+fn segment_distance(f: &[f64; 4], x: f64, y: f64) -> f64 {
+    let (dx, dy) = (f[2] - f[0], f[3] - f[1]);
+    let len2 = dx * dx + dy * dy;
+    let s = if len2 > 0.0 {
+        (((x - f[0]) * dx + (y - f[1]) * dy) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (x - f[0] - s * dx).hypot(y - f[1] - s * dy)
 }
 
 /// The bundled cases' names, comma-separated.

@@ -5,7 +5,7 @@ use super::Case;
 use crate::output::prof::{self, Particle};
 use anyhow::{bail, Context, Result};
 use mps_nostd::geometry::{self, TankLayers};
-use mps_nostd::{Kind, Solver};
+use mps_nostd::{Kind, Solids, Solver};
 use serde::Serialize;
 use std::path::Path;
 
@@ -60,30 +60,57 @@ impl Case {
             .sum();
         let nl = self.layers().total() as f64;
         let tank = 2.0 * nl * (g.tank_height / g.l0 + nl) + nl * (g.tank_width / g.l0 + 2.0 * nl);
-        fluid + tank
+        let solids: f64 = self
+            .solid_bodies()
+            .iter()
+            .map(|(_, s)| {
+                let [x0, y0, x1, y1] = s.bounds();
+                ((x1 - x0) / g.l0 + 1.0) * ((y1 - y0) / g.l0 + 1.0)
+            })
+            .sum();
+        fluid + tank + solids
     }
 
-    /// Feeds every particle to `sink(kind, x, y, motion)`: the columns, the bed layer,
-    /// then (dummy walls only) the tank and the gate, whose particles follow motion 0.
+    /// Feeds every particle to `sink(kind, x, y, motion)`: the columns and the bed layer
+    /// (around the solids), then (particle walls only) the tank, the solids
+    /// ([`super::solids`]) and the gate, whose particles follow motion 0.
     pub fn build_parts(
         &self,
         sink: &mut impl FnMut(Kind, f64, f64, Option<usize>) -> Result<(), mps_nostd::Error>,
     ) -> Result<(), mps_nostd::Error> {
+        self.with_solids(|solids| self.build_parts_around(solids, sink))
+    }
+
+    /// [`Case::build_parts`] with the case's `solids`: the water leaves their nodes
+    /// empty, and their particles follow the tank's.
+    fn build_parts_around(
+        &self,
+        solids: &Solids,
+        sink: &mut impl FnMut(Kind, f64, f64, Option<usize>) -> Result<(), mps_nostd::Error>,
+    ) -> Result<(), mps_nostd::Error> {
         let g = &self.geometry;
-        let mut still = |k, x, y| sink(k, x, y, None);
+        let mut water = |k, x, y| {
+            if solids.occupied(x, y) {
+                Ok(())
+            } else {
+                sink(k, x, y, None)
+            }
+        };
         for c in &g.columns {
-            geometry::fluid_block(c.x, c.y, c.width, c.height, g.l0, &mut still)?;
+            geometry::fluid_block(c.x, c.y, c.width, c.height, g.l0, &mut water)?;
         }
         if g.bed_depth > 0.0 {
             let x0 = self.downstream_start();
             // Whole rows only, so the layer never overlaps the far wall.
             let cols = ((g.tank_width - x0) / g.l0 + 1e-9).floor().max(0.0);
-            geometry::fluid_block(x0, 0.0, cols * g.l0, g.bed_depth, g.l0, &mut still)?;
+            geometry::fluid_block(x0, 0.0, cols * g.l0, g.bed_depth, g.l0, &mut water)?;
         }
         if self.mirror() {
             return Ok(());
         }
+        let mut still = |k, x, y| sink(k, x, y, None);
         geometry::tank(g.tank_width, g.tank_height, g.l0, self.layers(), &mut still)?;
+        solids.particles(self.layers(), &mut still)?;
         if let (Some(gate), Some(t), Some(h)) = (&g.gate, self.gate_thickness(), self.gate_height())
         {
             // All rows are wall particles: both faces may touch water (bed layer).

@@ -4,6 +4,7 @@
 //! the parameter, so each default is written once.
 
 pub use super::output::OutputSpec;
+use super::solids::{ObstacleSpec, PolygonSpec};
 use mps_nostd::{GradientVariant, Params, Preconditioner, WallCondition};
 use serde::{Deserialize, Serialize};
 
@@ -82,6 +83,12 @@ pub struct GeometrySpec {
     /// A moving gate holding the column (section 4.1, Fig. 8).
     #[serde(default)]
     pub gate: Option<GateSpec>,
+    /// Solid rectangles in the tank ([`super::solids`]).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub obstacles: Vec<ObstacleSpec>,
+    /// Solid polygons in the tank: sloped beds, walls of any shape ([`super::solids`]).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub polygons: Vec<PolygonSpec>,
 }
 
 fn default_wall_layers() -> usize {

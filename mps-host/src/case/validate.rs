@@ -1,89 +1,13 @@
 //! The checks of a case: every value against its range, the combinations that are not
 //! meaningful, and the probes. Every message names the key and the allowed range; one
-//! helper, [`check`], does every range check.
+//! helper, [`check`] ([`super::range`]), does every range check.
 
+pub use super::range::{check, num, positive, slack, within, Lower};
 use super::{Case, ProbeOn, Source, WallPressureSpec};
 use anyhow::{bail, Result};
 
 /// Largest particle count a case may have (about 1.3 kB of arena each).
 pub const MAX_PARTICLES: usize = 4_000_000;
-
-/// The lower end of an allowed range.
-#[derive(Clone, Copy, Debug)]
-pub enum Lower {
-    /// `value >= min`.
-    AtLeast(f64),
-    /// `value > 0`.
-    Positive,
-}
-
-/// The slack of a range check: a bound computed in floating point (`tank_width -
-/// width`) may land a rounding below the value a user wrote to meet it exactly.
-fn slack(bound: f64) -> f64 {
-    1e-9 * bound.abs().max(1e-300)
-}
-
-/// `Ok` when `value` lies in the range from `lower` to `max` (inclusive, to a relative
-/// 1e-9 of each bound); otherwise an error naming `key`, the value and the range, in
-/// readable numbers ([`num`]). NaN is never in range.
-pub fn check(key: &str, value: f64, lower: Lower, max: f64) -> Result<()> {
-    let below_max = value <= max + slack(max);
-    let ok = match lower {
-        Lower::AtLeast(min) => value >= min - slack(min) && below_max,
-        Lower::Positive => value > 0.0 && below_max,
-    };
-    if ok {
-        return Ok(());
-    }
-    let (v, hi) = (num(value), num(max));
-    match lower {
-        Lower::AtLeast(min) => {
-            bail!(
-                "`{key}` = {v} is out of range: allowed [{}, {hi}]",
-                num(min)
-            )
-        }
-        Lower::Positive => bail!("`{key}` = {v} is out of range: must be > 0 and <= {hi}"),
-    }
-}
-
-/// `v` in at most 6 significant digits, without trailing zeros: `0.45` for
-/// 0.44999999999999996, `1e300`, `-2.5e-7`, `NaN`.
-pub fn num(v: f64) -> String {
-    if !v.is_finite() || v == 0.0 {
-        return format!("{v}");
-    }
-    let a = v.abs();
-    if (1e-4..1e6).contains(&a) {
-        let decimals = (5 - a.log10().floor() as i32).clamp(0, 9) as usize;
-        let s = format!("{v:.decimals$}");
-        let s = if s.contains('.') {
-            s.trim_end_matches('0').trim_end_matches('.')
-        } else {
-            &s
-        };
-        s.to_string()
-    } else {
-        let s = format!("{v:.5e}");
-        let (m, e) = s.split_once('e').unwrap_or((&s, "0"));
-        let m = if m.contains('.') {
-            m.trim_end_matches('0').trim_end_matches('.')
-        } else {
-            m
-        };
-        format!("{m}e{e}")
-    }
-}
-
-/// [`check`] of `[min, max]`.
-pub fn within(key: &str, value: f64, min: f64, max: f64) -> Result<()> {
-    check(key, value, Lower::AtLeast(min), max)
-}
-
-/// [`check`] of `(0, max]`.
-pub fn positive(key: &str, value: f64, max: f64) -> Result<()> {
-    check(key, value, Lower::Positive, max)
-}
 
 impl Case {
     /// Checks every value against its range; the message names the key.
@@ -92,6 +16,7 @@ impl Case {
         self.validate_geometry()?;
         self.validate_model()?;
         self.validate_gate()?;
+        self.validate_solids()?;
         // Before anything is built or allocated: a tiny `l0` would otherwise make
         // `counts` loop for minutes and `run` ask for an arena beyond any memory.
         let n = self.estimated_particles();
@@ -294,10 +219,10 @@ impl Case {
             within(&key("x"), p.x, -l0, xmax)?;
             within(&key("y"), p.y, -l0, ymax)?;
             within(&key("radius"), p.radius, 0.5 * l0, g.tank_height)?;
-            if matches!(p.on, ProbeOn::Wall | ProbeOn::Wall2) && self.tank_face(p.x, p.y).is_none()
+            if matches!(p.on, ProbeOn::Wall | ProbeOn::Wall2) && self.wall_face(p.x, p.y).is_none()
             {
                 bail!(
-                    "`{}` = \"wall\" needs the centre ({}, {}) within l0/2 of exactly one tank face (x = 0, x = {}, y = 0)",
+                    "`{}` = \"wall\" needs the centre ({}, {}) within l0/2 of exactly one wall face (the tank's x = 0, x = {}, y = 0, or a side of a solid in `geometry.obstacles` / `geometry.polygons`)",
                     key("on"),
                     p.x,
                     p.y,

@@ -5,7 +5,7 @@ use crate::exit::{tag, Exit};
 use crate::measure::monitor::Samples;
 use crate::output::rows::FrontRow;
 use crate::reference::applies::Applicable;
-use crate::reference::{front, zhou};
+use crate::reference::{front, kleefsman, zhou};
 use anyhow::Result;
 use clap::Args;
 use std::path::PathBuf;
@@ -53,6 +53,7 @@ pub(super) fn compare(a: CompareArgs) -> Result<()> {
     let ap = Applicable::of(case.as_ref());
     print!("{}", ap.report());
     match (case.as_ref(), &ap.dry_column, &ap.stoker) {
+        (Some(case), _, _) if ap.kleefsman.is_ok() => spheric2(case, &rows, &a.dir)?,
         (Some(_), Ok(_), _) => dry(&rows, from, to)?,
         // A wet-bed run: the bore speed against Stoker (1957) where his solution holds.
         (Some(case), _, Ok(_)) => bore(case, &rows)?,
@@ -95,6 +96,24 @@ fn dry(rows: &[FrontRow], from: f64, to: f64) -> Result<()> {
         100.0 * c.mean_time_lead_vs_mm,
         c.mm_points
     );
+    Ok(())
+}
+
+/// Prints SPHERIC Test 2's gauges against the measurement, and when the run's water
+/// front reached the box (from then on the 2D section and the 3D experiment part).
+fn spheric2(case: &Case, rows: &[FrontRow], dir: &std::path::Path) -> Result<()> {
+    let samples = Samples::read(&dir.join("probes.csv"))?;
+    let gauges = kleefsman::compare(&samples).map_err(|e| tag(Exit::BadInput, e))?;
+    print!("{}", kleefsman::report(&gauges));
+    let face = case.geometry.obstacles[0].x;
+    let l = case.reference_width();
+    match rows.iter().find(|r| r.z_over_l * l >= face) {
+        Some(r) => println!(
+            "the run's water front reaches the box face (x = {face} m) at t = {:.3} s: after that the 2D section (a box across the tank) and the 3D experiment (a box across 40 % of it) are different flows",
+            r.t
+        ),
+        None => println!("the run's water front never reaches the box face (x = {face} m)"),
+    }
     Ok(())
 }
 

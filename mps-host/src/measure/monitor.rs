@@ -119,7 +119,7 @@ impl Monitor {
             faces: case
                 .probes
                 .iter()
-                .map(|p| case.tank_face(p.x, p.y))
+                .map(|p| case.wall_face(p.x, p.y))
                 .collect(),
             loads: case.wall_loads.clone(),
             gauges: case.gauges.clone(),

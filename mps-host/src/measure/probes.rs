@@ -329,7 +329,7 @@ mod tests {
     }
 
     #[test]
-    fn wall_probe_needs_a_centre_on_one_tank_face() {
+    fn wall_probe_needs_a_centre_on_one_wall_face() {
         let spec: ProbeSpec =
             toml::from_str("name = \"P2\"\nx = 3.22\ny = 0.16\nradius = 0.045\non = \"wall\"")
                 .unwrap();
@@ -349,9 +349,9 @@ mod tests {
         assert_eq!(plain.on, ProbeOn::Particles, "the default");
         case.probes[0] = spec;
         case.validate().unwrap();
-        assert_eq!(case.tank_face(3.22, 0.16), Some((0.0, 1.0)));
-        assert_eq!(case.tank_face(1.0, 0.0), Some((1.0, 0.0)));
-        assert_eq!(case.tank_face(0.0, 0.0), None, "a corner");
+        assert_eq!(case.wall_face(3.22, 0.16), Some((0.0, 1.0)));
+        assert_eq!(case.wall_face(1.0, 0.0), Some((1.0, 0.0)));
+        assert_eq!(case.wall_face(0.0, 0.0), None, "a corner");
         case.probes[0].x = 3.0;
         let e = case.validate().unwrap_err().to_string();
         assert!(e.contains("probe[0].on"), "{e}");

@@ -1,15 +1,15 @@
 //! The charts of one run, chosen by what its case can be compared with
 //! ([`Applicable`]): a dry column's front and height against Koshizuka & Oka and Martin
 //! & Moyce; a bore against Stoker in his valid window; Zhou's P2 and H1/H2 against the
-//! measurement and the VOF reference; and every case's probes, wall loads and gauges as
-//! time series.
+//! measurement and the VOF reference; SPHERIC Test 2's gauges against Kleefsman's
+//! measurement; and every case's probes, wall loads and gauges as time series.
 
 use super::charts::{Chart, Line, Style, MEASURED, NUMERICAL, RUN};
 use crate::case::Case;
 use crate::measure::monitor::{without_unit, Samples};
 use crate::output::rows::FrontRow;
 use crate::reference::applies::Applicable;
-use crate::reference::{self as refdata, front, zhou};
+use crate::reference::{self as refdata, front, kleefsman, zhou};
 use plotters::prelude::SeriesLabelPosition;
 
 /// What `mps plot` knows of a run.
@@ -51,6 +51,9 @@ pub fn figures(run: &RunData) -> Vec<(&'static str, Chart)> {
     }
     if let Some(s) = &run.samples {
         out.extend(time_series(s, &tag, ap.zhou.is_ok()));
+        if ap.kleefsman.is_ok() {
+            out.extend(kleefsman_gauges(s, &tag));
+        }
     }
     out
 }
@@ -293,10 +296,7 @@ fn time_series(s: &Samples, tag: &str, zhou_applies: bool) -> Vec<(&'static str,
     let shift = zhou_applies
         .then(|| zhou::compare(s, "P2").ok().map(|c| c.data_shift))
         .flatten();
-    let span = match (t.first(), t.last()) {
-        (Some(&a), Some(&b)) if b > a => (a, b),
-        _ => (0.0, 1.0),
-    };
+    let span = span_of(&t);
     let mut out = Vec::new();
     let mut probes = series(s, &t, "p_", true);
     if !probes.is_empty() {
@@ -324,4 +324,41 @@ fn time_series(s: &Samples, tag: &str, zhou_applies: bool) -> Vec<(&'static str,
         out.push(("gauges", time_chart(title, "h (m)", gauges, span)));
     }
     out
+}
+
+/// The time span of the samples `t` (`(0, 1)` when empty).
+fn span_of(t: &[f64]) -> (f64, f64) {
+    match (t.first(), t.last()) {
+        (Some(&a), Some(&b)) if b > a => (a, b),
+        _ => (0.0, 1.0),
+    }
+}
+
+/// SPHERIC Test 2: each gauge of the run against the measurement of Kleefsman et al.
+/// (2005), one chart per gauge.
+fn kleefsman_gauges(s: &Samples, tag: &str) -> Vec<(&'static str, Chart)> {
+    const STEMS: [&str; 4] = ["gauge_H1", "gauge_H2", "gauge_H3", "gauge_H4"];
+    let Some(t) = s.column("t") else {
+        return Vec::new();
+    };
+    let span = span_of(&t);
+    kleefsman::GAUGES
+        .iter()
+        .zip(STEMS)
+        .filter_map(|(&name, stem)| {
+            let h = s.column(&format!("h_{name}"))?;
+            let run = t.iter().copied().zip(h).collect();
+            let lines = vec![
+                Line::new(format!("{name}, this run"), run, RUN, Style::Line),
+                Line::new(
+                    format!("{name}, Kleefsman et al. (2005)"),
+                    refdata::kleefsman_heights(name),
+                    MEASURED,
+                    Style::Markers,
+                ),
+            ];
+            let title = format!("Water height at {name}: {tag}");
+            Some((stem, time_chart(title, "h (m)", lines, span)))
+        })
+        .collect()
 }

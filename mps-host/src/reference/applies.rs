@@ -7,6 +7,11 @@
 //! - Stoker (1957): a column released over a wet bed (`geometry.bed_depth > 0`).
 //! - Zhou et al. (1999) and Abdolmaleki et al. (2004): the MARIN tank, a column of
 //!   1.2 m x 0.6 m in a tank 3.22 m long, with the sensor `P2` and the gauges `H1`, `H2`.
+//! - Kleefsman et al. (2005), SPHERIC Test 2: the same tank with a column of
+//!   1.228 m x 0.55 m and the box obstacle, with the gauges `H1`-`H4`.
+//!
+//! The first three are for a tank without solids (`geometry.obstacles`,
+//! `geometry.polygons`); the last needs its box.
 
 use crate::case::Case;
 
@@ -22,6 +27,8 @@ pub struct Applicable {
     pub stoker: Verdict,
     /// Zhou's P2 pressure and H1/H2 depths, the VOF reference.
     pub zhou: Verdict,
+    /// SPHERIC Test 2's heights H1-H4.
+    pub kleefsman: Verdict,
 }
 
 /// `a` within a relative `tol` of `b`.
@@ -39,12 +46,23 @@ impl Applicable {
                 dry_column: Err(why.into()),
                 stoker: Err(why.into()),
                 zhou: Err(why.into()),
+                kleefsman: Err(why.into()),
             };
         };
+        let clear = |v: Verdict| {
+            match v {
+            Ok(_) if c.has_solids() => Err(
+                "it is for a tank without solids; this case has `geometry.obstacles` or `geometry.polygons`"
+                    .into(),
+            ),
+            v => v,
+        }
+        };
         Applicable {
-            dry_column: dry_column(c),
-            stoker: stoker(c),
-            zhou: zhou(c),
+            dry_column: clear(dry_column(c)),
+            stoker: clear(stoker(c)),
+            zhou: clear(zhou(c)),
+            kleefsman: kleefsman(c),
         }
     }
 
@@ -58,6 +76,7 @@ impl Applicable {
             ),
             ("Stoker (1957)", &self.stoker),
             ("Zhou et al. (1999), Abdolmaleki et al. (2004)", &self.zhou),
+            ("Kleefsman et al. (2005), SPHERIC Test 2", &self.kleefsman),
         ] {
             match v {
                 Ok(what) => out.push_str(&format!("applies: {name}: {what}\n")),
@@ -111,14 +130,21 @@ fn stoker(c: &Case) -> Verdict {
     ))
 }
 
+/// Whether `c` is the MARIN tank (3.22 m, dry floor) with a first column of about
+/// `width` x `height` (to a relative `tol`).
+fn marin_column(c: &Case, (width, height): (f64, f64), tol: f64) -> bool {
+    let g = &c.geometry;
+    let col = &g.columns[0];
+    near(g.tank_width, 3.22, 0.01)
+        && near(col.width, width, tol)
+        && near(col.height, height, tol)
+        && g.bed_depth == 0.0
+}
+
 fn zhou(c: &Case) -> Verdict {
     let g = &c.geometry;
     let col = &g.columns[0];
-    let marin = near(g.tank_width, 3.22, 0.01)
-        && near(col.width, 1.2, 0.01)
-        && near(col.height, 0.6, 0.01)
-        && g.bed_depth == 0.0;
-    if !marin {
+    if !marin_column(c, (1.2, 0.6), 0.01) {
         return Err(format!(
             "they are for the MARIN tank (column 1.2 m x 0.6 m, tank 3.22 m, dry floor); this case has a {} m x {} m column in a {} m tank",
             col.width, col.height, g.tank_width
@@ -139,9 +165,40 @@ fn zhou(c: &Case) -> Verdict {
     )
 }
 
+/// The upstream face of SPHERIC Test 2's box, from the back wall of the reservoir (m):
+/// 3.22 m - 0.8245 m in the experiment's frame.
+pub const KLEEFSMAN_BOX_FACE: f64 = 2.3955;
+
+fn kleefsman(c: &Case) -> Verdict {
+    let g = &c.geometry;
+    let tank = marin_column(c, (1.228, 0.55), 0.02);
+    let boxed = g.obstacles.len() == 1
+        && g.polygons.is_empty()
+        && (g.obstacles[0].x - KLEEFSMAN_BOX_FACE).abs() <= g.l0
+        && near(g.obstacles[0].width, 0.161, 0.05)
+        && near(g.obstacles[0].height, 0.161, 0.05);
+    if !tank || !boxed {
+        return Err(format!(
+            "it is for the MARIN tank of 3.22 m with a 1.228 m x 0.55 m column and one 0.161 m box whose upstream face is at x = {KLEEFSMAN_BOX_FACE} m (`mps cases --show kleefsman_2005_2d`)"
+        ));
+    }
+    let missing: Vec<&str> = super::kleefsman::GAUGES
+        .into_iter()
+        .filter(|n| !c.gauges.iter().any(|h| h.name == *n))
+        .collect();
+    if !missing.is_empty() {
+        return Err(format!("the case has no gauge {}", missing.join(", ")));
+    }
+    Ok("the heights H1-H4 against the measurement; in 2D the box spans the tank, so only the flow before the surge reaches it is the experiment's".into())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn k_case_obstacle() -> Vec<crate::case::ObstacleSpec> {
+        Case::load("kleefsman_2005_2d").unwrap().geometry.obstacles
+    }
 
     fn bundled(name: &str) -> Applicable {
         Applicable::of(Some(&Case::load(name).unwrap()))
@@ -170,6 +227,14 @@ mod tests {
         let z = bundled("zhou_1999");
         assert!(z.dry_column.is_err() && z.stoker.is_err() && z.zhou.is_ok());
         assert!(z.dry_column.unwrap_err().contains("H/L = 0.500"));
+        assert!(z.kleefsman.is_err());
+        let k = bundled("kleefsman_2005_2d");
+        assert!(k.dry_column.is_err() && k.stoker.is_err() && k.zhou.is_err());
+        assert!(k.kleefsman.is_ok());
+        let mut boxed = Case::load("dam_break_dry").unwrap();
+        boxed.geometry.obstacles = k_case_obstacle();
+        let b = Applicable::of(Some(&boxed));
+        assert!(b.dry_column.unwrap_err().contains("without solids"));
         let none = Applicable::of(None);
         assert!(none.dry_column.is_err() && none.stoker.is_err() && none.zhou.is_err());
     }

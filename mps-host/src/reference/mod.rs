@@ -2,10 +2,11 @@
 //! with their provenance headers, and compiled into the binary), read through one CSV
 //! reader into named selections that `mps compare` and `mps plot` share, and the
 //! comparisons against them: fronts and bores ([`front`]) and the Zhou et al. (1999)
-//! wall pressure ([`zhou`]).
+//! wall pressure ([`zhou`]), SPHERIC Test 2's heights ([`kleefsman`]).
 
 pub mod applies;
 pub mod front;
+pub mod kleefsman;
 pub mod zhou;
 
 use crate::output::csv::Table;
@@ -17,6 +18,7 @@ const ZHOU_P2: &str = include_str!("../../../cases/data/zhou_1999_p2.csv");
 const ZHOU_H1: &str = include_str!("../../../cases/data/zhou_1999_h1.csv");
 const ZHOU_H2: &str = include_str!("../../../cases/data/zhou_1999_h2.csv");
 const ABDOLMALEKI_P2: &str = include_str!("../../../cases/data/abdolmaleki_2004_p2.csv");
+const KLEEFSMAN: &str = include_str!("../../../cases/data/kleefsman_2005_heights.csv");
 
 /// Every bundled data file, `(file name, text)`, for the provenance checks.
 pub const FILES: &[(&str, &str)] = &[
@@ -27,6 +29,7 @@ pub const FILES: &[(&str, &str)] = &[
     ("zhou_1999_h1.csv", ZHOU_H1),
     ("zhou_1999_h2.csv", ZHOU_H2),
     ("abdolmaleki_2004_p2.csv", ABDOLMALEKI_P2),
+    ("kleefsman_2005_heights.csv", KLEEFSMAN),
 ];
 
 /// The `(x, y)` points of the columns named `x` and `y` of a bundled file, from the rows
@@ -105,6 +108,20 @@ pub fn zhou_h1() -> Vec<(f64, f64)> {
 /// Zhou et al. (1999): water depth at H2 `(t_s, h_m)`, 0.992 m from the downstream wall.
 pub fn zhou_h2() -> Vec<(f64, f64)> {
     curve("zhou_1999_h2.csv", ZHOU_H2, None, "t_s", "h_m")
+}
+
+/// Kleefsman et al. (2005), SPHERIC Test 2: the measured water height `(t_s, h_m)` at
+/// gauge `name` (`H1`..`H4`, the physical gauges; see the file's header for the column
+/// order and positions).
+pub fn kleefsman_heights(name: &str) -> Vec<(f64, f64)> {
+    let column = format!("{name}_m");
+    curve(
+        "kleefsman_2005_heights.csv",
+        KLEEFSMAN,
+        None,
+        "t_s",
+        &column,
+    )
 }
 
 /// The scales of the Abdolmaleki et al. (2004) file: `H` (m), `g` (m/s^2), `rho g H`

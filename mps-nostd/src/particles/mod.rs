@@ -1,8 +1,10 @@
 //! Particles (the paper's section 3.5): their kinds, the flag word each one carries, the
-//! borrowed view the models read, and the builders of the initial arrangement.
+//! borrowed view the models read, and the builders of the initial arrangement (the tank,
+//! fluid blocks and solid bodies).
 
 pub mod flags;
 pub mod geometry;
+pub mod solids;
 mod view;
 
 pub use view::{Points, View};

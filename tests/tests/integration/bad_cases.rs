@@ -65,6 +65,30 @@ const EXPECTED: &[(&str, &str)] = &[
     ("probe_unknown_key", "diameter"),
     ("wall_load_zero_length", "wall_load[0]"),
     ("gauge_outside_tank", "gauge[0].x"),
+    ("obstacle_outside_tank", "geometry.obstacles[0].width"),
+    ("obstacle_thinner_than_l0", "geometry.obstacles[0].width"),
+    (
+        "obstacles_overlap",
+        "`geometry.obstacles[0]` and `geometry.obstacles[1]` overlap",
+    ),
+    (
+        "obstacle_over_column",
+        "geometry.columns[0]` lies inside the solids",
+    ),
+    ("obstacle_with_mirror", "model.boundary"),
+    ("obstacle_under_gate", "geometry.gate"),
+    ("polygon_crosses_itself", "must not cross itself"),
+    ("polygon_two_points", "geometry.polygons[0].points"),
+    ("polygon_outside_tank", "geometry.polygons[0].points[1][0]"),
+    (
+        "polygon_holds_no_node",
+        "`geometry.polygons[0]` holds no lattice node",
+    ),
+    ("polygon_unknown_key", "vertices"),
+    (
+        "polygon_overlaps_obstacle",
+        "`geometry.obstacles[0]` and `geometry.polygons[0]` overlap",
+    ),
 ];
 
 fn corpus_dir() -> PathBuf {

@@ -8,6 +8,8 @@
 //!   pressure on the fields they are exact for;
 //! - [`validation`], [`gate_and_mirror`], [`zhou`], [`noise`]: validation against data
 //!   and reference solutions at coarse resolutions;
+//! - [`solids`]: obstacles and polygons in the tank, from particles to resting water
+//!   and the SPHERIC Test 2 section;
 //! - [`bad_cases`]: the corpus of bad case files and random mutations of a good one.
 
 mod bad_cases;
@@ -18,5 +20,6 @@ mod higher_order;
 mod noise;
 mod physics;
 mod ppe;
+mod solids;
 mod validation;
 mod zhou;

@@ -1,0 +1,162 @@
+//! The solid bodies of a case ([`super::solids`]): the core's [`Solids`], their faces
+//! (for wall probes) and their checks against the tank, the columns and the moving walls.
+
+use super::range::{num, within};
+use super::solids::{check_polygon, nodes_in};
+use super::Case;
+use anyhow::{bail, Result};
+use mps_nostd::{Solid, Solids};
+
+impl Case {
+    /// Whether the case has obstacles or polygons.
+    pub fn has_solids(&self) -> bool {
+        !self.geometry.obstacles.is_empty() || !self.geometry.polygons.is_empty()
+    }
+
+    /// The solid bodies, obstacles first, then polygons, with the key each comes from.
+    pub fn solid_bodies(&self) -> Vec<(String, Solid<'_>)> {
+        let g = &self.geometry;
+        let boxes = g.obstacles.iter().enumerate().map(|(k, o)| {
+            let solid = Solid::Rect {
+                x0: o.x,
+                y0: o.y,
+                x1: o.x + o.width,
+                y1: o.y + o.height,
+            };
+            (format!("geometry.obstacles[{k}]"), solid)
+        });
+        let polys = g.polygons.iter().enumerate().map(|(k, p)| {
+            let solid = Solid::Polygon(&p.points);
+            (format!("geometry.polygons[{k}]"), solid)
+        });
+        boxes.chain(polys).collect()
+    }
+
+    /// Runs `f` with the core's view of the case's solids.
+    pub fn with_solids<R>(&self, f: impl FnOnce(&Solids) -> R) -> R {
+        let bodies: Vec<Solid> = self.solid_bodies().into_iter().map(|(_, s)| s).collect();
+        let g = &self.geometry;
+        f(&Solids {
+            bodies: &bodies,
+            tank: [g.tank_width, g.tank_height],
+            l0: g.l0,
+        })
+    }
+
+    /// The wall faces of the solids as segments `[x0, y0, x1, y1]`: an obstacle's four
+    /// sides, a polygon's edges.
+    pub fn solid_faces(&self) -> Vec<[f64; 4]> {
+        let mut v = Vec::new();
+        for (_, s) in self.solid_bodies() {
+            match s {
+                Solid::Rect { x0, y0, x1, y1 } => v.extend([
+                    [x0, y0, x1, y0],
+                    [x1, y0, x1, y1],
+                    [x1, y1, x0, y1],
+                    [x0, y1, x0, y0],
+                ]),
+                Solid::Polygon(p) => {
+                    for (k, a) in p.iter().enumerate() {
+                        let b = p[(k + 1) % p.len()];
+                        v.push([a[0], a[1], b[0], b[1]]);
+                    }
+                }
+            }
+        }
+        v
+    }
+
+    /// Every check of the solids (the message names the key): inside the tank, thick
+    /// enough to hold a particle, polygons simple and not degenerate, no two solids
+    /// overlapping, none under the gate or a settling holder, walls of particles.
+    pub(super) fn validate_solids(&self) -> Result<()> {
+        if !self.has_solids() {
+            return Ok(());
+        }
+        let g = &self.geometry;
+        if self.mirror() {
+            bail!("`geometry.obstacles` and `geometry.polygons` are walls of particles: they need `model.boundary = \"dummy\"` (mirror walls, eq. 16, are the tank's planes only)");
+        }
+        if g.initial.is_some() {
+            bail!("`geometry.obstacles` and `geometry.polygons` are not built when `geometry.initial` gives the particles: put the solids' particles in the `.prof` file instead");
+        }
+        let (w, h) = (g.tank_width, g.tank_height);
+        for (k, o) in g.obstacles.iter().enumerate() {
+            let key = |f: &str| format!("geometry.obstacles[{k}].{f}");
+            within(&key("x"), o.x, 0.0, w)?;
+            within(&key("y"), o.y, 0.0, h)?;
+            within(&key("width"), o.width, g.l0, w - o.x)?;
+            within(&key("height"), o.height, g.l0, h - o.y)?;
+        }
+        for (k, p) in g.polygons.iter().enumerate() {
+            check_polygon(&format!("geometry.polygons[{k}]"), &p.points, w, h, g.l0)?;
+        }
+        self.check_nodes()?;
+        self.check_clear_of_moving_walls()
+    }
+
+    /// Every solid owns at least one lattice node, no node lies in two solids, and
+    /// every column keeps at least one fluid node.
+    fn check_nodes(&self) -> Result<()> {
+        let bodies = self.solid_bodies();
+        let l0 = self.geometry.l0;
+        for (k, (key, s)) in bodies.iter().enumerate() {
+            let mut owned = 0usize;
+            for (x, y) in nodes_in(s.bounds(), l0) {
+                if !s.contains(x, y) {
+                    continue;
+                }
+                owned += 1;
+                if let Some((other, _)) = bodies[..k].iter().find(|(_, t)| t.contains(x, y)) {
+                    bail!(
+                        "`{other}` and `{key}` overlap (both hold the lattice node ({}, {})): solids may touch but not overlap",
+                        num(x),
+                        num(y)
+                    );
+                }
+            }
+            if owned == 0 {
+                bail!("`{key}` holds no lattice node of spacing geometry.l0 = {l0}: it is thinner than l0 and would be no wall");
+            }
+        }
+        let occupied = |x: f64, y: f64| bodies.iter().any(|(_, s)| s.contains(x, y));
+        for (k, c) in self.geometry.columns.iter().enumerate() {
+            let b = [c.x, c.y, c.x + c.width, c.y + c.height];
+            if nodes_in(b, l0).all(|(x, y)| occupied(x, y)) {
+                bail!("`geometry.columns[{k}]` lies inside the solids: it leaves no room for a single fluid particle");
+            }
+        }
+        Ok(())
+    }
+
+    /// No solid under the gate or a settling holder (walls that move through it).
+    fn check_clear_of_moving_walls(&self) -> Result<()> {
+        let g = &self.geometry;
+        let mut moving = Vec::new();
+        if let (Some(gate), Some(t), Some(h)) = (&g.gate, self.gate_thickness(), self.gate_height())
+        {
+            moving.push(("geometry.gate", [gate.x, 0.0, gate.x + t, h]));
+        }
+        let t = self.holder_rows() as f64 * g.l0;
+        for (x, fluid_left) in self.holders() {
+            let (a, b) = if fluid_left { (x, x + t) } else { (x - t, x) };
+            moving.push((
+                "the holder a settling column (`time.settle`) stands behind",
+                [a, 0.0, b, g.tank_height],
+            ));
+        }
+        for (key, s) in self.solid_bodies() {
+            let [x0, y0, x1, y1] = s.bounds();
+            for (what, m) in &moving {
+                if x0 < m[2] && x1 > m[0] && y0 < m[3] && y1 > m[1] {
+                    bail!(
+                        "`{key}` reaches into {what} (x in [{}, {}]): a moving wall may not pass through a solid",
+                        num(m[0]),
+                        num(m[2])
+                    );
+                }
+            }
+        }
+        Ok(())
+    }
+}

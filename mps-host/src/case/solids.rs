@@ -1,0 +1,114 @@
+//! `[[geometry.obstacles]]` and `[[geometry.polygons]]`: the schema of the solid bodies
+//! in the tank and the checks of their shapes. The case's use of them (the core's
+//! [`mps_nostd::Solids`], their faces, the checks against the rest of the case) is in
+//! `bodies.rs`.
+
+use super::range::{num, within};
+use anyhow::{bail, Result};
+use serde::{Deserialize, Serialize};
+
+/// Most vertices a polygon may have.
+pub const MAX_VERTICES: usize = 10_000;
+
+/// `[[geometry.obstacles]]`: a solid rectangle (a box in 2D) standing in the tank.
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct ObstacleSpec {
+    /// Left edge (m).
+    pub x: f64,
+    /// Bottom edge (m).
+    pub y: f64,
+    /// Width (m).
+    pub width: f64,
+    /// Height (m).
+    pub height: f64,
+}
+
+/// `[[geometry.polygons]]`: a solid bounded by the closed polyline through `points`
+/// (the last point joins the first): a sloped bed, a breakwater, a wall of any shape.
+#[derive(Clone, Debug, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct PolygonSpec {
+    /// Vertices `[x, y]` (m), in order around the solid.
+    pub points: Vec<[f64; 2]>,
+}
+
+/// The lattice nodes `((i + 1/2) l0, (j + 1/2) l0)` in the box `[x0, y0, x1, y1]`.
+pub(super) fn nodes_in(b: [f64; 4], l0: f64) -> impl Iterator<Item = (f64, f64)> {
+    let cell = |c: f64| (c / l0).floor() as i64;
+    let (i0, i1, j0, j1) = (cell(b[0]), cell(b[2]), cell(b[1]), cell(b[3]));
+    let node = move |i: i64| (i as f64 + 0.5) * l0;
+    (j0..=j1)
+        .flat_map(move |j| (i0..=i1).map(move |i| (node(i), node(j))))
+        .filter(move |&(x, y)| x >= b[0] && x <= b[2] && y >= b[1] && y <= b[3])
+}
+
+/// A polygon is 3 to [`MAX_VERTICES`] finite points inside the tank, encloses at least
+/// `l0^2`, and no two of its edges cross.
+pub(super) fn check_polygon(key: &str, p: &[[f64; 2]], w: f64, h: f64, l0: f64) -> Result<()> {
+    if p.len() < 3 || p.len() > MAX_VERTICES {
+        bail!(
+            "`{key}.points` has {} points: a polygon needs 3 to {MAX_VERTICES}",
+            p.len()
+        );
+    }
+    for (k, v) in p.iter().enumerate() {
+        within(&format!("{key}.points[{k}][0]"), v[0], 0.0, w)?;
+        within(&format!("{key}.points[{k}][1]"), v[1], 0.0, h)?;
+    }
+    let n = p.len();
+    for a in 0..n {
+        for b in a + 1..n {
+            let adjacent = b == a + 1 || (a == 0 && b == n - 1);
+            if !adjacent && crosses(p[a], p[(a + 1) % n], p[b], p[(b + 1) % n]) {
+                bail!(
+                    "`{key}.points`: edge {a}-{} crosses edge {b}-{}: the polygon must not cross itself",
+                    (a + 1) % n,
+                    (b + 1) % n
+                );
+            }
+        }
+    }
+    let area = 0.5
+        * (0..n)
+            .map(|k| {
+                let (a, b) = (p[k], p[(k + 1) % n]);
+                a[0] * b[1] - b[0] * a[1]
+            })
+            .sum::<f64>();
+    if area.abs() < l0 * l0 {
+        bail!(
+            "`{key}.points` enclose {} m^2: less than l0^2 = {} m^2 (points on one line?)",
+            num(area.abs()),
+            num(l0 * l0)
+        );
+    }
+    Ok(())
+}
+
+/// Whether segments `ab` and `cd` share a point.
+fn crosses(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> bool {
+    let orient = |p: [f64; 2], q: [f64; 2], r: [f64; 2]| {
+        let v = (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]);
+        v.partial_cmp(&0.0).map_or(0, |o| o as i32)
+    };
+    let on = |p: [f64; 2], q: [f64; 2], r: [f64; 2]| {
+        r[0] >= p[0].min(q[0])
+            && r[0] <= p[0].max(q[0])
+            && r[1] >= p[1].min(q[1])
+            && r[1] <= p[1].max(q[1])
+    };
+    let (o1, o2, o3, o4) = (
+        orient(a, b, c),
+        orient(a, b, d),
+        orient(c, d, a),
+        orient(c, d, b),
+    );
+    if o1 != o2 && o3 != o4 {
+        return true;
+    }
+    (o1 == 0 && on(a, b, c))
+        || (o2 == 0 && on(a, b, d))
+        || (o3 == 0 && on(c, d, a))
+        || (o4 == 0 && on(c, d, b))
+}

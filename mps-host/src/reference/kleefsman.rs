@@ -1,0 +1,151 @@
+//! SPHERIC Test 2 (Kleefsman et al. 2005, the MARIN dam break with a box obstacle): a
+//! run's water heights H1-H4 (`probes.csv`) against the measurement.
+//!
+//! Per gauge: the arrival of the surge, the first time the depth reaches
+//! [`ARRIVAL_DEPTH_M`] (measured and run alike; a gauge that starts wet, H4 in the
+//! reservoir, has none), and the mean absolute height error `mean |h_run - h_measured|`
+//! at the measurement's samples (100 Hz) over the first 2 s and over 6 s (or the run's
+//! end, if sooner), also as a share of the gauge's highest measured height over the same
+//! window.
+
+use super::{interpolate, kleefsman_heights};
+use crate::measure::monitor::Samples;
+use anyhow::{Context, Result};
+
+/// The depth (m) whose first crossing is the surge's arrival at a gauge: above the dry
+/// gauges' offset (0.1-0.5 mm) and above a few droplets at the spacings run.
+pub const ARRIVAL_DEPTH_M: f64 = 0.01;
+
+/// The gauges, as named in the data file and in the bundled cases.
+pub const GAUGES: [&str; 4] = ["H1", "H2", "H3", "H4"];
+
+/// The windows of the mean absolute error (s from the release).
+pub const WINDOWS_S: [f64; 2] = [2.0, 6.0];
+
+/// One gauge of a run against the measurement.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GaugeComparison {
+    /// `H1`..`H4`.
+    pub name: &'static str,
+    /// Measured arrival (s), `None` for a gauge that starts wet.
+    pub arrival_measured: Option<f64>,
+    /// The run's arrival (s), `None` if it never comes (or the gauge starts wet).
+    pub arrival_run: Option<f64>,
+    /// Per window of [`WINDOWS_S`]: `(end used, mean |error| (m), highest measured (m))`;
+    /// the end is cut to the run's last sample.
+    pub errors: Vec<(f64, f64, f64)>,
+}
+
+/// The first time of `(ts, hs)` at which the depth reaches the arrival level, if the
+/// series starts below it.
+fn arrival(ts: &[f64], hs: &[f64]) -> Option<f64> {
+    if hs.first().is_none_or(|&h| h >= ARRIVAL_DEPTH_M) {
+        return None;
+    }
+    ts.iter()
+        .zip(hs)
+        .find(|(_, &h)| h >= ARRIVAL_DEPTH_M)
+        .map(|(&t, _)| t)
+}
+
+/// Compares the gauges `h_H1` .. `h_H4` of a run's samples with the measurement.
+pub fn compare(samples: &Samples) -> Result<Vec<GaugeComparison>> {
+    let t = samples
+        .column("t")
+        .context("probes.csv has no `t` column")?;
+    let end = t.last().copied().unwrap_or(0.0);
+    GAUGES
+        .iter()
+        .map(|&name| {
+            let h = samples
+                .column(&format!("h_{name}"))
+                .with_context(|| format!("probes.csv has no gauge {name} (column `h_{name}_m`)"))?;
+            let (mt, mh): (Vec<f64>, Vec<f64>) = kleefsman_heights(name).into_iter().unzip();
+            let errors = WINDOWS_S
+                .iter()
+                .map(|&w| {
+                    let to = w.min(end);
+                    let (mut sum, mut n, mut peak) = (0.0, 0usize, 0.0f64);
+                    for (&tm, &hm) in mt.iter().zip(&mh).filter(|(&tm, _)| tm <= to) {
+                        if let Some(hr) = interpolate(&t, &h, tm) {
+                            sum += (hr - hm).abs();
+                            n += 1;
+                            peak = peak.max(hm);
+                        }
+                    }
+                    (to, if n > 0 { sum / n as f64 } else { f64::NAN }, peak)
+                })
+                .collect();
+            Ok(GaugeComparison {
+                name,
+                arrival_measured: arrival(&mt, &mh),
+                arrival_run: arrival(&t, &h),
+                errors,
+            })
+        })
+        .collect()
+}
+
+/// The comparison as `mps compare` prints it: one line per gauge.
+pub fn report(gauges: &[GaugeComparison]) -> String {
+    let fmt = |a: Option<f64>| a.map_or("-".to_string(), |t| format!("{t:.3} s"));
+    let mut out = format!(
+        "SPHERIC Test 2 heights (Kleefsman et al. 2005); arrival: depth >= {ARRIVAL_DEPTH_M} m\n"
+    );
+    for g in gauges {
+        let lag = match (g.arrival_run, g.arrival_measured) {
+            (Some(r), Some(m)) => format!(" ({:+.3} s)", r - m),
+            _ => String::new(),
+        };
+        out.push_str(&format!(
+            "{}: arrival {} (measured {}){lag}",
+            g.name,
+            fmt(g.arrival_run),
+            fmt(g.arrival_measured)
+        ));
+        for &(to, err, peak) in &g.errors {
+            out.push_str(&format!(
+                "; mean |h - h_measured| on [0, {to:.2}] s: {:.4} m = {:.1} % of its peak {peak:.3} m",
+                err,
+                100.0 * err / peak
+            ));
+        }
+        out.push('\n');
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The measurement compared with itself: no error, the same arrivals.
+    #[test]
+    fn the_measurement_against_itself_is_exact() {
+        let columns = ["t_s", "h_H1_m", "h_H2_m", "h_H3_m", "h_H4_m"];
+        let series: Vec<Vec<(f64, f64)>> = GAUGES.iter().map(|g| kleefsman_heights(g)).collect();
+        let rows = (0..series[0].len())
+            .map(|k| {
+                let mut r = vec![series[0][k].0];
+                r.extend(series.iter().map(|s| s[k].1));
+                r
+            })
+            .collect();
+        let s = Samples {
+            columns: columns.iter().map(|c| c.to_string()).collect(),
+            rows,
+        };
+        let c = compare(&s).unwrap();
+        for g in &c {
+            assert_eq!(g.arrival_run, g.arrival_measured, "{}", g.name);
+            for &(_, err, peak) in &g.errors {
+                assert!(err.abs() < 1e-12 && peak > 0.05, "{}: {err} {peak}", g.name);
+            }
+        }
+        // The wetting order of the data file's header: H3 first, H1 last; H4 starts wet.
+        let at = |n: &str| c.iter().find(|g| g.name == n).unwrap().arrival_measured;
+        assert!(at("H4").is_none());
+        assert!(at("H3").unwrap() < at("H2").unwrap() && at("H2").unwrap() < at("H1").unwrap());
+        assert!(report(&c).contains("H2: arrival"));
+    }
+}
