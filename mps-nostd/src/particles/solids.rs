@@ -209,7 +209,7 @@ mod tests {
         // (2 x 2 x 4); dummies: the next ring, rows 3-4 from the top (2 x 6) and columns
         // 3-4 on each side below (2 x 2 x 2); the 2 x 2 core is deeper than 4 layers.
         assert_eq!(count, [0, 20 + 16, 12 + 8]);
-        let close = |a: f64, e: f64| (a - e).abs() < 1e-12;
+        let close = |a: f64, e: f64| libm::fabs(a - e) < 1e-12;
         assert!(close(b[0], 1.05) && close(b[1], 0.05) && close(b[2], 1.95) && close(b[3], 0.55));
     }
 
