@@ -64,7 +64,7 @@ pub struct ResumeArgs {
 /// `--threads N`.
 #[derive(Debug, Args)]
 pub struct ThreadsArg {
-    /// Threads for the per-particle phases (default: the machine's cores from 10 000
+    /// Threads for the per-particle phases (default: the machine's cores from 4 000
     /// particles on, else 1); the results are the same bits for any number.
     #[arg(long, value_name = "N", allow_negative_numbers = true)]
     threads: Option<i64>,

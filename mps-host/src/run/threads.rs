@@ -5,7 +5,7 @@ use anyhow::{Context, Result};
 use mps_nostd::Executor;
 
 /// The particle count from which a run uses every core by default.
-pub const AUTO_MIN_PARTICLES: usize = 10_000;
+pub const AUTO_MIN_PARTICLES: usize = 4_000;
 
 /// `--threads N`: a rayon pool of `N` threads, or the calling thread alone for 1.
 pub struct Threads {
