@@ -63,7 +63,7 @@ impl Build {
 /// One input file of a run and its hash.
 #[derive(Clone, Debug, Serialize)]
 pub struct Input {
-    /// What it was to the run: `case`, `initial`, `checkpoint`.
+    /// What it was to the run: `case`, `initial`, `polygon`, `checkpoint`.
     pub role: String,
     /// The path as given, or `bundled:NAME` for a bundled case.
     pub path: String,
@@ -105,13 +105,20 @@ pub fn case_input(spec: &str) -> Option<Input> {
         .map(|(n, text)| Input::of_bytes("case", &format!("bundled:{n}"), text.as_bytes()))
 }
 
-/// The inputs of a run of `case` besides its case file: its `geometry.initial` file.
-pub fn initial_input(case: &crate::case::Case) -> anyhow::Result<Option<Input>> {
-    case.geometry
-        .initial
-        .as_deref()
-        .map(|p| Input::of_file("initial", Path::new(p)))
-        .transpose()
+/// The inputs of a run of `case` besides its case file: its `geometry.initial` file and
+/// the files its polygons were read from.
+pub fn case_files(case: &crate::case::Case) -> anyhow::Result<Vec<Input>> {
+    let g = &case.geometry;
+    let initial = g.initial.iter().map(|p| ("initial", Path::new(p.as_str())));
+    let polygons = g
+        .polygons
+        .iter()
+        .filter_map(|p| p.read_from.as_deref())
+        .map(|p| ("polygon", p));
+    initial
+        .chain(polygons)
+        .map(|(role, p)| Input::of_file(role, p))
+        .collect()
 }
 
 /// SHA-256 of `bytes` as lower-case hex.

@@ -55,8 +55,15 @@ impl Case {
     }
 
     /// Parses a case from TOML text with `key=value` overrides applied first (see
-    /// [`apply_override`]), then checks it.
+    /// [`apply_override`]), then checks it. Files it names are relative to the current
+    /// folder.
     pub fn from_toml_with(text: &str, sets: &[String]) -> Result<Self> {
+        Self::from_toml_in(text, sets, Path::new("."))
+    }
+
+    /// [`Case::from_toml_with`] for a case whose files (`geometry.polygons[].file`) are
+    /// relative to `base`.
+    fn from_toml_in(text: &str, sets: &[String], base: &Path) -> Result<Self> {
         let mut table: toml::Table = text.parse().map_err(|e: toml::de::Error| {
             anyhow::anyhow!("{}", e.message())
                 .context(format!("TOML syntax {}", line_of(text, e.span())))
@@ -64,7 +71,7 @@ impl Case {
         for set in sets {
             apply_override(&mut table, set)?;
         }
-        let case: Case =
+        let mut case: Case =
             serde_path_to_error::deserialize(toml::Value::Table(table)).map_err(|e| {
                 let path = e.path().to_string();
                 // The TOML value's own error ends in "in `table`": the path says it.
@@ -76,6 +83,9 @@ impl Case {
                     anyhow::anyhow!("`{path}`: {inner}")
                 }
             })?;
+        for (k, p) in case.geometry.polygons.iter_mut().enumerate() {
+            p.load_file(&format!("geometry.polygons[{k}]"), base)?;
+        }
         case.validate()?;
         Ok(case)
     }
@@ -91,10 +101,10 @@ impl Case {
         if path.is_file() {
             let text = std::fs::read_to_string(path)
                 .with_context(|| format!("reading {}", path.display()))?;
-            let mut case = Case::from_toml_with(&text, sets)
+            let base = path.parent().unwrap_or(Path::new("."));
+            let mut case = Case::from_toml_in(&text, sets, base)
                 .with_context(|| format!("in case file {}", path.display()))?;
             if let Some(initial) = &case.geometry.initial {
-                let base = path.parent().unwrap_or(Path::new("."));
                 let full = std::path::absolute(base.join(initial))
                     .with_context(|| format!("resolving `geometry.initial` = {initial}"))?;
                 case.geometry.initial = Some(full.to_string_lossy().into_owned());

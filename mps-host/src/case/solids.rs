@@ -4,8 +4,10 @@
 //! `bodies.rs`.
 
 use super::range::{num, within};
-use anyhow::{bail, Result};
+use crate::output::csv::Table;
+use anyhow::{bail, Context, Result};
 use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
 
 /// Most vertices a polygon may have.
 pub const MAX_VERTICES: usize = 10_000;
@@ -26,11 +28,52 @@ pub struct ObstacleSpec {
 
 /// `[[geometry.polygons]]`: a solid bounded by the closed polyline through `points`
 /// (the last point joins the first): a sloped bed, a breakwater, a wall of any shape.
+/// The vertices are given inline or in a CSV `file` (columns `x`, `y` or `x_m`, `y_m`;
+/// `#` comments), which [`PolygonSpec::load_file`] reads into `points` when the case
+/// is loaded.
 #[derive(Clone, Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct PolygonSpec {
     /// Vertices `[x, y]` (m), in order around the solid.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub points: Vec<[f64; 2]>,
+    /// A CSV file of the vertices, relative to the case file.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub file: Option<String>,
+    /// The file the points were read from (absolute), for the run's provenance.
+    #[serde(skip)]
+    pub read_from: Option<PathBuf>,
+}
+
+impl PolygonSpec {
+    /// Reads `file` (relative to `base`) into `points` and clears it, so that the case
+    /// written with a run holds its vertices inline; `key` names the polygon. A polygon
+    /// must have exactly one of `points` and `file`.
+    pub fn load_file(&mut self, key: &str, base: &Path) -> Result<()> {
+        let Some(file) = self.file.take() else {
+            return Ok(());
+        };
+        if !self.points.is_empty() {
+            bail!("`{key}` has both `points` and `file`: give one of them");
+        }
+        let path = std::path::absolute(base.join(&file))
+            .with_context(|| format!("resolving `{key}.file` = {file}"))?;
+        let read = || -> Result<Vec<[f64; 2]>> {
+            let mut text = std::fs::read_to_string(&path)
+                .with_context(|| format!("reading {}", path.display()))?;
+            // A hand-written file may end without a newline: its last vertex counts.
+            if !text.ends_with('\n') {
+                text.push('\n');
+            }
+            let t = Table::parse(&text, &path.display().to_string())?;
+            let xs = t.numbers_of(&["x", "x_m"])?;
+            let ys = t.numbers_of(&["y", "y_m"])?;
+            Ok(xs.into_iter().zip(ys).map(|(x, y)| [x, y]).collect())
+        };
+        self.points = read().with_context(|| format!("`{key}.file` = {file}"))?;
+        self.read_from = Some(path);
+        Ok(())
+    }
 }
 
 /// The lattice nodes `((i + 1/2) l0, (j + 1/2) l0)` in the box `[x0, y0, x1, y1]`.
@@ -46,6 +89,9 @@ pub(super) fn nodes_in(b: [f64; 4], l0: f64) -> impl Iterator<Item = (f64, f64)>
 /// A polygon is 3 to [`MAX_VERTICES`] finite points inside the tank, encloses at least
 /// `l0^2`, and no two of its edges cross.
 pub(super) fn check_polygon(key: &str, p: &[[f64; 2]], w: f64, h: f64, l0: f64) -> Result<()> {
+    if p.is_empty() {
+        bail!("`{key}` has no vertices: give `points = [[x, y], ...]` or `file = \"PATH.csv\"`");
+    }
     if p.len() < 3 || p.len() > MAX_VERTICES {
         bail!(
             "`{key}.points` has {} points: a polygon needs 3 to {MAX_VERTICES}",

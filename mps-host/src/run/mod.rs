@@ -44,7 +44,8 @@ pub struct RunOptions {
     /// Delete output files in `out` that no mps manifest lists instead of refusing.
     pub force: bool,
     /// The input files given on the command line (the case file), hashed into the
-    /// summary; the `.prof` file of `geometry.initial` is added by the run.
+    /// summary; the `.prof` file of `geometry.initial` and the polygon files are added by
+    /// the run.
     pub inputs: Vec<Input>,
     /// Threads for the per-particle phases; `None`: every core from
     /// [`threads::AUTO_MIN_PARTICLES`] particles on, else one. The results are the same
@@ -103,7 +104,7 @@ pub fn run(case: &Case, opts: &RunOptions) -> Result<Outcome> {
         None => (None, None),
     };
     let mut inputs = opts.inputs.clone();
-    inputs.extend(provenance::initial_input(&case)?);
+    inputs.extend(provenance::case_files(&case)?);
     let setup = Setup {
         provenance: Provenance::now(inputs),
         threads: threads::Threads::for_run(opts.threads, s.len())?,
@@ -268,7 +269,7 @@ pub fn resume(dir: &Path, opts: &ResumeOptions) -> Result<Outcome> {
             );
         }
         let mut inputs = vec![Input::of_file("checkpoint", path)?];
-        inputs.extend(provenance::initial_input(&case)?);
+        inputs.extend(provenance::case_files(&case)?);
         let setup = Setup {
             provenance: Provenance::now(inputs),
             threads: threads::Threads::for_run(opts.threads, s.len())?,

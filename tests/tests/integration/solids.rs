@@ -179,3 +179,52 @@ fn spheric_test_2_section_reaches_the_upstream_gauges_on_time() {
     let (_, err, peak) = g("H4").errors[0];
     assert!(err < 0.05 * peak, "H4: mean error {err} m of {peak} m");
 }
+
+/// A bed profile read from a CSV file next to the case (comments, unit headers, no
+/// final newline), inlined into the case, hashed into the run's inputs; bad files are
+/// refused naming the key and the file.
+#[test]
+fn a_polygon_is_read_from_a_csv_file_beside_the_case() {
+    let dir = std::env::temp_dir().join(format!("mps-polygon-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let bed = "# a beach, 1 in 5\nx_m,y_m\n0.2,0.0\n0.6,0.0\n0.6,0.08";
+    std::fs::write(dir.join("bed.csv"), bed).unwrap();
+    let text = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../cases/dam_break_dry.toml"),
+    )
+    .unwrap();
+    let write = |extra: &str| {
+        let path = dir.join("case.toml");
+        std::fs::write(&path, format!("{text}\n{extra}")).unwrap();
+        Case::load(path.to_str().unwrap())
+    };
+    let case = write("[[geometry.polygons]]\nfile = \"bed.csv\"\n").unwrap();
+    let poly = &case.geometry.polygons[0];
+    assert_eq!(poly.points, [[0.2, 0.0], [0.6, 0.0], [0.6, 0.08]]);
+    assert!(poly.file.is_none(), "the points are inlined");
+    let inputs = mps_host::provenance::case_files(&case).unwrap();
+    assert_eq!(inputs.len(), 1);
+    assert_eq!(inputs[0].role, "polygon");
+    assert_eq!(inputs[0].bytes, bed.len() as u64);
+    let shown = toml::to_string(&case).unwrap();
+    assert!(
+        shown.contains("points") && !shown.contains("bed.csv"),
+        "{shown}"
+    );
+    assert!(case.counts().wall > Case::load("dam_break_dry").unwrap().counts().wall);
+    let err = |extra: &str| format!("{:#}", write(extra).unwrap_err());
+    let missing = err("[[geometry.polygons]]\nfile = \"none.csv\"\n");
+    assert!(
+        missing.contains("geometry.polygons[0].file") && missing.contains("none.csv"),
+        "{missing}"
+    );
+    let both = err("[[geometry.polygons]]\nfile = \"bed.csv\"\npoints = [[0.2, 0.0], [0.6, 0.0], [0.6, 0.1]]\n");
+    assert!(both.contains("both `points` and `file`"), "{both}");
+    std::fs::write(dir.join("bad.csv"), "x,z\n0.2,0\n0.6,0\n0.6,0.1\n").unwrap();
+    let column = err("[[geometry.polygons]]\nfile = \"bad.csv\"\n");
+    assert!(column.contains("no column y or y_m"), "{column}");
+    let neither = err("[[geometry.polygons]]\n");
+    assert!(neither.contains("has no vertices"), "{neither}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
