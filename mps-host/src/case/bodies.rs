@@ -129,13 +129,14 @@ impl Case {
         Ok(())
     }
 
-    /// No solid under the gate or a settling holder (walls that move through it).
+    /// No solid in the gate's path (from the floor to its top once lifted) or under a
+    /// settling holder: walls that move may not pass through a solid.
     fn check_clear_of_moving_walls(&self) -> Result<()> {
         let g = &self.geometry;
         let mut moving = Vec::new();
         if let (Some(gate), Some(t), Some(h)) = (&g.gate, self.gate_thickness(), self.gate_height())
         {
-            moving.push(("geometry.gate", [gate.x, 0.0, gate.x + t, h]));
+            moving.push(("geometry.gate", [gate.x, 0.0, gate.x + t, h + gate.lift]));
         }
         let t = self.holder_rows() as f64 * g.l0;
         for (x, fluid_left) in self.holders() {
