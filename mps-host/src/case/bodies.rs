@@ -2,10 +2,11 @@
 //! (for wall probes) and their checks against the tank, the columns and the moving walls.
 
 use super::range::{num, within};
-use super::solids::{check_polygon, nodes_in};
+use super::solids::check_polygon;
 use super::Case;
 use anyhow::{bail, Result};
-use mps_nostd::{Solid, Solids};
+use mps_nostd::particles::solids::node;
+use mps_nostd::{geometry, Solid, Solids};
 
 impl Case {
     /// Whether the case has obstacles or polygons.
@@ -102,7 +103,8 @@ impl Case {
         let l0 = self.geometry.l0;
         for (k, (key, s)) in bodies.iter().enumerate() {
             let mut owned = 0usize;
-            for (x, y) in nodes_in(s.bounds(), l0) {
+            for (i, j) in s.cells(l0) {
+                let (x, y) = (node(i, l0), node(j, l0));
                 if !s.contains(x, y) {
                     continue;
                 }
@@ -119,10 +121,15 @@ impl Case {
                 bail!("`{key}` holds no lattice node of spacing geometry.l0 = {l0}: it is thinner than l0 and would be no wall");
             }
         }
+        // The column's own lattice, as the particle builder fills it.
         let occupied = |x: f64, y: f64| bodies.iter().any(|(_, s)| s.contains(x, y));
         for (k, c) in self.geometry.columns.iter().enumerate() {
-            let b = [c.x, c.y, c.x + c.width, c.y + c.height];
-            if nodes_in(b, l0).all(|(x, y)| occupied(x, y)) {
+            let mut room = 0usize;
+            let _ = geometry::fluid_block(c.x, c.y, c.width, c.height, l0, &mut |_, x, y| {
+                room += usize::from(!occupied(x, y));
+                Ok(())
+            });
+            if room == 0 {
                 bail!("`geometry.columns[{k}]` lies inside the solids: it leaves no room for a single fluid particle");
             }
         }

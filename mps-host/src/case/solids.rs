@@ -76,16 +76,6 @@ impl PolygonSpec {
     }
 }
 
-/// The lattice nodes `((i + 1/2) l0, (j + 1/2) l0)` in the box `[x0, y0, x1, y1]`.
-pub(super) fn nodes_in(b: [f64; 4], l0: f64) -> impl Iterator<Item = (f64, f64)> {
-    let cell = |c: f64| (c / l0).floor() as i64;
-    let (i0, i1, j0, j1) = (cell(b[0]), cell(b[2]), cell(b[1]), cell(b[3]));
-    let node = move |i: i64| (i as f64 + 0.5) * l0;
-    (j0..=j1)
-        .flat_map(move |j| (i0..=i1).map(move |i| (node(i), node(j))))
-        .filter(move |&(x, y)| x >= b[0] && x <= b[2] && y >= b[1] && y <= b[3])
-}
-
 /// A polygon is 3 to [`MAX_VERTICES`] finite points inside the tank, encloses at least
 /// `l0^2`, and no two of its edges cross.
 pub(super) fn check_polygon(key: &str, p: &[[f64; 2]], w: f64, h: f64, l0: f64) -> Result<()> {

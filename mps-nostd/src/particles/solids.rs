@@ -58,6 +58,15 @@ impl Solid<'_> {
         }
     }
 
+    /// The lattice cells `(i, j)` of spacing `l0` that cover the bounding box, rows from
+    /// the bottom; their nodes are at [`node`]`(i, l0)`, [`node`]`(j, l0)`.
+    pub fn cells(&self, l0: f64) -> impl Iterator<Item = (i64, i64)> {
+        let [x0, y0, x1, y1] = self.bounds();
+        let cell = |c: f64| libm::floor(c / l0) as i64;
+        let (i0, i1, j0, j1) = (cell(x0), cell(x1), cell(y0), cell(y1));
+        (j0..=j1).flat_map(move |j| (i0..=i1).map(move |i| (i, j)))
+    }
+
     /// The bounding box `[xmin, ymin, xmax, ymax]`.
     pub fn bounds(&self) -> [f64; 4] {
         match *self {
@@ -112,7 +121,7 @@ impl Solids<'_> {
 
     /// The centre of lattice cell `i` along an axis.
     fn node(&self, i: i64) -> f64 {
-        (i as f64 + 0.5) * self.l0
+        node(i, self.l0)
     }
 
     /// The lattice distance of node `(i, j)` to the nearest open node, `max(|di|, |dj|)`,
@@ -137,34 +146,30 @@ impl Solids<'_> {
     ) -> Result<(), Error> {
         let reach = layers.total() as i64;
         for (k, s) in self.bodies.iter().enumerate() {
-            let [x0, y0, x1, y1] = s.bounds();
-            let (i0, i1) = (self.cell(x0), self.cell(x1));
-            let (j0, j1) = (self.cell(y0), self.cell(y1));
-            for j in j0..=j1 {
-                for i in i0..=i1 {
-                    let (x, y) = (self.node(i), self.node(j));
-                    if self.owner(x, y) != Some(k) {
-                        continue;
-                    }
-                    if let Some(d) = self.distance_to_open(i, j, reach) {
-                        let layer = (d - 1) as usize;
-                        let kind = if layer < layers.wall {
-                            Kind::Wall
-                        } else {
-                            Kind::Dummy
-                        };
-                        sink(kind, x, y)?;
-                    }
+            for (i, j) in s.cells(self.l0) {
+                let (x, y) = (self.node(i), self.node(j));
+                if self.owner(x, y) != Some(k) {
+                    continue;
+                }
+                if let Some(d) = self.distance_to_open(i, j, reach) {
+                    let layer = (d - 1) as usize;
+                    let kind = if layer < layers.wall {
+                        Kind::Wall
+                    } else {
+                        Kind::Dummy
+                    };
+                    sink(kind, x, y)?;
                 }
             }
         }
         Ok(())
     }
+}
 
-    /// The lattice cell holding coordinate `c`.
-    fn cell(&self, c: f64) -> i64 {
-        libm::floor(c / self.l0) as i64
-    }
+/// The centre `(i + 1/2) l0` of lattice cell `i` along an axis: where the fluid blocks,
+/// the tank and the solids put their particles.
+pub fn node(i: i64, l0: f64) -> f64 {
+    (i as f64 + 0.5) * l0
 }
 
 #[cfg(test)]
