@@ -148,6 +148,18 @@ named! {
         PlaneNormalDirection => "plane normal . direction",
         /// The motion a mirror wall follows.
         PlaneMotion => "plane motion index",
+        /// The lower z bound of [`crate::Params::depth`].
+        DomainMinZ => "domain_min_z",
+        /// The upper z bound of [`crate::Params::depth`].
+        DomainMaxZ => "domain_max_z",
+        /// [`crate::Params::planes`], the mirror walls of eq. (16).
+        Plane => "mirror walls (planes)",
+        /// [`crate::Params::wall_pressure`] set to extrapolated.
+        WallPressure => "wall_pressure = extrapolated",
+        /// [`crate::Params::preconditioner`] set to the deflation.
+        Preconditioner => "preconditioner = deflation",
+        /// The dimension of [`crate::Params::dimension`] against the solver's `D`.
+        Dimension => "dimension (Params::depth against the solver's D)",
     }
 }
 
@@ -262,6 +274,19 @@ pub enum Error {
         /// The particle.
         particle: usize,
     },
+    /// A parameter set that a 3D run cannot take (its model is two-dimensional).
+    NotIn3d {
+        /// The parameter.
+        name: Param,
+    },
+    /// The parameters are of one dimension ([`crate::Params::dimension`]) and the
+    /// solver or the arenas of another.
+    Dimension {
+        /// The parameters' dimension.
+        params: usize,
+        /// The solver's `D` (or the capacity's dimension).
+        solver: usize,
+    },
     /// A call came in the wrong state (for example `step` before `prepare`).
     State(StateError),
     /// A checkpoint stream was refused by [`crate::Solver::restore_state`].
@@ -330,6 +355,15 @@ impl fmt::Display for Error {
             Error::OutsideDomain { particle } => {
                 write!(f, "particle {particle} lies outside the neighbour-grid domain")
             }
+            Error::NotIn3d { name } => write!(
+                f,
+                "`{}` is two-dimensional and cannot be used in a 3D run",
+                name.name()
+            ),
+            Error::Dimension { params, solver } => write!(
+                f,
+                "the parameters are {params}D (set `depth` for 3D) but the solver is {solver}D"
+            ),
             Error::State(s) => write!(f, "wrong call order: {}", s.name()),
             Error::Checkpoint(s) => write!(f, "checkpoint refused: {}", s.name()),
         }

@@ -3,7 +3,7 @@
 //! The caller hands the solver two arenas, `&mut [f64]` and `&mut [u32]` (smoltcp
 //! style: statics on a microcontroller, `Vec`s sized once on a host). The solver splits
 //! them into its fields and never asks for more. With `N` particle slots, `K` neighbour
-//! slots per particle and `C` grid cells the sizes are
+//! slots per particle and `C` grid cells the sizes are, in 2D,
 //!
 //! ```text
 //! f64 words = N * (F64_PER_PARTICLE + K) + C * (isqrt(C) + 2) + C + 1
@@ -16,7 +16,15 @@
 //! vector. The u32 terms are kinds, flags, grid sort, lists and the coarse neighbours,
 //! then the columns and row starts of the compressed PPE
 //! ([`crate::pressure::assembly::assemble_upper`]), then the cell starts and the
-//! active-cell numbering. `carve` is the one place that splits the arenas.
+//! active-cell numbering. In 3D the particles carry `z` and `w` and there is no coarse
+//! space (the deflation is two-dimensional; 3D runs use Jacobi):
+//!
+//! ```text
+//! f64 words = N * (F64_PER_PARTICLE_3D + K)
+//! u32 words = N * (U32_PER_PARTICLE_3D + K) + ceil(N K / 2) + N + 1 + C + 1
+//! ```
+//!
+//! `carve` is the one place that splits the arenas.
 
 use crate::error::{Error, Resource};
 use crate::linalg::deflation::{self, CoarseBuffers};
@@ -31,6 +39,11 @@ pub const F64_PER_PARTICLE: usize = 23;
 /// index, neighbour count, near-neighbour count, unknown list, two work lists of the
 /// cluster search, and the 9 coarse neighbours of the deflation.
 pub const U32_PER_PARTICLE: usize = 18;
+/// `f64` words per particle slot in 3D: those of 2D without the deflation's 9, with `z`
+/// and `w`.
+pub const F64_PER_PARTICLE_3D: usize = F64_PER_PARTICLE - 9 + 2;
+/// `u32` words per particle slot in 3D: those of 2D without the 9 coarse neighbours.
+pub const U32_PER_PARTICLE_3D: usize = U32_PER_PARTICLE - 9;
 
 /// The bytes of [`Capacity::bytes`] by what they hold.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -79,15 +92,37 @@ pub struct Capacity {
     pub neighbours: usize,
     /// Cells of the neighbour grid.
     pub cells: usize,
+    /// Space dimensions, 2 or 3 (the `D` of the [`crate::Solver`] the arenas are for).
+    pub dimension: usize,
 }
 
 impl Capacity {
+    /// Whether the arenas hold a 3D solver.
+    const fn three_d(&self) -> bool {
+        self.dimension == 3
+    }
+
+    /// `f64` and `u32` words per particle slot besides the neighbour row.
+    const fn per_particle(&self) -> (usize, usize) {
+        if self.three_d() {
+            (F64_PER_PARTICLE_3D, U32_PER_PARTICLE_3D)
+        } else {
+            (F64_PER_PARTICLE, U32_PER_PARTICLE)
+        }
+    }
+
+    /// Words of the coarse space's `f64` band and vector (none in 3D).
+    const fn coarse_f64_words(&self) -> usize {
+        if self.three_d() {
+            0
+        } else {
+            deflation::band_words(self.cells) + self.cells + 1
+        }
+    }
+
     /// Words of the `f64` arena.
     pub const fn f64_words(&self) -> usize {
-        self.particles * (F64_PER_PARTICLE + self.neighbours)
-            + deflation::band_words(self.cells)
-            + self.cells
-            + 1
+        self.particles * (self.per_particle().0 + self.neighbours) + self.coarse_f64_words()
     }
 
     /// Column slots of the compressed PPE: half of all neighbour slots, rounded up.
@@ -97,11 +132,13 @@ impl Capacity {
 
     /// Words of the `u32` arena.
     pub const fn u32_words(&self) -> usize {
-        self.particles * (U32_PER_PARTICLE + self.neighbours)
+        let active = if self.three_d() { 0 } else { self.cells };
+        self.particles * (self.per_particle().1 + self.neighbours)
             + self.ppe_columns()
             + self.particles
             + 1
-            + 2 * self.cells
+            + self.cells
+            + active
             + 1
     }
 
@@ -114,17 +151,20 @@ impl Capacity {
     /// a `usize` (a forged or absurd capacity): checked arithmetic, never an overflow.
     pub fn terms(&self) -> Option<MemoryTerms> {
         let (p, k, c) = (self.particles, self.neighbours, self.cells);
+        let (f, u) = self.per_particle();
         let pk = p.checked_mul(k)?;
-        let per_particle = p
-            .checked_mul(8 * F64_PER_PARTICLE + 4 * U32_PER_PARTICLE + 4)?
-            .checked_add(8)?;
+        let per_particle = p.checked_mul(8 * f + 4 * u + 4)?.checked_add(8)?;
         let lists = pk
             .checked_mul(12)?
             .checked_add(pk.div_ceil(2).checked_mul(4)?)?;
-        let band = c
-            .checked_mul(deflation::isqrt(c).checked_add(2)?)?
-            .checked_mul(8)?;
-        let grid = c.checked_mul(16)?.checked_add(8)?;
+        let (band, grid) = if self.three_d() {
+            (0, c.checked_mul(4)?)
+        } else {
+            let band = c
+                .checked_mul(deflation::isqrt(c).checked_add(2)?)?
+                .checked_mul(8)?;
+            (band, c.checked_mul(16)?.checked_add(8)?)
+        };
         let t = MemoryTerms {
             particles: per_particle,
             neighbour_lists: lists,
@@ -139,17 +179,24 @@ impl Capacity {
     }
 
     /// A capacity for `particles` particles under `params`: the neighbour slots are
-    /// 1.5 times the lattice count inside the list radius plus 8 (room for compression
-    /// and splashes), the cells cover the grid domain.
+    /// 1.5 times the lattice count inside the list radius (the disc's area or the
+    /// sphere's volume in `l0` units) plus 8 (room for compression and splashes), the
+    /// cells cover the grid domain, the dimension is the parameters'.
     pub fn for_particles(particles: usize, params: &Params) -> Self {
         let r = params.list_radius() / params.l0;
-        let lattice = core::f64::consts::PI * r * r;
+        let dimension = params.dimension();
+        let lattice = if dimension == 3 {
+            4.0 / 3.0 * core::f64::consts::PI * r * r * r
+        } else {
+            core::f64::consts::PI * r * r
+        };
         let neighbours = libm::ceil(1.5 * lattice) as usize + 8;
         let cells = params.grid().cells();
         Capacity {
             particles,
             neighbours,
             cells,
+            dimension,
         }
     }
 
@@ -177,8 +224,12 @@ impl Capacity {
 pub(crate) struct Fields<'a> {
     pub x: &'a mut [f64],
     pub y: &'a mut [f64],
+    /// Empty in 2D.
+    pub z: &'a mut [f64],
     pub u: &'a mut [f64],
     pub v: &'a mut [f64],
+    /// Empty in 2D.
+    pub w: &'a mut [f64],
     pub p: &'a mut [f64],
     /// `n*` of the last step (small radius).
     pub nd: &'a mut [f64],
@@ -245,6 +296,12 @@ pub(crate) fn carve<'a>(
 ) -> Buffers<'a> {
     let np = capacity.particles;
     let nk = np * capacity.neighbours;
+    // The 3D fields, and the 2D coarse space: what the other dimension leaves empty.
+    let (n3, n2, c2) = if capacity.three_d() {
+        (np, 0, 0)
+    } else {
+        (0, np, capacity.cells)
+    };
     let (mut f, mut w) = (f64s, u32s);
     let (x, y, u, v, p, nd) = (
         take(&mut f, np),
@@ -273,15 +330,18 @@ pub(crate) fn carve<'a>(
         xs,
     };
     let (az, band) = (
-        take(&mut f, 9 * np),
-        take(&mut f, deflation::band_words(capacity.cells)),
+        take(&mut f, 9 * n2),
+        take(&mut f, capacity.coarse_f64_words()),
     );
-    let g = take(&mut f, capacity.cells + 1);
+    let (band, g) = band.split_at_mut(band.len() - band.len().min(c2 + 1));
+    let (z, w3) = (take(&mut f, n3), take(&mut f, n3));
     let fields = Fields {
         x,
         y,
+        z,
         u,
         v,
+        w: w3,
         p,
         nd,
         kind: take(&mut w, np),
@@ -294,7 +354,7 @@ pub(crate) fn carve<'a>(
         sorted,
         cell_start: take(&mut w, grid.cells() + 1),
     };
-    let nb = take(&mut w, 9 * np);
+    let nb = take(&mut w, 9 * n2);
     let ppe = PpeBuffers {
         diag,
         val,
@@ -305,7 +365,7 @@ pub(crate) fn carve<'a>(
         queue,
     };
     let coarse = CoarseBuffers {
-        active: take(&mut w, capacity.cells),
+        active: take(&mut w, c2),
         nb,
         az,
         band,
@@ -346,18 +406,21 @@ mod tests {
             particles: 3032,
             neighbours: 96,
             cells: 744,
+            dimension: 2,
         };
         assert_eq!(c.terms().unwrap().total(), c.bytes());
         let absurd = Capacity {
             particles: usize::MAX / 3,
             neighbours: 96,
             cells: 744,
+            dimension: 2,
         };
         assert!(absurd.terms().is_none());
         let huge_grid = Capacity {
             particles: 10,
             neighbours: 10,
             cells: 100_000_000,
+            dimension: 2,
         };
         let t = huge_grid.terms().unwrap();
         assert_eq!(t.largest().0, "coarse band of the deflation");

@@ -94,6 +94,57 @@ pub fn each_particle2<A: Send, B: Send>(
     });
 }
 
+/// The work of [`each_block3`] on one block.
+pub type Block3<'f, A> = dyn Fn(usize, &mut [A], &mut [A], &mut [A]) + Sync + 'f;
+
+/// [`each_block2`] over three slices of one type.
+pub fn each_block3<A: Send>(
+    exec: &dyn Executor,
+    first: usize,
+    [a, b, c]: [&mut [A]; 3],
+    f: &Block3<'_, A>,
+) {
+    let n = a.len().min(b.len()).min(c.len());
+    if n <= BLOCK {
+        f(first, &mut a[..n], &mut b[..n], &mut c[..n]);
+        return;
+    }
+    let mid = n.div_ceil(BLOCK) / 2 * BLOCK;
+    let (a1, a2) = a[..n].split_at_mut(mid);
+    let (b1, b2) = b[..n].split_at_mut(mid);
+    let (c1, c2) = c[..n].split_at_mut(mid);
+    exec.join(
+        &mut || each_block3(exec, first, [&mut *a1, &mut *b1, &mut *c1], f),
+        &mut || each_block3(exec, first + mid, [&mut *a2, &mut *b2, &mut *c2], f),
+    );
+}
+
+/// Writes the vector `f(i)` of every particle for which it is `Some` into the component
+/// slices `out` (`out[2]` only in 3D; `D` = 2 leaves it alone), block by block on
+/// `exec`: the per-particle vector phases (the viscous `u*`, the collision velocities,
+/// the pressure correction) in any dimension.
+pub fn each_vector<const D: usize>(
+    exec: &dyn Executor,
+    [a, b, c]: [&mut [f64]; 3],
+    f: impl Fn(usize) -> Option<[f64; 3]> + Sync,
+) {
+    if D == 3 {
+        each_block3(exec, 0, [a, b, c], &|first, a, b, c| {
+            for k in 0..a.len() {
+                if let Some(v) = f(first + k) {
+                    (a[k], b[k], c[k]) = (v[0], v[1], v[2]);
+                }
+            }
+        });
+    } else {
+        each_particle2(exec, a, b, |i, a, b| {
+            if let Some(v) = f(i) {
+                (*a, *b) = (v[0], v[1]);
+            }
+        });
+    }
+}
+
 /// Calls `f(i, &mut a[i])` for every index, block by block on `exec`.
 pub fn each_particle<A: Send>(exec: &dyn Executor, a: &mut [A], f: impl Fn(usize, &mut A) + Sync) {
     each_block(exec, 0, a, &|first, a| {

@@ -80,6 +80,10 @@ pub struct Params {
     pub domain_min: [f64; 2],
     /// Upper-right corner of the neighbour-grid domain.
     pub domain_max: [f64; 2],
+    /// The domain's extent along z, `[min, max]`, in 3D; `None` in 2D. It fixes the
+    /// dimension of the run ([`Params::dimension`]): a [`crate::Solver`] of the other
+    /// dimension refuses the parameters.
+    pub depth: Option<[f64; 2]>,
     /// Prescribed wall motions (the moving gate of section 4.1); wall and dummy particles
     /// join one with [`crate::Solver::add_in_motion`], mirror walls name one.
     pub motions: [Option<Motion>; MAX_MOTIONS],
@@ -134,6 +138,7 @@ impl Params {
             }),
             domain_min,
             domain_max,
+            depth: None,
             motions: [None; MAX_MOTIONS],
             planes: [None; MAX_PLANES],
         }
@@ -170,13 +175,30 @@ impl Params {
         (re + self.skin_ratio) * self.l0
     }
 
-    /// The neighbour grid over the domain, with cells of the list radius.
-    pub fn grid(&self) -> Grid {
-        Grid::new(self.domain_min, self.domain_max, self.list_radius())
+    /// The space dimensions: 3 with a [`Params::depth`], else 2.
+    pub fn dimension(&self) -> usize {
+        if self.depth.is_some() {
+            3
+        } else {
+            2
+        }
     }
 
-    /// Checks every parameter against its allowed range.
+    /// The neighbour grid over the domain, with cells of the list radius.
+    pub fn grid(&self) -> Grid {
+        let grid = Grid::new(self.domain_min, self.domain_max, self.list_radius());
+        match self.depth {
+            Some([z0, z1]) => grid.with_depth(z0, z1),
+            None => grid,
+        }
+    }
+
+    /// Checks every parameter against its allowed range (in the dimension the
+    /// parameters give).
     pub fn validate(&self) -> Result<(), Error> {
+        if self.depth.is_some() {
+            self.validate_3d()?;
+        }
         self.validate_scalars()?;
         self.validate_domain()?;
         for m in self.motions.iter().flatten() {
@@ -228,6 +250,31 @@ impl Params {
         range(Param::DomainMinY, min[1], -FAR, max[1])?;
         range(Param::DomainMaxX, max[0], min[0], FAR)?;
         range(Param::DomainMaxY, max[1], min[1], FAR)
+    }
+
+    /// What 3D runs refuse: mirror walls (eq. 16 is built on 2D lines), extrapolated
+    /// wall pressure (its wall normal is 2D), the deflation (its coarse space is the 2D
+    /// cell grid); and a z extent that is not finite and ordered.
+    fn validate_3d(&self) -> Result<(), Error> {
+        let [z0, z1] = self.depth.unwrap_or([0.0, 0.0]);
+        range(Param::DomainMinZ, z0, -FAR, z1)?;
+        range(Param::DomainMaxZ, z1, z0, FAR)?;
+        let refuse = |name, value: bool| {
+            if value {
+                Err(Error::NotIn3d { name })
+            } else {
+                Ok(())
+            }
+        };
+        refuse(Param::Plane, self.planes.iter().any(Option::is_some))?;
+        refuse(
+            Param::WallPressure,
+            self.wall_pressure == WallPressure::Extrapolated,
+        )?;
+        refuse(
+            Param::Preconditioner,
+            self.preconditioner == Preconditioner::Deflation,
+        )
     }
 
     fn validate_plane(&self, p: &Plane) -> Result<(), Error> {

@@ -85,7 +85,7 @@ impl Arenas {
 
     /// A prepared solver with the case's generated particles.
     pub fn solver(&mut self, case: &Case) -> Result<Solver<'_>> {
-        let mut s = Solver::new(case.params(), self.capacity, &mut self.f64s, &mut self.u32s)?;
+        let mut s = Solver::<2>::new(case.params(), self.capacity, &mut self.f64s, &mut self.u32s)?;
         case.fill(&mut s)?;
         s.prepare()?;
         Ok(s)
@@ -102,6 +102,7 @@ mod tests {
             particles: 1000,
             neighbours: 96,
             cells: 50_000_000,
+            dimension: 2,
         };
         let e = check_memory(&capacity, 8_000_000_000)
             .unwrap_err()
@@ -115,6 +116,7 @@ mod tests {
             particles: usize::MAX / 2,
             neighbours: 96,
             cells: 10,
+            dimension: 2,
         };
         assert!(check_memory(&forged, u64::MAX).is_err());
         assert!(Arenas::allocate(forged, u64::MAX).is_err());

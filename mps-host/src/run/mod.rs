@@ -129,7 +129,7 @@ pub fn arenas_for(case: &Case) -> Result<Arenas> {
 /// before its first step, and what `mps check` does to refuse what `run` would.
 pub fn start<'a>(case: &Case, arenas: &'a mut Arenas) -> Result<Solver<'a>> {
     let capacity = arenas.capacity;
-    let mut s = Solver::new(case.params(), capacity, &mut arenas.f64s, &mut arenas.u32s)?;
+    let mut s = Solver::<2>::new(case.params(), capacity, &mut arenas.f64s, &mut arenas.u32s)?;
     if case.geometry.initial.is_some() {
         for (i, p) in case.particles()?.iter().enumerate() {
             s.add_moving(p.kind, p.x, p.y, p.u, p.v)
@@ -253,7 +253,7 @@ pub fn resume(dir: &Path, opts: &ResumeOptions) -> Result<Outcome> {
                 continue;
             }
         };
-        let mut s = Solver::new(case.params(), capacity, &mut arenas.f64s, &mut arenas.u32s)?;
+        let mut s = Solver::<2>::new(case.params(), capacity, &mut arenas.f64s, &mut arenas.u32s)?;
         if let Err(e) = s.restore_state(&mut ck.core.iter().copied()) {
             refused.push(format!("{}: {e}", path.display()));
             continue;

@@ -221,11 +221,11 @@ impl Walls {
     /// [`for_each_source`] (`i` itself first), its images of [`Walls::for_each_image`]
     /// with the velocity of eq. (16). The order is fixed by the neighbour list.
     #[inline]
-    pub fn for_each_ghost(
+    pub fn for_each_ghost<const D: usize>(
         &self,
         i: usize,
         re: f64,
-        view: &View,
+        view: &View<D>,
         lists: &NeighbourLists,
         mut f: impl FnMut(usize, f64, f64, f64, f64),
     ) {
@@ -264,10 +264,10 @@ pub fn update_masks(w: &Walls, x: &[f64], y: &[f64], kind: &[u32], flags: &mut [
 /// neighbour `j` sharing walls with it (in the part of the list a model of radius `re`
 /// needs), `common` the shared wall set: the sources of the ghosts `i` sees.
 #[inline]
-pub fn for_each_source(
+pub fn for_each_source<const D: usize>(
     i: usize,
     re: f64,
-    view: &View,
+    view: &View<D>,
     lists: &NeighbourLists,
     mut f: impl FnMut(Option<usize>, usize, u32),
 ) {

@@ -6,7 +6,7 @@
 
 use crate::boundary::mirror::Walls;
 use crate::neighbours::NeighbourLists;
-use crate::particles::{View, RETIRED};
+use crate::particles::{dot, Vec3, View, RETIRED};
 
 /// The collision model's parameters.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -22,52 +22,54 @@ pub struct Collision {
 /// approaches takes `(1 + e)/2` of the approach speed off `i` along the line of
 /// centres. The neighbours' velocities are those before any collision of this step.
 #[inline]
-pub fn velocity_after(
+pub fn velocity_after<const D: usize>(
     i: usize,
     distance: f64,
     restitution: f64,
     walls: &Walls,
-    view: &View,
+    view: &View<D>,
     lists: &NeighbourLists,
-) -> (f64, f64) {
-    let View {
-        x, y, u, v, kind, ..
-    } = *view;
+) -> Vec3 {
     let d2 = distance * distance;
-    let (ui, vi) = ghosts(i, d2, restitution, walls, view, lists, (u[i], v[i]));
-    let (mut ui, mut vi) = (ui, vi);
+    let vel = view.velocity(i);
+    let (ui, vi) = ghosts(i, d2, restitution, walls, view, lists, (vel[0], vel[1]));
+    let mut out = [ui, vi, vel[2]];
     for &j in lists.within(i, distance) {
         let j = j as usize;
-        if kind[j] == RETIRED {
+        if view.kind[j] == RETIRED {
             continue;
         }
-        let dx = x[j] - x[i];
-        let dy = y[j] - y[i];
-        let r2 = dx * dx + dy * dy;
+        let d = view.offset(i, j);
+        let r2 = dot::<D>(&d, &d);
         if r2 >= d2 || r2 == 0.0 {
             continue;
         }
         let r = libm::sqrt(r2);
-        let approach = ((u[i] - u[j]) * dx + (v[i] - v[j]) * dy) / r;
+        let vj = view.velocity(j);
+        let closing = [vel[0] - vj[0], vel[1] - vj[1], vel[2] - vj[2]];
+        let approach = dot::<D>(&closing, &d) / r;
         if approach > 0.0 {
             // Equal masses: the impulse per unit mass is (1+e)/2 of the approach.
             let dv = 0.5 * (1.0 + restitution) * approach;
-            ui -= dv * dx / r;
-            vi -= dv * dy / r;
+            out[0] -= dv * d[0] / r;
+            out[1] -= dv * d[1] / r;
+            if D == 3 {
+                out[2] -= dv * d[2] / r;
+            }
         }
     }
-    (ui, vi)
+    out
 }
 
 /// The mirror ghosts' part: each ghost closer than `sqrt(d2)` that approaches with its
 /// eq. (16) velocity takes `(1 + e)/2` of the approach speed off `velocity`, as a wall
 /// particle does.
-fn ghosts(
+fn ghosts<const D: usize>(
     i: usize,
     d2: f64,
     restitution: f64,
     walls: &Walls,
-    view: &View,
+    view: &View<D>,
     lists: &NeighbourLists,
     velocity: (f64, f64),
 ) -> (f64, f64) {

@@ -7,40 +7,40 @@
 use crate::boundary::mirror::Walls;
 use crate::models::kernel::{weight, KernelConstants};
 use crate::neighbours::NeighbourLists;
-use crate::particles::{View, RETIRED};
+use crate::particles::{dot, View, RETIRED};
 
 /// Divergence of `(view.u, view.v)` at particle `i` over its real neighbours.
 #[inline]
-pub fn at(i: usize, k: &KernelConstants, view: &View, lists: &NeighbourLists) -> f64 {
-    let View {
-        x, y, u, v, kind, ..
-    } = *view;
-    let (xi, yi) = (x[i], y[i]);
+pub fn at<const D: usize>(
+    i: usize,
+    k: &KernelConstants,
+    view: &View<D>,
+    lists: &NeighbourLists,
+) -> f64 {
     let re2 = k.re * k.re;
     let mut s = 0.0;
     for &j in lists.within(i, k.re) {
         let j = j as usize;
-        if kind[j] == RETIRED {
+        if view.kind[j] == RETIRED {
             continue;
         }
-        let dx = x[j] - xi;
-        let dy = y[j] - yi;
-        let r2 = dx * dx + dy * dy;
+        let d = view.offset(i, j);
+        let r2 = dot::<D>(&d, &d);
         if r2 >= re2 || r2 == 0.0 {
             continue;
         }
         let w = weight(libm::sqrt(r2), k.re);
-        s += ((u[j] - u[i]) * dx + (v[j] - v[i]) * dy) * w / r2;
+        s += dot::<D>(&view.relative_velocity(i, j), &d) * w / r2;
     }
     k.gradient_coefficient() * s
 }
 
 /// The mirror ghosts' part of the divergence at `i`, summed on its own.
-pub fn ghosts(
+pub fn ghosts<const D: usize>(
     i: usize,
     k: &KernelConstants,
     walls: &Walls,
-    view: &View,
+    view: &View<D>,
     lists: &NeighbourLists,
 ) -> f64 {
     let View { x, y, u, v, .. } = *view;

@@ -17,7 +17,7 @@ use crate::boundary::mirror::Walls;
 use crate::models::kernel::{weight, KernelConstants};
 use crate::neighbours::NeighbourLists;
 use crate::particles::flags::SURFACE;
-use crate::particles::{View, DUMMY, FLUID, WALL};
+use crate::particles::{dot, Vec3, View, DUMMY, FLUID, WALL};
 use crate::pressure::walls::WallSide;
 
 /// Which form of the gradient model, eq. (4), the pressure correction uses.
@@ -62,9 +62,9 @@ impl GradientModel {
     /// The pressure neighbour `j` at offset `(dx, dy)` from `i` enters with: its own,
     /// or for a Neumann wall `p_i + `[`WallSide::jump`] on `i`'s wall `side`.
     #[inline]
-    fn pressure_of(
+    fn pressure_of<const D: usize>(
         &self,
-        view: &View,
+        view: &View<D>,
         side: Option<&WallSide>,
         i: usize,
         j: usize,
@@ -94,14 +94,14 @@ const WELL_CONDITIONED: f64 = 0.25;
 /// with pressure and then the mirror ghosts `i` sees (into the same sums), with
 /// `P_min,i` over both for the Koshizuka-Oka variant.
 #[inline]
-pub fn at(
+pub fn at<const D: usize>(
     i: usize,
     k: &KernelConstants,
     model: GradientModel,
     walls: &Walls,
-    view: &View,
+    view: &View<D>,
     lists: &NeighbourLists,
-) -> [f64; 2] {
+) -> Vec3 {
     let side = model
         .reflect_solids
         .and_then(|(rho_dt, rho_g)| WallSide::of(i, k.re, rho_dt, rho_g, &view.points(), lists));
@@ -115,44 +115,55 @@ pub fn at(
     };
     let moments = model.corrected && view.flags[i] & SURFACE == 0;
     let real = sums(i, k, model, side, view, lists, (base, moments));
-    let Sums { g: [gx, gy], m } = ghost_sums(i, k, walls, view, lists, real, (base, moments));
+    let Sums { g, m } = ghost_sums(i, k, walls, view, lists, real, (base, moments));
     if moments {
-        if let Some(c) = corrective_matrix(m, k) {
-            return [
-                (c[0] * gx + c[1] * gy) / k.n0,
-                (c[1] * gx + c[2] * gy) / k.n0,
-            ];
+        let c = if D == 3 {
+            corrective_matrix_3d(m, k)
+        } else {
+            corrective_matrix(m, k)
+        };
+        if let Some(c) = c {
+            return if D == 3 {
+                [
+                    (c[0] * g[0] + c[1] * g[1] + c[3] * g[2]) / k.n0,
+                    (c[1] * g[0] + c[2] * g[1] + c[4] * g[2]) / k.n0,
+                    (c[3] * g[0] + c[4] * g[1] + c[5] * g[2]) / k.n0,
+                ]
+            } else {
+                [
+                    (c[0] * g[0] + c[1] * g[1]) / k.n0,
+                    (c[1] * g[0] + c[2] * g[1]) / k.n0,
+                    0.0,
+                ]
+            };
         }
     }
     let c = k.gradient_coefficient();
-    [c * gx, c * gy]
+    [c * g[0], c * g[1], c * g[2]]
 }
 
 /// `P_min,i` of Koshizuka & Oka: the least of `p[i]` and the pressures of the
 /// neighbours with pressure within `k.re` (Neumann walls with the pressure of `i`'s wall
 /// `side`).
 #[inline]
-pub fn neighbour_min(
+pub fn neighbour_min<const D: usize>(
     i: usize,
     k: &KernelConstants,
     model: GradientModel,
     side: Option<&WallSide>,
-    view: &View,
+    view: &View<D>,
     lists: &NeighbourLists,
 ) -> f64 {
-    let View { x, y, p, kind, .. } = *view;
-    let (xi, yi) = (x[i], y[i]);
     let re2 = k.re * k.re;
-    let mut pmin = p[i];
+    let mut pmin = view.p[i];
     for &j in lists.within(i, k.re) {
         let j = j as usize;
-        if !model.carries(kind[j]) {
+        if !model.carries(view.kind[j]) {
             continue;
         }
-        let dx = x[j] - xi;
-        let dy = y[j] - yi;
-        let pj = model.pressure_of(view, side, i, j, (dx, dy));
-        if dx * dx + dy * dy < re2 && pj < pmin {
+        let d = view.offset(i, j);
+        let pj = model.pressure_of(view, side, i, j, (d[0], d[1]));
+        if dot::<D>(&d, &d) < re2 && pj < pmin {
             pmin = pj;
         }
     }
@@ -161,27 +172,36 @@ pub fn neighbour_min(
 
 /// The sums of eq. (4) before the factor `d / n0`, `g = sum (P_j - base) / r^2 * r_ij *
 /// w`, and (when asked) those of the corrective matrix, `m = sum w r_ij (x) r_ij / r^2`
-/// as `[xx, xy, yy]`: one pass over the same neighbours, each sum in neighbour order.
+/// as `[xx, xy, yy, xz, yz, zz]` (the last three in 3D only): one pass over the same
+/// neighbours, each sum in neighbour order.
 #[derive(Clone, Copy, Debug, Default)]
 struct Sums {
-    g: [f64; 2],
-    m: [f64; 3],
+    g: Vec3,
+    m: [f64; 6],
 }
 
 impl Sums {
-    /// Adds the neighbour at `(dx, dy)`, `r2` away, whose pressure exceeds the base by
-    /// `dp`; its moments too when `moments`.
+    /// Adds the neighbour at `d`, `r2` away, whose pressure exceeds the base by `dp`;
+    /// its moments too when `moments`.
     #[inline]
-    fn add(&mut self, (dx, dy, r2): (f64, f64, f64), re: f64, dp: f64, moments: bool) {
+    fn add<const D: usize>(&mut self, (d, r2): (Vec3, f64), re: f64, dp: f64, moments: bool) {
         let w = weight(libm::sqrt(r2), re);
         let f = dp * w / r2;
-        self.g[0] += f * dx;
-        self.g[1] += f * dy;
+        self.g[0] += f * d[0];
+        self.g[1] += f * d[1];
+        if D == 3 {
+            self.g[2] += f * d[2];
+        }
         if moments {
             let wm = w / r2;
-            self.m[0] += wm * dx * dx;
-            self.m[1] += wm * dx * dy;
-            self.m[2] += wm * dy * dy;
+            self.m[0] += wm * d[0] * d[0];
+            self.m[1] += wm * d[0] * d[1];
+            self.m[2] += wm * d[1] * d[1];
+            if D == 3 {
+                self.m[3] += wm * d[0] * d[2];
+                self.m[4] += wm * d[1] * d[2];
+                self.m[5] += wm * d[2] * d[2];
+            }
         }
     }
 }
@@ -189,43 +209,40 @@ impl Sums {
 /// [`Sums`] over the real neighbours with pressure, about `base`, with the moments when
 /// `moments`.
 #[inline]
-fn sums(
+fn sums<const D: usize>(
     i: usize,
     k: &KernelConstants,
     model: GradientModel,
     side: Option<&WallSide>,
-    view: &View,
+    view: &View<D>,
     lists: &NeighbourLists,
     (base, moments): (f64, bool),
 ) -> Sums {
-    let View { x, y, kind, .. } = *view;
-    let (xi, yi) = (x[i], y[i]);
     let re2 = k.re * k.re;
     let mut s = Sums::default();
     for &j in lists.within(i, k.re) {
         let j = j as usize;
-        if !model.carries(kind[j]) {
+        if !model.carries(view.kind[j]) {
             continue;
         }
-        let dx = x[j] - xi;
-        let dy = y[j] - yi;
-        let r2 = dx * dx + dy * dy;
+        let d = view.offset(i, j);
+        let r2 = dot::<D>(&d, &d);
         if r2 >= re2 || r2 == 0.0 {
             continue;
         }
-        let pj = model.pressure_of(view, side, i, j, (dx, dy));
-        s.add((dx, dy, r2), k.re, pj - base, moments);
+        let pj = model.pressure_of(view, side, i, j, (d[0], d[1]));
+        s.add::<D>((d, r2), k.re, pj - base, moments);
     }
     s
 }
 
 /// The mirror part of `P_min,i`: the least of `pmin` and the ghost pressures
 /// `P_j + rho g h` within `k.re`.
-fn ghost_min(
+fn ghost_min<const D: usize>(
     i: usize,
     k: &KernelConstants,
     walls: &Walls,
-    view: &View,
+    view: &View<D>,
     lists: &NeighbourLists,
     mut pmin: f64,
 ) -> f64 {
@@ -245,11 +262,11 @@ fn ghost_min(
 
 /// The mirror part of the [`Sums`], added to the real neighbours' `s`: the ghosts with
 /// `P_dum = P_j + rho g h`.
-fn ghost_sums(
+fn ghost_sums<const D: usize>(
     i: usize,
     k: &KernelConstants,
     walls: &Walls,
-    view: &View,
+    view: &View<D>,
     lists: &NeighbourLists,
     mut s: Sums,
     (base, moments): (f64, bool),
@@ -264,7 +281,7 @@ fn ghost_sums(
             return;
         }
         let dp = p[j] + walls.hydrostatic(hx - x[j], hy - y[j]) - base;
-        s.add((dx, dy, r2), k.re, dp, moments);
+        s.add::<D>(([dx, dy, 0.0], r2), k.re, dp, moments);
     });
     s
 }
@@ -272,7 +289,7 @@ fn ghost_sums(
 /// `C_i = [(1/n0) m]^{-1}` as `[cxx, cxy, cyy]` from the moment sums `m` of [`Sums`]
 /// (the real neighbours with pressure and the ghosts); `None` when the moment matrix is
 /// not well conditioned ([`WELL_CONDITIONED`]).
-fn corrective_matrix(m: [f64; 3], k: &KernelConstants) -> Option<[f64; 3]> {
+fn corrective_matrix(m: [f64; 6], k: &KernelConstants) -> Option<[f64; 6]> {
     let [a, b, c] = [m[0] / k.n0, m[1] / k.n0, m[2] / k.n0];
     let det = a * c - b * b;
     let half_trace = 0.5 * (a + c);
@@ -280,5 +297,24 @@ fn corrective_matrix(m: [f64; 3], k: &KernelConstants) -> Option<[f64; 3]> {
     if !well_conditioned {
         return None;
     }
-    Some([c / det, -b / det, a / det])
+    Some([c / det, -b / det, a / det, 0.0, 0.0, 0.0])
+}
+
+/// The 3D [`corrective_matrix`], `[cxx, cxy, cyy, cxz, cyz, czz]` by cofactors; `None`
+/// when `det / (trace/3)^3` is below [`WELL_CONDITIONED`].
+fn corrective_matrix_3d(m: [f64; 6], k: &KernelConstants) -> Option<[f64; 6]> {
+    let [xx, xy, yy, xz, yz, zz] = m.map(|v| v / k.n0);
+    let cxx = yy * zz - yz * yz;
+    let cxy = xz * yz - xy * zz;
+    let cxz = xy * yz - xz * yy;
+    let det = xx * cxx + xy * cxy + xz * cxz;
+    let third = (xx + yy + zz) / 3.0;
+    let well_conditioned = det > WELL_CONDITIONED * third * third * third;
+    if !well_conditioned {
+        return None;
+    }
+    let cyy = xx * zz - xz * xz;
+    let cyz = xy * xz - xx * yz;
+    let czz = xx * yy - xy * xy;
+    Some([cxx, cxy, cyy, cxz, cyz, czz].map(|c| c / det))
 }

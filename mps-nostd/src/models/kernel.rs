@@ -1,8 +1,5 @@
 //! The MPS kernel, eq. (3), and the lattice constants `n0` (eq. 5) and `lambda` (eq. 10).
 
-/// Number of space dimensions `d` of eqs. (4) and (9).
-pub const DIM: f64 = 2.0;
-
 /// Kernel of eq. (3): `w(r) = re/r - 1` for `0 < r < re`, zero otherwise.
 ///
 /// `w(0)` is infinite in the paper; a particle never interacts with itself (the sums of
@@ -17,48 +14,61 @@ pub fn weight(r: f64, re: f64) -> f64 {
     }
 }
 
-/// Constants of one kernel radius, computed on the initial square lattice.
+/// Constants of one kernel radius, computed on the initial square (2D) or cubic (3D)
+/// lattice.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct KernelConstants {
+    /// Number of space dimensions `d` of eqs. (4) and (9).
+    pub dimension: f64,
     /// Kernel radius `re` (m).
     pub re: f64,
     /// Initial particle number density `n0`: eq. (5) at a fully surrounded lattice point.
     pub n0: f64,
     /// `lambda` of eq. (10) on the same lattice (m^2).
     pub lambda: f64,
-    /// Number of lattice neighbours strictly within `re` (`N0`; 12 at 2.1 l0).
+    /// Number of lattice neighbours strictly within `re` (`N0`; 12 at 2.1 l0 in 2D, 32
+    /// in 3D).
     pub count0: u32,
 }
 
+/// The kernel weight and `w r^2` of the lattice offset `(i, j, k) l0`, with whether it
+/// lies strictly within `re`.
+fn lattice_term(ijk: [i64; 3], re: f64, l0: f64) -> (f64, f64, bool) {
+    let d = ijk.map(|c| c as f64 * l0);
+    let r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    let w = weight(libm::sqrt(r2), re);
+    (w, w * r2, r2 < re * re)
+}
+
 impl KernelConstants {
-    /// `n0` and `lambda` for radius `re` on a square lattice of spacing `l0`, evaluated
-    /// around a particle whose neighbourhood is completely filled (eqs. 5 and 10).
+    /// `n0` and `lambda` for radius `re` on a square (`D` = 2) or cubic (`D` = 3) lattice
+    /// of spacing `l0`, evaluated around a particle whose neighbourhood is completely
+    /// filled (eqs. 5 and 10).
     ///
-    /// The sums run in a fixed order over the lattice offsets, so the constants are the
-    /// same bits on every target.
-    pub fn on_lattice(re: f64, l0: f64) -> Self {
+    /// The sums run in a fixed order over the lattice offsets (z outermost, then x,
+    /// then y), so the constants are the same bits on every target.
+    pub fn on_lattice<const D: usize>(re: f64, l0: f64) -> Self {
         let reach = libm::ceil(re / l0) as i64;
+        let depth = if D == 3 { reach } else { 0 };
         let mut n0 = 0.0;
         let mut wr2 = 0.0;
         let mut count0 = 0;
-        for i in -reach..=reach {
-            for j in -reach..=reach {
-                if i == 0 && j == 0 {
-                    continue;
+        for k in -depth..=depth {
+            for i in -reach..=reach {
+                for j in -reach..=reach {
+                    if i == 0 && j == 0 && k == 0 {
+                        continue;
+                    }
+                    let (w, w_r2, inside) = lattice_term([i, j, k], re, l0);
+                    count0 += u32::from(inside);
+                    n0 += w;
+                    wr2 += w_r2;
                 }
-                let dx = i as f64 * l0;
-                let dy = j as f64 * l0;
-                let r2 = dx * dx + dy * dy;
-                let w = weight(libm::sqrt(r2), re);
-                if r2 < re * re {
-                    count0 += 1;
-                }
-                n0 += w;
-                wr2 += w * r2;
             }
         }
         let lambda = if n0 > 0.0 { wr2 / n0 } else { 0.0 };
         KernelConstants {
+            dimension: D as f64,
             re,
             n0,
             lambda,
@@ -66,15 +76,15 @@ impl KernelConstants {
         }
     }
 
-    /// Coefficient `2d / (lambda n0)` of the Laplacian model, eq. (9), in 2D (`d = 2`),
-    /// with `n0` in place of `n_i` so that the PPE matrix is symmetric.
+    /// Coefficient `2d / (lambda n0)` of the Laplacian model, eq. (9), with `n0` in
+    /// place of `n_i` so that the PPE matrix is symmetric.
     pub fn laplacian_coefficient(&self) -> f64 {
-        2.0 * DIM / (self.lambda * self.n0)
+        2.0 * self.dimension / (self.lambda * self.n0)
     }
 
-    /// Coefficient `d / n0` of the gradient model, eq. (4), in 2D.
+    /// Coefficient `d / n0` of the gradient model, eq. (4).
     pub fn gradient_coefficient(&self) -> f64 {
-        DIM / self.n0
+        self.dimension / self.n0
     }
 }
 
@@ -94,7 +104,7 @@ mod tests {
     fn lattice_constants_by_hand_for_re_2_1() {
         // re = 2.1 l0 reaches the 4 nearest (r=1), 4 diagonal (r=sqrt2), 4 at r=2.
         let l0 = 1.0;
-        let k = KernelConstants::on_lattice(2.1, l0);
+        let k = KernelConstants::on_lattice::<2>(2.1, l0);
         let s2 = libm::sqrt(2.0);
         let n0 = 4.0 * (2.1 - 1.0) + 4.0 * (2.1 / s2 - 1.0) + 4.0 * (2.1 / 2.0 - 1.0);
         assert!(libm::fabs(k.n0 - n0) < 1e-12, "{} vs {}", k.n0, n0);
@@ -102,13 +112,13 @@ mod tests {
         assert!(libm::fabs(k.lambda - wr2 / n0) < 1e-12);
         assert_eq!(k.count0, 12);
         // re = 4 l0: the offsets with 0 < i^2 + j^2 < 16.
-        assert_eq!(KernelConstants::on_lattice(4.0, l0).count0, 44);
+        assert_eq!(KernelConstants::on_lattice::<2>(4.0, l0).count0, 44);
     }
 
     #[test]
     fn lambda_scales_with_l0_squared() {
-        let a = KernelConstants::on_lattice(4.0, 1.0);
-        let b = KernelConstants::on_lattice(0.04, 0.01);
+        let a = KernelConstants::on_lattice::<2>(4.0, 1.0);
+        let b = KernelConstants::on_lattice::<2>(0.04, 0.01);
         assert!(libm::fabs(a.n0 - b.n0) < 1e-9);
         assert!(libm::fabs(a.lambda * 1e-4 - b.lambda) < 1e-12);
     }

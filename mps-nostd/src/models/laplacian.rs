@@ -8,7 +8,7 @@ use crate::boundary::mirror::Walls;
 use crate::models::kernel::{weight, KernelConstants};
 use crate::neighbours::NeighbourLists;
 use crate::particles::flags::walls_of;
-use crate::particles::{View, FLUID, RETIRED};
+use crate::particles::{dot, Vec3, View, FLUID, RETIRED};
 
 /// How walls act on the viscous term (the paper's Case01 treatment; with mirror walls
 /// it also picks the ghost velocity, see [`crate::boundary::mirror::PlaneState`]).
@@ -26,43 +26,41 @@ pub enum WallCondition {
 /// Viscous Laplacian of the velocity at particle `i` over its real neighbours; with
 /// `WallCondition::FreeSlip` wall and dummy neighbours are skipped.
 #[inline]
-pub fn velocity_at(
+pub fn velocity_at<const D: usize>(
     i: usize,
     k: &KernelConstants,
     wall: WallCondition,
-    view: &View,
+    view: &View<D>,
     lists: &NeighbourLists,
-) -> [f64; 2] {
-    let View {
-        x, y, u, v, kind, ..
-    } = *view;
+) -> Vec3 {
     let fluid_only = wall == WallCondition::FreeSlip;
-    let (xi, yi, ui, vi) = (x[i], y[i], u[i], v[i]);
-    let mut lu = 0.0;
-    let mut lv = 0.0;
+    let mut l = [0.0; 3];
     for &j in lists.within(i, k.re) {
         let j = j as usize;
-        let kj = kind[j];
+        let kj = view.kind[j];
         if kj == RETIRED || (fluid_only && kj != FLUID) {
             continue;
         }
-        let dx = x[j] - xi;
-        let dy = y[j] - yi;
-        let w = weight(libm::sqrt(dx * dx + dy * dy), k.re);
-        lu += (u[j] - ui) * w;
-        lv += (v[j] - vi) * w;
+        let d = view.offset(i, j);
+        let w = weight(libm::sqrt(dot::<D>(&d, &d)), k.re);
+        let du = view.relative_velocity(i, j);
+        l[0] += du[0] * w;
+        l[1] += du[1] * w;
+        if D == 3 {
+            l[2] += du[2] * w;
+        }
     }
     let c = k.laplacian_coefficient();
-    [c * lu, c * lv]
+    [c * l[0], c * l[1], c * l[2]]
 }
 
 /// The mirror ghosts' part of the viscous Laplacian at `i`, with the ghost velocities of
 /// eq. (16), summed on its own.
-pub fn ghosts(
+pub fn ghosts<const D: usize>(
     i: usize,
     k: &KernelConstants,
     walls: &Walls,
-    view: &View,
+    view: &View<D>,
     lists: &NeighbourLists,
 ) -> [f64; 2] {
     let View { x, y, u, v, .. } = *view;
@@ -82,18 +80,18 @@ pub fn ghosts(
 /// The viscous Laplacian as the step uses it: [`velocity_at`] plus the [`ghosts`] of
 /// the walls particle `i` sees.
 #[inline]
-pub fn viscous_at(
+pub fn viscous_at<const D: usize>(
     i: usize,
     k: &KernelConstants,
     wall: WallCondition,
     walls: &Walls,
-    view: &View,
+    view: &View<D>,
     lists: &NeighbourLists,
-) -> [f64; 2] {
+) -> Vec3 {
     let lap = velocity_at(i, k, wall, view, lists);
     if walls_of(view.flags[i]) == 0 {
         return lap;
     }
     let g = ghosts(i, k, walls, view, lists);
-    [lap[0] + g[0], lap[1] + g[1]]
+    [lap[0] + g[0], lap[1] + g[1], lap[2]]
 }

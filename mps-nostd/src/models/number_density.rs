@@ -4,30 +4,33 @@ use crate::boundary::mirror::Walls;
 use crate::models::kernel::weight;
 use crate::neighbours::NeighbourLists;
 use crate::particles::flags::walls_of;
-use crate::particles::{Points, View, FLUID, RETIRED, WALL};
+use crate::particles::{dot, Points, View, FLUID, RETIRED, WALL};
 
 /// Number density of particle `i` with kernel radius `re`, summed over its neighbour list
 /// (every kind but retired particles counts: dummies exist to fill it near walls).
 #[inline]
-pub fn at(i: usize, re: f64, pts: &Points, lists: &NeighbourLists) -> f64 {
-    let Points { x, y, kind } = *pts;
-    let (xi, yi) = (x[i], y[i]);
+pub fn at<const D: usize>(i: usize, re: f64, pts: &Points<D>, lists: &NeighbourLists) -> f64 {
     let mut n = 0.0;
     for &j in lists.within(i, re) {
         let j = j as usize;
-        if kind[j] == RETIRED {
+        if pts.kind[j] == RETIRED {
             continue;
         }
-        let dx = x[j] - xi;
-        let dy = y[j] - yi;
-        n += weight(libm::sqrt(dx * dx + dy * dy), re);
+        let d = pts.offset(i, j);
+        n += weight(libm::sqrt(dot::<D>(&d, &d)), re);
     }
     n
 }
 
 /// The mirror ghosts' part of the number density of `i`, eq. (5) with the ghosts of
 /// eq. (16) as neighbours, summed on its own (the caller adds it to [`at`]).
-pub fn ghosts(i: usize, re: f64, walls: &Walls, view: &View, lists: &NeighbourLists) -> f64 {
+pub fn ghosts<const D: usize>(
+    i: usize,
+    re: f64,
+    walls: &Walls,
+    view: &View<D>,
+    lists: &NeighbourLists,
+) -> f64 {
     let (xi, yi) = (view.x[i], view.y[i]);
     let mut n = 0.0;
     walls.for_each_ghost(i, re, view, lists, |_, gx, gy, _, _| {
@@ -41,7 +44,13 @@ pub fn ghosts(i: usize, re: f64, walls: &Walls, view: &View, lists: &NeighbourLi
 /// `n*` of particle `i` as the step uses it: [`at`] for fluid and wall particles (0 for
 /// the others, which need none), plus the [`ghosts`] of the walls a fluid particle sees.
 #[inline]
-pub fn of_particle(i: usize, re: f64, walls: &Walls, view: &View, lists: &NeighbourLists) -> f64 {
+pub fn of_particle<const D: usize>(
+    i: usize,
+    re: f64,
+    walls: &Walls,
+    view: &View<D>,
+    lists: &NeighbourLists,
+) -> f64 {
     let k = view.kind[i];
     if k != FLUID && k != WALL {
         return 0.0;
@@ -58,19 +67,21 @@ pub fn of_particle(i: usize, re: f64, walls: &Walls, view: &View, lists: &Neighb
 /// every kind but retired particles): the count of the free-surface count test,
 /// [`crate::pressure::surface::keep_crowded_interior`].
 #[inline]
-pub fn count_within(i: usize, re: f64, pts: &Points, lists: &NeighbourLists) -> u32 {
-    let Points { x, y, kind } = *pts;
-    let (xi, yi) = (x[i], y[i]);
+pub fn count_within<const D: usize>(
+    i: usize,
+    re: f64,
+    pts: &Points<D>,
+    lists: &NeighbourLists,
+) -> u32 {
     let re2 = re * re;
     let mut count = 0;
     for &j in lists.within(i, re) {
         let j = j as usize;
-        if kind[j] == RETIRED {
+        if pts.kind[j] == RETIRED {
             continue;
         }
-        let dx = x[j] - xi;
-        let dy = y[j] - yi;
-        let r2 = dx * dx + dy * dy;
+        let d = pts.offset(i, j);
+        let r2 = dot::<D>(&d, &d);
         if r2 > 0.0 && r2 < re2 {
             count += 1;
         }
@@ -85,31 +96,33 @@ pub fn count_within(i: usize, re: f64, pts: &Points, lists: &NeighbourLists) -> 
 /// the discrete number density, the operator of the higher-order source of Khayyer &
 /// Gotoh (2009).
 #[inline]
-pub fn rate_at(i: usize, re: f64, view: &View, lists: &NeighbourLists) -> f64 {
-    let View {
-        x, y, u, v, kind, ..
-    } = *view;
-    let (xi, yi, ui, vi) = (x[i], y[i], u[i], v[i]);
+pub fn rate_at<const D: usize>(i: usize, re: f64, view: &View<D>, lists: &NeighbourLists) -> f64 {
     let re2 = re * re;
     let mut s = 0.0;
     for &j in lists.within(i, re) {
         let j = j as usize;
-        if kind[j] == RETIRED {
+        if view.kind[j] == RETIRED {
             continue;
         }
-        let dx = x[j] - xi;
-        let dy = y[j] - yi;
-        let r2 = dx * dx + dy * dy;
+        let d = view.offset(i, j);
+        let r2 = dot::<D>(&d, &d);
         if r2 >= re2 || r2 == 0.0 {
             continue;
         }
-        s += re * ((u[j] - ui) * dx + (v[j] - vi) * dy) / (r2 * libm::sqrt(r2));
+        let du = view.relative_velocity(i, j);
+        s += re * dot::<D>(&du, &d) / (r2 * libm::sqrt(r2));
     }
     -s
 }
 
 /// The mirror ghosts' part of [`rate_at`], summed on its own.
-pub fn rate_ghosts(i: usize, re: f64, walls: &Walls, view: &View, lists: &NeighbourLists) -> f64 {
+pub fn rate_ghosts<const D: usize>(
+    i: usize,
+    re: f64,
+    walls: &Walls,
+    view: &View<D>,
+    lists: &NeighbourLists,
+) -> f64 {
     let View { x, y, u, v, .. } = *view;
     let (xi, yi, ui, vi) = (x[i], y[i], u[i], v[i]);
     let re2 = re * re;
@@ -127,11 +140,11 @@ pub fn rate_ghosts(i: usize, re: f64, walls: &Walls, view: &View, lists: &Neighb
 
 /// [`rate_at`] plus the [`rate_ghosts`] of the walls particle `i` sees.
 #[inline]
-pub fn rate_of_particle(
+pub fn rate_of_particle<const D: usize>(
     i: usize,
     re: f64,
     walls: &Walls,
-    view: &View,
+    view: &View<D>,
     lists: &NeighbourLists,
 ) -> f64 {
     let rate = rate_at(i, re, view, lists);
@@ -145,7 +158,13 @@ pub fn rate_of_particle(
 /// [`at`] of particle `i` plus the [`ghosts`] of the walls it sees, at radius `re` (any
 /// kind; the density of eq. 5 at another radius than the step's `n*`).
 #[inline]
-pub fn with_ghosts(i: usize, re: f64, walls: &Walls, view: &View, lists: &NeighbourLists) -> f64 {
+pub fn with_ghosts<const D: usize>(
+    i: usize,
+    re: f64,
+    walls: &Walls,
+    view: &View<D>,
+    lists: &NeighbourLists,
+) -> f64 {
     let n = at(i, re, &view.points(), lists);
     if walls_of(view.flags[i]) != 0 {
         n + ghosts(i, re, walls, view, lists)

@@ -1,11 +1,13 @@
 //! Fixed-width neighbour lists, built from the grid by a counting sort.
 //!
 //! Particles are put into cells by a counting sort (stable in particle index), and each
-//! particle's list is filled by visiting the 3 x 3 cells around its own in a fixed order:
+//! particle's list is filled by visiting the 3 x 3 (2D) or 3 x 3 x 3 (3D) cells around
+//! its own in a fixed order (x fastest, then y, then z):
 //! the lists, and so every sum over them, are the same on every run and target.
 
 use super::grid::{Grid, NO_CELL};
 use crate::error::{Error, Resource};
+use crate::particles::{dot, Points};
 
 /// Fixed-width neighbour lists: particle `i` owns slots `i*width .. i*width+count[i]`.
 #[derive(Debug)]
@@ -77,16 +79,16 @@ pub fn sort_into_cells(cell_of: &[u32], cell_start: &mut [u32], sorted: &mut [u3
 
 /// Fills the neighbour list of every particle `i` with `wants_list(i)`: all other
 /// particles in a cell within `radius` (strictly closer than `radius`), those closer
-/// than `lists.near_radius` first (two passes over the 3 x 3 cells, the same order in
-/// each), so that the models of the small kernel radius visit only those.
+/// than `lists.near_radius` first (near ones from the front of the row, far ones from
+/// its back, in the same visiting order), so that the models of the small kernel radius
+/// visit only those.
 ///
 /// Returns [`Error::Capacity`] naming the neighbours per particle if one list would
 /// overflow, with the count that particle needed.
 #[allow(clippy::too_many_arguments)]
-pub fn build_lists(
+pub fn build_lists<const D: usize>(
     grid: &Grid,
-    x: &[f64],
-    y: &[f64],
+    pts: &Points<D>,
     cell_of: &[u32],
     cell_start: &[u32],
     sorted: &[u32],
@@ -97,55 +99,37 @@ pub fn build_lists(
     let r2max = radius * radius;
     let r2near = lists.near_radius * lists.near_radius;
     let width = lists.width;
-    for i in 0..cell_of.len() {
+    for (i, &c) in cell_of.iter().enumerate() {
         let mut count = 0usize;
         let mut near = 0usize;
-        let c = cell_of[i];
         if c != NO_CELL && wants_list(i) {
-            let cx = (c as usize % grid.nx) as isize;
-            let cy = (c as usize / grid.nx) as isize;
-            let (xi, yi) = (x[i], y[i]);
             // One pass: near neighbours fill the row from the front, far ones from the
             // back; the far ones are then moved behind the near ones in visiting order.
             let row = &mut lists.index[i * width..(i + 1) * width];
             let mut far = 0usize;
-            for oy in -1..=1isize {
-                let ny = cy + oy;
-                if ny < 0 || ny >= grid.ny as isize {
-                    continue;
-                }
-                for ox in -1..=1isize {
-                    let nx = cx + ox;
-                    if nx < 0 || nx >= grid.nx as isize {
+            grid.for_each_cell_around(c as usize, |cell| {
+                let range = cell_start[cell] as usize..cell_start[cell + 1] as usize;
+                for &j in &sorted[range] {
+                    if j as usize == i {
                         continue;
                     }
-                    let cell = ny as usize * grid.nx + nx as usize;
-                    let range = cell_start[cell] as usize..cell_start[cell + 1] as usize;
-                    for &j in &sorted[range] {
-                        if j as usize == i {
-                            continue;
-                        }
-                        let dx = x[j as usize] - xi;
-                        let dy = y[j as usize] - yi;
-                        let r2 = dx * dx + dy * dy;
-                        if r2 >= r2max {
-                            continue;
-                        }
-                        if near + far < width {
-                            if r2 < r2near {
-                                row[near] = j;
-                            } else {
-                                row[width - 1 - far] = j;
-                            }
-                        }
-                        if r2 < r2near {
-                            near += 1;
-                        } else {
-                            far += 1;
-                        }
+                    let d = pts.offset(i, j as usize);
+                    let r2 = dot::<D>(&d, &d);
+                    if r2 >= r2max {
+                        continue;
+                    }
+                    let is_near = r2 < r2near;
+                    if near + far < width {
+                        let slot = if is_near { near } else { width - 1 - far };
+                        row[slot] = j;
+                    }
+                    if is_near {
+                        near += 1;
+                    } else {
+                        far += 1;
                     }
                 }
-            }
+            });
             count = near + far;
             if count <= width {
                 row[width - far..].reverse();

@@ -7,7 +7,7 @@ pub mod geometry;
 pub mod solids;
 mod view;
 
-pub use view::{Points, View};
+pub use view::{dot, Points, Vec3, View};
 
 /// The kind of a particle.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]

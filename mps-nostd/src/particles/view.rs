@@ -1,31 +1,73 @@
-//! The particle fields a model reads, borrowed together.
+//! The particle fields a model reads, borrowed together, in `D` = 2 or 3 dimensions.
+//!
+//! In 2D the `z` and `w` slices are empty and never read: every use of them sits behind
+//! `D == 3`, a constant of the monomorphised code, so the 2D operations are exactly
+//! those of a 2D-only solver (the same bits) and the hot loops carry no run-time
+//! dimension test.
+
+/// A point or vector with up to three components; the third is 0 in 2D.
+pub type Vec3 = [f64; 3];
+
+/// `a . b` over the first `D` components, summed in component order.
+#[inline(always)]
+pub fn dot<const D: usize>(a: &Vec3, b: &Vec3) -> f64 {
+    let s = a[0] * b[0] + a[1] * b[1];
+    if D == 3 {
+        s + a[2] * b[2]
+    } else {
+        s
+    }
+}
 
 /// Positions and kind codes: all that the geometry-only models (number density, the
 /// neighbour count) read, and all that a phase rewriting the flag words borrows beside
 /// them.
 #[derive(Clone, Copy, Debug)]
-pub struct Points<'a> {
+pub struct Points<'a, const D: usize = 2> {
     /// x positions (m).
     pub x: &'a [f64],
-    /// y positions (m).
+    /// y positions (m), the vertical (gravity acts along y).
     pub y: &'a [f64],
+    /// z positions (m) in 3D; empty in 2D.
+    pub z: &'a [f64],
     /// Kind codes ([`crate::Kind::code`]).
     pub kind: &'a [u32],
 }
 
+impl<const D: usize> Points<'_, D> {
+    /// `r_j - r_i` (third component 0 in 2D).
+    #[inline(always)]
+    pub fn offset(&self, i: usize, j: usize) -> Vec3 {
+        let dz = if D == 3 { self.z[j] - self.z[i] } else { 0.0 };
+        [self.x[j] - self.x[i], self.y[j] - self.y[i], dz]
+    }
+
+    /// The position of particle `i` (third component 0 in 2D).
+    #[inline(always)]
+    pub fn at(&self, i: usize) -> Vec3 {
+        let z = if D == 3 { self.z[i] } else { 0.0 };
+        [self.x[i], self.y[i], z]
+    }
+}
+
 /// Borrowed particle fields: positions, velocities, pressures, kind codes and flag
-/// words, all of the same length (the particle count). Models take one `View` instead
-/// of seven slices; they copy the slices they need into locals before their loops.
+/// words, all of the same length (the particle count; `z` and `w` empty in 2D). Models
+/// take one `View` instead of nine slices; they copy the slices they need into locals
+/// before their loops.
 #[derive(Clone, Copy, Debug)]
-pub struct View<'a> {
+pub struct View<'a, const D: usize = 2> {
     /// x positions (m).
     pub x: &'a [f64],
     /// y positions (m).
     pub y: &'a [f64],
+    /// z positions (m) in 3D; empty in 2D.
+    pub z: &'a [f64],
     /// x velocities (m/s).
     pub u: &'a [f64],
     /// y velocities (m/s).
     pub v: &'a [f64],
+    /// z velocities (m/s) in 3D; empty in 2D.
+    pub w: &'a [f64],
     /// Pressures (Pa), or any scalar field a gradient is taken of.
     pub p: &'a [f64],
     /// Kind codes ([`crate::Kind::code`]).
@@ -34,14 +76,35 @@ pub struct View<'a> {
     pub flags: &'a [u32],
 }
 
-impl<'a> View<'a> {
+impl<'a, const D: usize> View<'a, D> {
     /// The positions and kinds of this view.
     #[inline]
-    pub fn points(&self) -> Points<'a> {
+    pub fn points(&self) -> Points<'a, D> {
         Points {
             x: self.x,
             y: self.y,
+            z: self.z,
             kind: self.kind,
         }
+    }
+
+    /// `r_j - r_i` (third component 0 in 2D).
+    #[inline(always)]
+    pub fn offset(&self, i: usize, j: usize) -> Vec3 {
+        self.points().offset(i, j)
+    }
+
+    /// `u_j - u_i` (third component 0 in 2D).
+    #[inline(always)]
+    pub fn relative_velocity(&self, i: usize, j: usize) -> Vec3 {
+        let dw = if D == 3 { self.w[j] - self.w[i] } else { 0.0 };
+        [self.u[j] - self.u[i], self.v[j] - self.v[i], dw]
+    }
+
+    /// The velocity of particle `i` (third component 0 in 2D).
+    #[inline(always)]
+    pub fn velocity(&self, i: usize) -> Vec3 {
+        let w = if D == 3 { self.w[i] } else { 0.0 };
+        [self.u[i], self.v[i], w]
     }
 }

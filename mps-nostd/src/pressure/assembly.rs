@@ -21,7 +21,7 @@ use crate::error::{Error, Resource, StateError};
 use crate::models::kernel::{weight, KernelConstants};
 use crate::neighbours::NeighbourLists;
 use crate::particles::flags::{TOUCHES, UNKNOWN};
-use crate::particles::{Points, View, DUMMY, RETIRED, WALL};
+use crate::particles::{dot, Points, View, DUMMY, RETIRED, WALL};
 use crate::pressure::walls::WallSide;
 
 /// The number-density part of the source of eq. (12):
@@ -65,18 +65,18 @@ pub struct Assembled<'a> {
 /// [`super::walls::WallSide::jump`] to `b_i` and nothing to the matrix. With `None`
 /// dummies are left out and wall particles are unknowns or `P = 0` like fluid ones.
 #[allow(clippy::too_many_arguments)]
-pub fn assemble_upper(
+pub fn assemble_upper<const D: usize>(
     k: &KernelConstants,
     src: &DensitySource,
     neumann: Option<Neumann>,
-    pts: &Points,
+    pts: &Points<D>,
     flags: &mut [u32],
     lists: &NeighbourLists,
     unknowns: &[u32],
     pos: &mut [u32],
     out: &mut Assembled,
 ) -> Result<usize, Error> {
-    let Points { x, y, kind } = *pts;
+    let Points { x, y, kind, .. } = *pts;
     let DensitySource { factor, n0, nd } = *src;
     let c = k.laplacian_coefficient();
     let beyond = k.re * k.re * (1.0 + 1e-9);
@@ -110,9 +110,8 @@ pub fn assemble_upper(
                 // This pair was done in the row of j.
                 continue;
             }
-            let dx = x[j] - x[i];
-            let dy = y[j] - y[i];
-            let r2 = dx * dx + dy * dy;
+            let d = pts.offset(i, j);
+            let r2 = dot::<D>(&d, &d);
             if r2 > beyond {
                 continue;
             }
@@ -171,7 +170,13 @@ pub struct Neumann<'a> {
 
 impl Neumann<'_> {
     /// The wall side of particle `i`, if it has wall neighbours.
-    fn side(&self, i: usize, re: f64, pts: &Points, lists: &NeighbourLists) -> Option<WallSide> {
+    fn side<const D: usize>(
+        &self,
+        i: usize,
+        re: f64,
+        pts: &Points<D>,
+        lists: &NeighbourLists,
+    ) -> Option<WallSide> {
         WallSide::of(i, re, self.rho_dt, self.rho_g, pts, lists)
     }
 
@@ -199,10 +204,10 @@ impl Neumann<'_> {
 /// matrix stays symmetric. The ghost of `j` is never nearer than `j`, so the entry
 /// exists. A particle's own ghost changes only `b_i` (a Neumann wall). `pos` maps
 /// particles to unknowns (as `assemble_upper` left it). Nothing without walls.
-pub fn add_mirror_ghosts(
+pub fn add_mirror_ghosts<const D: usize>(
     k: &KernelConstants,
     walls: &Walls,
-    view: &View,
+    view: &View<D>,
     lists: &NeighbourLists,
     unknowns: &[u32],
     pos: &[u32],

@@ -99,13 +99,13 @@ impl PpeSource {
     /// `rho/(n0 dt) (Dn/Dt)*` and, with ECS, its two terms from `start`. Nothing for
     /// eq. (12).
     #[allow(clippy::too_many_arguments)]
-    pub fn add_velocity_part(
+    pub fn add_velocity_part<const D: usize>(
         self,
         density: f64,
         dt: f64,
         large: &KernelConstants,
         walls: &Walls,
-        view: &View,
+        view: &View<D>,
         lists: &NeighbourLists,
         unknowns: &[u32],
         start: Option<StartOfStep>,
@@ -138,12 +138,12 @@ impl PpeSource {
 /// Subtracts `rho/dt div(u*)` (the mixed source's velocity part) from `b`, the real
 /// neighbours' divergence first, then the mirror ghosts'.
 #[allow(clippy::too_many_arguments)]
-fn add_divergence(
+fn add_divergence<const D: usize>(
     density: f64,
     dt: f64,
     large: &KernelConstants,
     walls: &Walls,
-    view: &View,
+    view: &View<D>,
     lists: &NeighbourLists,
     unknowns: &[u32],
     b: &mut [f64],

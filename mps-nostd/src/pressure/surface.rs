@@ -54,10 +54,10 @@ pub fn detect(
 /// tells the two apart. A uniform 3 % expansion lowers `n*` by 8 % and leaves the count
 /// at 12 (`tests/tests/integration/physics.rs`). Mirror ghosts (eq. 16) are not
 /// counted, so next to a mirror wall the test only ever keeps what eq. (17) decided.
-pub fn keep_crowded_interior(
+pub fn keep_crowded_interior<const D: usize>(
     min_count: u32,
     re: f64,
-    pts: &Points,
+    pts: &Points<D>,
     lists: &NeighbourLists,
     flags: &mut [u32],
 ) -> usize {

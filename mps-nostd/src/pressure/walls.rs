@@ -60,15 +60,16 @@ pub struct WallSide {
 impl WallSide {
     /// The wall side of particle `i` from its wall and dummy neighbours within `re`
     /// (`None` when it has none, or when they surround it evenly).
-    pub fn of(
+    /// Two-dimensional: [`crate::Params::validate_for`] refuses extrapolated walls in 3D.
+    pub fn of<const D: usize>(
         i: usize,
         re: f64,
         rho_dt: f64,
         rho_g: [f64; 2],
-        pts: &Points,
+        pts: &Points<D>,
         lists: &NeighbourLists,
     ) -> Option<Self> {
-        let Points { x, y, kind } = *pts;
+        let Points { x, y, kind, .. } = *pts;
         let re2 = re * re;
         let (mut nx, mut ny) = (0.0, 0.0);
         for &j in lists.within(i, re) {
@@ -112,11 +113,11 @@ impl WallSide {
 /// fluid in reach, and never below 0). `work = (num, den)` are work vectors of one slot
 /// per particle; the sums run in fluid index and list order, so the result is the same bits
 /// everywhere.
-pub fn extrapolate(
+pub fn extrapolate<const D: usize>(
     re: f64,
     rho_dt: f64,
     rho_g: [f64; 2],
-    view: &View,
+    view: &View<D>,
     lists: &NeighbourLists,
     p: &mut [f64],
     (num, den): (&mut [f64], &mut [f64]),

@@ -5,7 +5,7 @@ use super::{Solver, StepStats};
 use crate::error::{Error, Quantity};
 use crate::particles::FLUID;
 
-impl Solver<'_> {
+impl<const D: usize> Solver<'_, D> {
     /// The time step of this step: the case's `dt`, or with `adaptive_dt` the step that
     /// meets `courant_max` exactly when `dt` would exceed it; any other excess of the
     /// Courant number `dt |u|max / l0` is an [`Error::Courant`] naming the fastest
@@ -56,7 +56,10 @@ impl Solver<'_> {
         let mut who = 0;
         for i in 0..self.n {
             if f.kind[i] == FLUID {
-                let s = f.u[i] * f.u[i] + f.v[i] * f.v[i];
+                let mut s = f.u[i] * f.u[i] + f.v[i] * f.v[i];
+                if D == 3 {
+                    s += f.w[i] * f.w[i];
+                }
                 if s > vmax2 {
                     vmax2 = s;
                     who = i;
@@ -91,9 +94,11 @@ impl Solver<'_> {
             if f.kind[i] != FLUID {
                 continue;
             }
-            let q = if !(f.x[i].is_finite() && f.y[i].is_finite()) {
+            let z_ok = D == 2 || f.z[i].is_finite();
+            let w_ok = D == 2 || f.w[i].is_finite();
+            let q = if !(f.x[i].is_finite() && f.y[i].is_finite() && z_ok) {
                 Some(Quantity::Position)
-            } else if !(f.u[i].is_finite() && f.v[i].is_finite()) {
+            } else if !(f.u[i].is_finite() && f.v[i].is_finite() && w_ok) {
                 Some(Quantity::Velocity)
             } else if !f.p[i].is_finite() {
                 Some(Quantity::Pressure)

@@ -3,12 +3,13 @@
 
 use super::{view, Solver};
 use crate::boundary::mirror::keep_inside;
+use crate::memory::Fields;
 use crate::models::gradient::{self, GradientModel};
-use crate::parallel::{each_particle2, Executor};
+use crate::parallel::{each_vector, Executor};
 use crate::particles::FLUID;
 use crate::pressure::walls::WallPressure;
 
-impl Solver<'_> {
+impl<const D: usize> Solver<'_, D> {
     /// `u' = -dt/rho grad P` (eq. 4 with the projection's radius, see
     /// [`crate::pressure::source`]), `u = u* + u'`, `r = r* + dt u'` for every fluid
     /// particle; returns how many fluid particles were put back across a mirror wall.
@@ -24,38 +25,27 @@ impl Solver<'_> {
             )),
         };
         let view = view!(self.f, n);
-        let (cu, cv) = (&mut self.vec.b[..n], &mut self.vec.r[..n]);
+        let v = &mut self.vec;
+        let out = [&mut v.b[..n], &mut v.r[..n], &mut v.z[..n]];
         let (walls, lists) = (&self.walls, &self.lists);
-        each_particle2(exec, cu, cv, |i, cu, cv| {
-            if view.kind[i] == FLUID {
-                let g = gradient::at(i, &gk, model, walls, &view, lists);
-                *cu = -dt / prm.density * g[0];
-                *cv = -dt / prm.density * g[1];
-            }
+        each_vector::<D>(exec, out, |i| {
+            (view.kind[i] == FLUID).then(|| {
+                gradient::at(i, &gk, model, walls, &view, lists).map(|g| -dt / prm.density * g)
+            })
         });
-        let (cu, cv) = (&*self.vec.b, &*self.vec.r);
-        let f = &mut self.f;
-        let mut corr2: f64 = 0.0;
-        for i in 0..n {
-            if f.kind[i] != FLUID {
-                continue;
-            }
-            f.u[i] += cu[i];
-            f.v[i] += cv[i];
-            f.x[i] += dt * cu[i];
-            f.y[i] += dt * cv[i];
-            let c2 = cu[i] * cu[i] + cv[i] * cv[i];
-            if c2 > corr2 {
-                corr2 = c2;
-            }
-        }
+        let corr = [&*self.vec.b, &*self.vec.r, &*self.vec.z];
+        let corr2 = add_correction::<D>(&mut self.f, n, dt, corr);
         self.moved += dt * libm::sqrt(corr2);
+        let f = &mut self.f;
         if let Some(d) = prm.damping.filter(|d| self.time < d.until) {
             let factor = libm::exp(-dt / d.time_constant);
             for i in 0..n {
                 if f.kind[i] == FLUID {
                     f.u[i] *= factor;
                     f.v[i] *= factor;
+                    if D == 3 {
+                        f.w[i] *= factor;
+                    }
                 }
             }
         }
@@ -65,4 +55,30 @@ impl Solver<'_> {
         self.moved += shift;
         count
     }
+}
+
+/// `u += u'`, `r += dt u'` for every fluid particle (eqs. 13-15), `u'` in components
+/// `corr`; returns the largest `|u'|^2`.
+fn add_correction<const D: usize>(f: &mut Fields, n: usize, dt: f64, corr: [&[f64]; 3]) -> f64 {
+    let [cu, cv, cw] = corr;
+    let mut most: f64 = 0.0;
+    for i in 0..n {
+        if f.kind[i] != FLUID {
+            continue;
+        }
+        f.u[i] += cu[i];
+        f.v[i] += cv[i];
+        f.x[i] += dt * cu[i];
+        f.y[i] += dt * cv[i];
+        let mut c2 = cu[i] * cu[i] + cv[i] * cv[i];
+        if D == 3 {
+            f.w[i] += cw[i];
+            f.z[i] += dt * cw[i];
+            c2 += cw[i] * cw[i];
+        }
+        if c2 > most {
+            most = c2;
+        }
+    }
+    most
 }

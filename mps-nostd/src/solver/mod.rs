@@ -10,7 +10,7 @@ use crate::models::kernel::KernelConstants;
 use crate::neighbours::{Grid, NeighbourLists};
 use crate::params::Params;
 use crate::particles::flags::{group_bits, SURFACE};
-use crate::particles::Kind;
+use crate::particles::{Kind, Vec3};
 
 mod checkpoint;
 mod checks;
@@ -25,14 +25,17 @@ pub use checkpoint::{stream_capacity, MAGIC as CHECKPOINT_MAGIC, VERSION as CHEC
 pub use step::Phase;
 
 /// The borrowed [`crate::particles::View`] of the first `$n` particles of a
-/// [`Fields`], borrowing each field on its own (so the phase may write the others).
+/// [`Fields`], borrowing each field on its own (so the phase may write the others);
+/// `z` and `w` are empty in 2D.
 macro_rules! view {
     ($f:expr, $n:expr) => {
-        $crate::particles::View {
+        $crate::particles::View::<D> {
             x: &$f.x[..$n],
             y: &$f.y[..$n],
+            z: &$f.z[..$n.min($f.z.len())],
             u: &$f.u[..$n],
             v: &$f.v[..$n],
+            w: &$f.w[..$n.min($f.w.len())],
             p: &$f.p[..$n],
             kind: &$f.kind[..$n],
             flags: &$f.flags[..$n],
@@ -71,8 +74,11 @@ pub struct StepStats {
     pub put_back: usize,
 }
 
-/// The MPS solver working inside caller-provided arenas.
-pub struct Solver<'a> {
+/// The MPS solver working inside caller-provided arenas, in `D` = 2 (the default) or 3
+/// space dimensions: the dimension is a constant of the compiled code, so the 2D solver
+/// runs exactly the 2D operations. Gravity acts along y in both; in 3D, z is the
+/// horizontal axis across the tank.
+pub struct Solver<'a, const D: usize = 2> {
     params: Params,
     capacity: Capacity,
     grid: Grid,
@@ -102,15 +108,25 @@ pub struct Solver<'a> {
     lists: NeighbourLists<'a>,
 }
 
-impl<'a> Solver<'a> {
+impl<'a, const D: usize> Solver<'a, D> {
     /// A solver with `capacity` inside the arenas `f64s` and `u32s`, which must hold at
-    /// least [`Capacity::f64_words`] and [`Capacity::u32_words`] words.
+    /// least [`Capacity::f64_words`] and [`Capacity::u32_words`] words. The parameters
+    /// and the capacity must be of dimension `D` ([`Error::Dimension`]).
     pub fn new(
         params: Params,
         capacity: Capacity,
         f64s: &'a mut [f64],
         u32s: &'a mut [u32],
     ) -> Result<Self, Error> {
+        const { assert!(D == 2 || D == 3, "a solver is 2D or 3D") };
+        for dimension in [params.dimension(), capacity.dimension] {
+            if dimension != D {
+                return Err(Error::Dimension {
+                    params: dimension,
+                    solver: D,
+                });
+            }
+        }
         params.validate()?;
         capacity.check_arenas(f64s.len(), u32s.len())?;
         let grid = params.grid();
@@ -132,8 +148,8 @@ impl<'a> Solver<'a> {
             params,
             capacity,
             grid,
-            small: KernelConstants::on_lattice(params.re_small(), params.l0),
-            large: KernelConstants::on_lattice(params.re_large(), params.l0),
+            small: KernelConstants::on_lattice::<D>(params.re_small(), params.l0),
+            large: KernelConstants::on_lattice::<D>(params.re_large(), params.l0),
             n: 0,
             time: 0.0,
             steps: 0,
@@ -154,36 +170,10 @@ impl<'a> Solver<'a> {
         })
     }
 
-    /// Adds a particle at rest. Fails when the particle slots are full, when called after
-    /// [`Solver::prepare`], or when the point lies outside the grid domain.
-    pub fn add(&mut self, kind: Kind, x: f64, y: f64) -> Result<(), Error> {
-        self.add_moving(kind, x, y, 0.0, 0.0)
-    }
-
-    /// Adds a wall or dummy particle that follows `Params::motions[motion]` (the moving
-    /// gate of section 4.1). Fails like [`Solver::add`], and with [`Error::State`] for a
-    /// fluid particle or an undefined motion.
-    pub fn add_in_motion(
-        &mut self,
-        kind: Kind,
-        x: f64,
-        y: f64,
-        motion: usize,
-    ) -> Result<(), Error> {
-        if kind != Kind::Wall && kind != Kind::Dummy {
-            return Err(Error::State(StateError::FluidInMotion));
-        }
-        let defined = self.params.motions.get(motion).is_some_and(Option::is_some);
-        if !defined {
-            return Err(Error::State(StateError::UndefinedMotion));
-        }
-        self.add(kind, x, y)?;
-        self.f.flags[self.n - 1] = group_bits(motion);
-        Ok(())
-    }
-
-    /// Adds a particle with velocity `(u, v)`.
-    pub fn add_moving(&mut self, kind: Kind, x: f64, y: f64, u: f64, v: f64) -> Result<(), Error> {
+    /// Adds a particle at `pos` with velocity `vel` (third components ignored in 2D).
+    /// Fails when the particle slots are full, when called after [`Solver::prepare`], or
+    /// when the point lies outside the grid domain.
+    pub fn add_at(&mut self, kind: Kind, pos: Vec3, vel: Vec3) -> Result<(), Error> {
         if self.prepared {
             return Err(Error::State(StateError::AddAfterPrepare));
         }
@@ -194,14 +184,34 @@ impl<'a> Solver<'a> {
                 capacity: self.capacity.particles,
             });
         }
-        if self.grid.cell_of(x, y).is_none() || kind == Kind::Retired {
+        let z = if D == 3 { pos[2] } else { self.grid.origin_z };
+        if self.grid.cell_of_point(pos[0], pos[1], z).is_none() || kind == Kind::Retired {
             return Err(Error::OutsideDomain { particle: self.n });
         }
         let (i, f) = (self.n, &mut self.f);
-        (f.x[i], f.y[i], f.u[i], f.v[i]) = (x, y, u, v);
+        (f.x[i], f.y[i], f.u[i], f.v[i]) = (pos[0], pos[1], vel[0], vel[1]);
+        if D == 3 {
+            (f.z[i], f.w[i]) = (pos[2], vel[2]);
+        }
         (f.p[i], f.nd[i]) = (0.0, 0.0);
         (f.kind[i], f.flags[i]) = (kind.code(), 0);
         self.n += 1;
+        Ok(())
+    }
+
+    /// Adds a wall or dummy particle at `pos` that follows `Params::motions[motion]`
+    /// (the moving gate of section 4.1). Fails like [`Solver::add_at`], and with
+    /// [`Error::State`] for a fluid particle or an undefined motion.
+    pub fn add_in_motion_at(&mut self, kind: Kind, pos: Vec3, motion: usize) -> Result<(), Error> {
+        if kind != Kind::Wall && kind != Kind::Dummy {
+            return Err(Error::State(StateError::FluidInMotion));
+        }
+        let defined = self.params.motions.get(motion).is_some_and(Option::is_some);
+        if !defined {
+            return Err(Error::State(StateError::UndefinedMotion));
+        }
+        self.add_at(kind, pos, [0.0; 3])?;
+        self.f.flags[self.n - 1] = group_bits(motion);
         Ok(())
     }
 
@@ -218,17 +228,25 @@ impl<'a> Solver<'a> {
     }
 
     /// FNV-1a digest over the bits of every particle's kind, position, velocity and
-    /// pressure, in particle order, plus the step count.
+    /// pressure, in particle order, plus the step count (in 3D each position is `x, y,
+    /// z` and each velocity `u, v, w`).
     pub fn digest(&self) -> u64 {
         let mut h = Fnv1a::default();
         h.word(self.steps);
+        let f = &self.f;
         for i in 0..self.n {
-            h.word(self.f.kind[i] as u64);
-            h.float(self.f.x[i]);
-            h.float(self.f.y[i]);
-            h.float(self.f.u[i]);
-            h.float(self.f.v[i]);
-            h.float(self.f.p[i]);
+            h.word(f.kind[i] as u64);
+            h.float(f.x[i]);
+            h.float(f.y[i]);
+            if D == 3 {
+                h.float(f.z[i]);
+            }
+            h.float(f.u[i]);
+            h.float(f.v[i]);
+            if D == 3 {
+                h.float(f.w[i]);
+            }
+            h.float(f.p[i]);
         }
         h.0
     }
@@ -286,6 +304,14 @@ impl<'a> Solver<'a> {
     pub fn y(&self) -> &[f64] {
         &self.f.y[..self.n]
     }
+    /// z positions (empty in 2D).
+    pub fn z(&self) -> &[f64] {
+        &self.f.z[..self.n.min(self.f.z.len())]
+    }
+    /// z velocities (empty in 2D).
+    pub fn w(&self) -> &[f64] {
+        &self.f.w[..self.n.min(self.f.w.len())]
+    }
     /// x velocities.
     pub fn u(&self) -> &[f64] {
         &self.f.u[..self.n]
@@ -315,7 +341,31 @@ impl<'a> Solver<'a> {
         &self.lists
     }
     /// The borrowed view of every particle's fields.
-    pub fn view(&self) -> crate::particles::View<'_> {
+    pub fn view(&self) -> crate::particles::View<'_, D> {
         view!(self.f, self.n)
+    }
+}
+
+impl Solver<'_, 2> {
+    /// Adds a particle at rest at `(x, y)`; see [`Solver::add_at`].
+    pub fn add(&mut self, kind: Kind, x: f64, y: f64) -> Result<(), Error> {
+        self.add_at(kind, [x, y, 0.0], [0.0; 3])
+    }
+
+    /// Adds a wall or dummy particle at `(x, y)` that follows `Params::motions[motion]`;
+    /// see [`Solver::add_in_motion_at`].
+    pub fn add_in_motion(
+        &mut self,
+        kind: Kind,
+        x: f64,
+        y: f64,
+        motion: usize,
+    ) -> Result<(), Error> {
+        self.add_in_motion_at(kind, [x, y, 0.0], motion)
+    }
+
+    /// Adds a particle at `(x, y)` with velocity `(u, v)`; see [`Solver::add_at`].
+    pub fn add_moving(&mut self, kind: Kind, x: f64, y: f64, u: f64, v: f64) -> Result<(), Error> {
+        self.add_at(kind, [x, y, 0.0], [u, v, 0.0])
     }
 }

@@ -4,9 +4,9 @@
 use super::Solver;
 use crate::error::Error;
 use crate::neighbours::{lists, NO_CELL};
-use crate::particles::{DUMMY, FLUID, RETIRED};
+use crate::particles::{Points, DUMMY, FLUID, RETIRED};
 
-impl Solver<'_> {
+impl<const D: usize> Solver<'_, D> {
     /// Rebuilds the neighbour lists when they are stale: not yet built, or some pair may
     /// have closed in by more than the skin. Retires particles outside the domain
     /// (fluid ones are counted as retired, wall and dummy ones as removed walls).
@@ -21,10 +21,15 @@ impl Solver<'_> {
         let (f, s) = (&self.f, &mut self.sort);
         lists::sort_into_cells(&s.cell_of[..n], s.cell_start, &mut s.sorted[..n]);
         let kind = &*f.kind;
+        let pts: Points<D> = Points {
+            x: &f.x[..n],
+            y: &f.y[..n],
+            z: &f.z[..n.min(f.z.len())],
+            kind: &f.kind[..n],
+        };
         lists::build_lists(
             &self.grid,
-            &f.x[..n],
-            &f.y[..n],
+            &pts,
             &s.cell_of[..n],
             s.cell_start,
             &s.sorted[..n],
@@ -46,7 +51,8 @@ impl Solver<'_> {
                 self.sort.cell_of[i] = NO_CELL;
                 continue;
             }
-            match self.grid.cell_of(f.x[i], f.y[i]) {
+            let z = if D == 3 { f.z[i] } else { self.grid.origin_z };
+            match self.grid.cell_of_point(f.x[i], f.y[i], z) {
                 Some(c) => self.sort.cell_of[i] = c as u32,
                 None => {
                     if f.kind[i] == FLUID {
@@ -58,6 +64,9 @@ impl Solver<'_> {
                     self.sort.cell_of[i] = NO_CELL;
                     f.u[i] = 0.0;
                     f.v[i] = 0.0;
+                    if D == 3 {
+                        f.w[i] = 0.0;
+                    }
                     f.p[i] = 0.0;
                     f.flags[i] = 0;
                 }

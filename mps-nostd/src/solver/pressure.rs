@@ -29,7 +29,7 @@ impl PpeBuffers<'_> {
     }
 }
 
-impl Solver<'_> {
+impl<const D: usize> Solver<'_, D> {
     /// The PPE matrix of the last step (eq. 12 as CG solved it) over its `m =
     /// StepStats::unknowns + StepStats::pinned` unknowns, for benchmarks of the product;
     /// `None` when `m` exceeds the capacity.
@@ -46,11 +46,13 @@ impl Solver<'_> {
             return;
         }
         let (n, f) = (self.n, &mut self.f);
-        let view = crate::particles::View {
+        let view: crate::particles::View<D> = crate::particles::View {
             x: &f.x[..n],
             y: &f.y[..n],
+            z: &f.z[..n.min(f.z.len())],
             u: &f.u[..n],
             v: &f.v[..n],
+            w: &f.w[..n.min(f.w.len())],
             p: &[],
             kind: &f.kind[..n],
             flags: &f.flags[..n],
@@ -109,9 +111,10 @@ impl Solver<'_> {
         let mut surface = surface::detect(prm.beta, n0, walls, &f.kind[..n], f.nd, f.flags);
         if let Some(ratio) = self.params.surface_count_ratio {
             let min_count = libm::ceil(ratio * self.small.count0 as f64) as u32;
-            let pts = Points {
+            let pts: Points<D> = Points {
                 x: &f.x[..n],
                 y: &f.y[..n],
+                z: &f.z[..n.min(f.z.len())],
                 kind: &f.kind[..n],
             };
             surface -= surface::keep_crowded_interior(
@@ -152,9 +155,10 @@ impl Solver<'_> {
             val: &mut *ppe.val,
             b: &mut *self.vec.b,
         };
-        let pts = Points {
+        let pts: Points<D> = Points {
             x: &f.x[..n],
             y: &f.y[..n],
+            z: &f.z[..n.min(f.z.len())],
             kind: &f.kind[..n],
         };
         let neumann = (!walls).then_some(Neumann {

@@ -56,7 +56,7 @@ impl Phase {
     }
 }
 
-impl Solver<'_> {
+impl<const D: usize> Solver<'_, D> {
     /// One time step of Fig. 4: explicit viscosity and gravity (u*, r*, eq. 11),
     /// collision, number density n*, free surface (eq. 17), PPE (eq. 12) by CG, and the
     /// pressure correction (eqs. 13-15).

@@ -7,7 +7,7 @@ use crate::models::laplacian::WallCondition;
 use crate::particles::flags::group_of;
 use crate::particles::RETIRED;
 
-impl Solver<'_> {
+impl<const D: usize> Solver<'_, D> {
     /// Moves the walls over the step `[t, t + dt]`: the wall and dummy particles of
     /// every motion, then the mirror walls to `t + dt`.
     pub(super) fn move_walls(&mut self, dt: f64) {
@@ -49,6 +49,9 @@ impl Solver<'_> {
                 f.kind[i] = RETIRED;
                 f.u[i] = 0.0;
                 f.v[i] = 0.0;
+                if D == 3 {
+                    f.w[i] = 0.0;
+                }
                 f.p[i] = 0.0;
                 self.walls_removed += 1;
                 continue;

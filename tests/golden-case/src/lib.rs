@@ -33,6 +33,7 @@ pub const CAPACITY: Capacity = Capacity {
     particles: 328,
     neighbours: 96,
     cells: 48,
+    dimension: 2,
 };
 /// Words of the `f64` arena the case needs, as a constant so that firmware can reserve
 /// it in a `static`.
@@ -121,7 +122,7 @@ pub fn capacity() -> Capacity {
 /// and [`Capacity::u32_words`] of [`capacity`]) and returns the digest of the state after
 /// [`STEPS`] steps.
 pub fn run(f64s: &mut [f64], u32s: &mut [u32]) -> Result<u64, Error> {
-    let mut solver = Solver::new(params(), capacity(), f64s, u32s)?;
+    let mut solver = Solver::<2>::new(params(), capacity(), f64s, u32s)?;
     build(&mut |kind, x, y| solver.add(kind, x, y))?;
     solver.prepare()?;
     for _ in 0..STEPS {

@@ -31,7 +31,7 @@ fn with_disordered_block<R>(m: usize, l0: f64, amplitude: f64, f: impl FnOnce(&S
     p.gravity = [0.0, 0.0];
     let cap = Capacity::for_particles(m * m, &p);
     let (mut fa, mut ua) = (vec![0.0; cap.f64_words()], vec![0; cap.u32_words()]);
-    let mut s = Solver::new(p, cap, &mut fa, &mut ua).unwrap();
+    let mut s = Solver::<2>::new(p, cap, &mut fa, &mut ua).unwrap();
     let mut k = 0;
     geometry::fluid_block(0.0, 0.0, side, side, l0, &mut |kind, x, y| {
         k += 1;
@@ -83,9 +83,10 @@ fn hs_rate_is_the_time_derivative_of_the_number_density() {
             let plus = number_density::at(
                 i,
                 re,
-                &Points {
+                &Points::<2> {
                     x: &xp,
                     y: &yp,
+                    z: &[],
                     kind,
                 },
                 s.neighbour_lists(),
@@ -93,9 +94,10 @@ fn hs_rate_is_the_time_derivative_of_the_number_density() {
             let minus = number_density::at(
                 i,
                 re,
-                &Points {
+                &Points::<2> {
                     x: &xm,
                     y: &ym,
+                    z: &[],
                     kind,
                 },
                 s.neighbour_lists(),
@@ -258,13 +260,13 @@ fn corrected_gradient_is_exact_for_a_linear_field_on_a_disordered_arrangement() 
                     s.neighbour_lists(),
                 )
             };
-            let [gx, gy] = g(corrected);
+            let [gx, gy, _] = g(corrected);
             assert!(
                 (gx - a).abs() < 1e-9 && (gy - b).abs() < 1e-9,
                 "re = {}: corrected {gx}, {gy}",
                 k.re
             );
-            let [ux, uy] = g(plain);
+            let [ux, uy, _] = g(plain);
             let error = ((ux - a).powi(2) + (uy - b).powi(2)).sqrt();
             assert!(
                 error > 1e-3 * a.abs(),
@@ -291,7 +293,7 @@ fn extrapolated_wall_pressure_is_hydrostatic_and_never_pulls() {
     geometry::tank(w, h + 0.05, l0, layers, &mut sink).unwrap();
     let cap = Capacity::for_particles(pts.len(), &p);
     let (mut fa, mut ua) = (vec![0.0; cap.f64_words()], vec![0; cap.u32_words()]);
-    let mut s = Solver::new(p, cap, &mut fa, &mut ua).unwrap();
+    let mut s = Solver::<2>::new(p, cap, &mut fa, &mut ua).unwrap();
     for &(k, x, y) in &pts {
         s.add(k, x, y).unwrap();
     }

@@ -40,7 +40,7 @@ fn hydrostatic(source: PpeSource, count: Option<f64>, dt: f64) -> Result<Hydro, 
     geometry::tank(w, h + 0.05, l0, layers, &mut sink).unwrap();
     let cap = Capacity::for_particles(pts.len(), &p);
     let (mut fa, mut ua) = (vec![0.0; cap.f64_words()], vec![0; cap.u32_words()]);
-    let mut s = Solver::new(p, cap, &mut fa, &mut ua).unwrap();
+    let mut s = Solver::<2>::new(p, cap, &mut fa, &mut ua).unwrap();
     for &(k, x, y) in &pts {
         s.add(k, x, y).unwrap();
     }

@@ -34,7 +34,7 @@ fn with_spaced_block<R>(m: usize, l0: f64, h: f64, f: impl FnOnce(&mut Solver) -
     let p = lattice_params(l0, side);
     let cap = Capacity::for_particles(m * m, &p);
     let (mut fa, mut ua) = arenas(&cap);
-    let mut s = Solver::new(p, cap, &mut fa, &mut ua).unwrap();
+    let mut s = Solver::<2>::new(p, cap, &mut fa, &mut ua).unwrap();
     geometry::fluid_block(0.0, 0.0, side, side, h, &mut |k, x, y| s.add(k, x, y)).unwrap();
     s.prepare().unwrap();
     f(&mut s)
@@ -145,7 +145,7 @@ fn grid_neighbour_lists_equal_brute_force() {
         ..cap
     };
     let (mut fa, mut ua) = arenas(&cap);
-    let mut s = Solver::new(p, cap, &mut fa, &mut ua).unwrap();
+    let mut s = Solver::<2>::new(p, cap, &mut fa, &mut ua).unwrap();
     let mut rng = Lcg(42);
     for k in 0..n {
         let kind = if k % 7 == 0 { Kind::Wall } else { Kind::Fluid };
@@ -214,7 +214,7 @@ fn capacity_errors_name_what_overflowed() {
     // Too few particle slots.
     let cap = Capacity::for_particles(n - 1, &p);
     let (mut fa, mut ua) = arenas(&cap);
-    let mut s = Solver::new(p, cap, &mut fa, &mut ua).unwrap();
+    let mut s = Solver::<2>::new(p, cap, &mut fa, &mut ua).unwrap();
     let e = build(&mut |k, x, y| s.add(k, x, y)).unwrap_err();
     assert_eq!(
         e,
@@ -230,7 +230,7 @@ fn capacity_errors_name_what_overflowed() {
         ..Capacity::for_particles(n, &p)
     };
     let (mut fa, mut ua) = arenas(&cap);
-    let mut s = Solver::new(p, cap, &mut fa, &mut ua).unwrap();
+    let mut s = Solver::<2>::new(p, cap, &mut fa, &mut ua).unwrap();
     build(&mut |k, x, y| s.add(k, x, y)).unwrap();
     match s.prepare() {
         Err(Error::Capacity {
@@ -245,7 +245,7 @@ fn capacity_errors_name_what_overflowed() {
     let mut fa = vec![0.0; cap.f64_words() - 1];
     let mut ua = vec![0; cap.u32_words()];
     assert!(matches!(
-        Solver::new(p, cap, &mut fa, &mut ua),
+        Solver::<2>::new(p, cap, &mut fa, &mut ua),
         Err(Error::Capacity {
             what: Resource::F64Words,
             ..
@@ -258,7 +258,7 @@ fn capacity_errors_name_what_overflowed() {
     };
     let (mut fa, mut ua) = arenas(&cap);
     assert!(matches!(
-        Solver::new(p, cap, &mut fa, &mut ua),
+        Solver::<2>::new(p, cap, &mut fa, &mut ua),
         Err(Error::Capacity {
             what: Resource::Cells,
             ..
@@ -272,7 +272,7 @@ fn bad_parameters_are_errors_naming_the_parameter() {
     p.beta = 1.5;
     let cap = Capacity::for_particles(10, &p);
     let (mut fa, mut ua) = arenas(&cap);
-    match Solver::new(p, cap, &mut fa, &mut ua) {
+    match Solver::<2>::new(p, cap, &mut fa, &mut ua) {
         Err(Error::Parameter {
             name: mps_nostd::Param::Beta,
             ..
@@ -295,7 +295,7 @@ fn courant_limit_is_an_error_unless_adaptive() {
         let n = count(build);
         let cap = Capacity::for_particles(n, &p);
         let (mut fa, mut ua) = arenas(&cap);
-        let mut s = Solver::new(p, cap, &mut fa, &mut ua).unwrap();
+        let mut s = Solver::<2>::new(p, cap, &mut fa, &mut ua).unwrap();
         build(&mut |k, x, y| {
             if k == Kind::Fluid {
                 s.add_moving(k, x, y, 5.0, 0.0) // Courant 0.5 at dt = 1e-3
@@ -327,7 +327,7 @@ fn a_fluid_group_without_free_surface_is_pinned_not_singular() {
     p.gravity = [0.0, -9.81];
     let cap = Capacity::for_particles(2 * 100, &p);
     let (mut fa, mut ua) = arenas(&cap);
-    let mut s = Solver::new(p, cap, &mut fa, &mut ua).unwrap();
+    let mut s = Solver::<2>::new(p, cap, &mut fa, &mut ua).unwrap();
     geometry::fluid_block(0.0, 0.0, 0.1, 0.1, l0, &mut |k, x, y| s.add(k, x, y)).unwrap();
     geometry::fluid_block(0.2, 0.0, 0.1, 0.1, l0, &mut |k, x, y| s.add(k, x, y)).unwrap();
     s.prepare().unwrap();
@@ -394,7 +394,7 @@ fn hydrostatic_tank(
     let n = count(build);
     let cap = Capacity::for_particles(n, &p);
     let (mut fa, mut ua) = arenas(&cap);
-    let mut s = Solver::new(p, cap, &mut fa, &mut ua).unwrap();
+    let mut s = Solver::<2>::new(p, cap, &mut fa, &mut ua).unwrap();
     build(&mut |k, x, y| s.add(k, x, y)).unwrap();
     s.prepare().unwrap();
     let fluid: Vec<usize> = (0..n).filter(|&i| s.kind(i) == Kind::Fluid).collect();
@@ -459,9 +459,10 @@ fn count_test_keeps_an_expanded_interior_off_the_surface() {
         let kind: Vec<u32> = (0..n).map(|i| s.kind(i).code()).collect();
         let small = *s.small_kernel();
         let lists = s.neighbour_lists();
-        let pts = Points {
+        let pts = Points::<2> {
             x: s.x(),
             y: s.y(),
+            z: &[],
             kind: &kind,
         };
         let nd: Vec<f64> = (0..n)

@@ -130,7 +130,7 @@ impl DamBreakPpe {
         let n = pts.len();
         let cap = Capacity::for_particles(n, &p);
         let (mut fa, mut ua) = (vec![0.0; cap.f64_words()], vec![0; cap.u32_words()]);
-        let mut s = Solver::new(p, cap, &mut fa, &mut ua).unwrap();
+        let mut s = Solver::<2>::new(p, cap, &mut fa, &mut ua).unwrap();
         for &(k, x, y) in &pts {
             s.add(k, x, y).unwrap();
         }
@@ -145,9 +145,10 @@ impl DamBreakPpe {
         let (p, n, lists) = (s.params(), s.len(), s.neighbour_lists());
         let (small, large) = (*s.small_kernel(), *s.large_kernel());
         let kind: Vec<u32> = (0..n).map(|i| s.kind(i).code()).collect();
-        let pts = Points {
+        let pts = Points::<2> {
             x: s.x(),
             y: s.y(),
+            z: &[],
             kind: &kind,
         };
         let nd: Vec<f64> = (0..n)

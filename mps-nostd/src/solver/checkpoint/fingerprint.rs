@@ -44,6 +44,7 @@ impl Params {
             collision,
             domain_min,
             domain_max,
+            depth,
             motions,
             planes,
         } = *self;
@@ -98,6 +99,12 @@ impl Params {
             h.float(x);
         }
         boundaries(&mut h, &motions, &planes);
+        // A 2D run hashes no depth word, so 2D fingerprints are those of a 2D-only core.
+        if let Some(z) = depth {
+            h.word(3);
+            h.float(z[0]);
+            h.float(z[1]);
+        }
         h.0
     }
 }

@@ -19,10 +19,10 @@
 //! Stream layout (all `u64`; `u32` values are packed two to a word, low half first):
 //!
 //! ```text
-//! MAGIC, VERSION, params hash, capacity (particles, neighbours, cells), n,
+//! MAGIC, VERSION, params hash, capacity (particles, neighbours, cells, dimension), n,
 //! time bits, steps, moved bits, retired, walls removed, put back, state bits
 //! (1 prepared, 2 lists_valid),
-//! the f64 arrays (n words each), the u32 arrays (n values each),
+//! the f64 arrays (n words each; z and w in 3D only), the u32 arrays (n values each),
 //! the neighbour indices (count_i values for each particle i, in order),
 //! FNV-1a checksum of all the words before it
 //! ```
@@ -42,7 +42,7 @@ mod words;
 /// First word of a checkpoint stream: `"MPSCKPT\0"` read as little-endian.
 pub const MAGIC: u64 = u64::from_le_bytes(*b"MPSCKPT\0");
 /// Format version; raised whenever the stream layout or the saved fields change.
-pub const VERSION: u64 = 5;
+pub const VERSION: u64 = 6;
 
 /// Calls `$f64!(slice)` for each `f64` array and then `$u32!(slice)` for each `u32`
 /// array that carries state from one step to the next, in stream order. This is the
@@ -51,8 +51,10 @@ macro_rules! carried_arrays {
     ($s:ident, $f64:ident, $u32:ident) => {
         $f64!($s.f.x);
         $f64!($s.f.y);
+        $f64!($s.f.z);
         $f64!($s.f.u);
         $f64!($s.f.v);
+        $f64!($s.f.w);
         $f64!($s.f.p);
         $f64!($s.f.nd);
         $u32!($s.f.kind);
@@ -68,16 +70,17 @@ macro_rules! carried_arrays {
 /// of this version.
 pub fn stream_capacity(words: &[u64]) -> Option<Capacity> {
     match *words {
-        [MAGIC, VERSION, _, particles, neighbours, cells, ..] => Some(Capacity {
+        [MAGIC, VERSION, _, particles, neighbours, cells, dimension, ..] => Some(Capacity {
             particles: usize::try_from(particles).ok()?,
             neighbours: usize::try_from(neighbours).ok()?,
             cells: usize::try_from(cells).ok()?,
+            dimension: usize::try_from(dimension).ok()?,
         }),
         _ => None,
     }
 }
 
-impl Solver<'_> {
+impl<const D: usize> Solver<'_, D> {
     /// Writes the step-relevant state as a stream of words into `sink` (layout in the
     /// module notes of `solver::checkpoint`). Restoring it with
     /// [`Solver::restore_state`] into a solver of the same parameters and capacity
@@ -95,6 +98,7 @@ impl Solver<'_> {
         w.word(self.capacity.particles as u64);
         w.word(self.capacity.neighbours as u64);
         w.word(self.capacity.cells as u64);
+        w.word(self.capacity.dimension as u64);
         w.word(n as u64);
         w.word(self.time.to_bits());
         w.word(self.steps);
@@ -105,7 +109,7 @@ impl Solver<'_> {
         w.word(u64::from(self.prepared) | u64::from(self.lists_valid) << 1);
         macro_rules! put_f64 {
             ($a:expr) => {
-                for &v in &$a[..n] {
+                for &v in &$a[..n.min($a.len())] {
                     w.word(v.to_bits());
                 }
             };
@@ -164,6 +168,7 @@ impl Solver<'_> {
             self.capacity.particles,
             self.capacity.neighbours,
             self.capacity.cells,
+            self.capacity.dimension,
         ];
         for c in cap {
             if r.word()? != c as u64 {
@@ -187,7 +192,8 @@ impl Solver<'_> {
         self.lists_valid = state & 2 != 0;
         macro_rules! get_f64 {
             ($a:expr) => {
-                for v in &mut $a[..n] {
+                let len = n.min($a.len());
+                for v in &mut $a[..len] {
                     *v = f64::from_bits(r.word()?);
                 }
             };

@@ -57,7 +57,7 @@ fn arenas() -> Arenas {
 }
 
 fn solver<'a>(p: Params, c: Capacity, a: &'a mut Arenas, steps: usize) -> Solver<'a> {
-    let mut s = Solver::new(p, c, &mut a.f, &mut a.w).unwrap();
+    let mut s = Solver::<2>::new(p, c, &mut a.f, &mut a.w).unwrap();
     build(&mut |k, x, y| s.add(k, x, y));
     s.prepare().unwrap();
     for _ in 0..steps {
@@ -124,7 +124,7 @@ fn restored_solver_steps_bit_identically() {
     let words = save(&s);
     assert_eq!(stream_capacity(words.words()), Some(c));
     let mut b = arenas();
-    let mut r = Solver::new(p, c, &mut b.f, &mut b.w).unwrap();
+    let mut r = Solver::<2>::new(p, c, &mut b.f, &mut b.w).unwrap();
     r.restore_state(&mut words.words().iter().copied()).unwrap();
     check_continues_identically(&mut s, &mut r, words.words());
 }
@@ -157,14 +157,14 @@ fn mismatched_or_damaged_streams_are_refused() {
     q.cg_tolerance *= 1.0 + f64::EPSILON;
     let mut b = arenas();
     {
-        let mut other = Solver::new(q, c, &mut b.f, &mut b.w).unwrap();
+        let mut other = Solver::<2>::new(q, c, &mut b.f, &mut b.w).unwrap();
         assert_eq!(
             other.restore_state(&mut words.iter().copied()),
             Err(Error::Checkpoint(Refused::Params))
         );
     }
 
-    let mut r = Solver::new(p, c, &mut b.f, &mut b.w).unwrap();
+    let mut r = Solver::<2>::new(p, c, &mut b.f, &mut b.w).unwrap();
     let short = &words[..words.len() - 1];
     assert!(matches!(
         r.restore_state(&mut short.iter().copied()),
