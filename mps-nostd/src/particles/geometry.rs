@@ -69,7 +69,8 @@ impl TankLayers {
         self.wall + self.dummy
     }
 
-    fn kind(&self, layer: usize) -> Kind {
+    /// The kind of layer `layer` (0 next to the fluid).
+    pub(crate) fn kind(&self, layer: usize) -> Kind {
         if layer < self.wall {
             Kind::Wall
         } else {

@@ -1,7 +1,8 @@
 //! Particles (the paper's section 3.5): their kinds, the flag word each one carries, the
 //! borrowed view the models read, and the builders of the initial arrangement (the tank,
-//! fluid blocks and solid bodies).
+//! fluid blocks and solid bodies in 2D; boxes in 3D).
 
+pub mod boxes;
 pub mod flags;
 pub mod geometry;
 pub mod solids;

@@ -60,7 +60,7 @@ pub struct WallSide {
 impl WallSide {
     /// The wall side of particle `i` from its wall and dummy neighbours within `re`
     /// (`None` when it has none, or when they surround it evenly).
-    /// Two-dimensional: [`crate::Params::validate_for`] refuses extrapolated walls in 3D.
+    /// Two-dimensional: [`crate::Params::validate`] refuses extrapolated walls in 3D.
     pub fn of<const D: usize>(
         i: usize,
         re: f64,

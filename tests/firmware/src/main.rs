@@ -1,10 +1,10 @@
 //! # mps-firmware: the golden case on a Cortex-M4
 //!
-//! Runs `mps_golden_case::run` (the same code as the host test
-//! `tests/tests/integration/golden.rs`) inside static arenas on an emulated Cortex-M4
-//! (qemu `-machine mps2-an386`), prints the digest, the static memory and a
-//! `N passed, N failed` line, and exits through semihosting with code 0 when the digest
-//! equals `GOLDEN_DIGEST`, non-zero otherwise (also on an error or a panic).
+//! Runs `mps_golden_case::run` and `mps_golden_case::three_d::run` (the same code as the
+//! host test `tests/tests/integration/golden.rs`) inside static arenas on an emulated
+//! Cortex-M4 (qemu `-machine mps2-an386`), prints each digest, the static memory and a
+//! `N passed, N failed` line, and exits through semihosting with code 0 when both
+//! digests equal their golden values, non-zero otherwise (also on an error or a panic).
 //!
 //! The Cortex-M4's FPU is single precision only, so every `f64` operation here is a
 //! software routine of compiler-builtins: this checks that the core's results do not
@@ -28,6 +28,12 @@ static F64S: ConstStaticCell<[f64; golden::F64_WORDS]> =
 /// The `u32` arena (see [`F64S`]).
 static U32S: ConstStaticCell<[u32; golden::U32_WORDS]> =
     ConstStaticCell::new([0; golden::U32_WORDS]);
+/// The `f64` arena of the 3D case.
+static F64S_3D: ConstStaticCell<[f64; golden::three_d::F64_WORDS]> =
+    ConstStaticCell::new([0.0; golden::three_d::F64_WORDS]);
+/// The `u32` arena of the 3D case.
+static U32S_3D: ConstStaticCell<[u32; golden::three_d::U32_WORDS]> =
+    ConstStaticCell::new([0; golden::three_d::U32_WORDS]);
 
 // Section bounds defined by cortex-m-rt's `link.x`. Only their addresses are taken
 // (`&raw const`, safe since Rust 1.82); they are never read.
@@ -66,9 +72,23 @@ fn span(start: *const u32, end: *const u32) -> usize {
     end as usize - start as usize
 }
 
+/// Prints a case's digest against its golden value; whether they match.
+fn check(name: &str, result: Result<u64, mps_nostd::Error>, golden: u64) -> bool {
+    match result {
+        Ok(digest) => {
+            say!("{}: digest {:016x}, golden {:016x}", name, digest, golden);
+            digest == golden
+        }
+        Err(e) => {
+            say!("{}: error: {}", name, e);
+            false
+        }
+    }
+}
+
 #[entry]
 fn main() -> ! {
-    let capacity = golden::capacity();
+    let (capacity, capacity_3d) = (golden::capacity(), golden::three_d::capacity());
     say!(
         "mps golden case on Cortex-M4: {} particles, {} steps, {:?}",
         golden::particles(),
@@ -76,9 +96,15 @@ fn main() -> ! {
         capacity
     );
     say!(
-        "arena: {} bytes (Capacity::bytes), static arenas {} bytes",
+        "3D golden case: {} particles, {} steps, {:?}",
+        golden::three_d::particles(),
+        golden::three_d::STEPS,
+        capacity_3d
+    );
+    say!(
+        "arenas: {} + {} bytes (Capacity::bytes)",
         capacity.bytes(),
-        8 * golden::F64_WORDS + 4 * golden::U32_WORDS
+        capacity_3d.bytes()
     );
     say!(
         "static memory: .bss {} bytes, .data {} bytes",
@@ -86,29 +112,13 @@ fn main() -> ! {
         span(&raw const __sdata, &raw const __edata)
     );
 
-    let f64s: &'static mut [f64] = F64S.take();
-    let u32s: &'static mut [u32] = U32S.take();
-    let passed = match golden::run(f64s, u32s) {
-        Ok(digest) => {
-            say!(
-                "digest {:016x}, golden {:016x}",
-                digest,
-                golden::GOLDEN_DIGEST
-            );
-            digest == golden::GOLDEN_DIGEST
-        }
-        Err(e) => {
-            say!("error: {}", e);
-            false
-        }
-    };
-    if passed {
-        say!("1 passed, 0 failed");
-        semihosting::process::exit(0)
-    } else {
-        say!("0 passed, 1 failed");
-        semihosting::process::exit(1)
-    }
+    let run_2d = golden::run(F64S.take(), U32S.take());
+    let ok_2d = check("2D", run_2d, golden::GOLDEN_DIGEST);
+    let run_3d = golden::three_d::run(F64S_3D.take(), U32S_3D.take());
+    let ok_3d = check("3D", run_3d, golden::three_d::GOLDEN_DIGEST);
+    let passed = usize::from(ok_2d) + usize::from(ok_3d);
+    say!("{} passed, {} failed", passed, 2 - passed);
+    semihosting::process::exit(if passed == 2 { 0 } else { 1 })
 }
 
 /// Prints the panic and exits non-zero, so a test run under qemu fails instead of

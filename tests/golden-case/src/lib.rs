@@ -9,9 +9,13 @@
 //! digest lives in `golden_digest.txt` (16 hex digits) beside this crate's manifest;
 //! after a deliberate change of the numerics, write the new digest there.
 //!
+//! [`three_d`] is its 3D counterpart, checked the same way.
+//!
 //! Only the public API of `mps-nostd` is used: this is also the shortest complete
 //! example of driving the core from fixed buffers.
 #![no_std]
+
+pub mod three_d;
 
 use mps_nostd::geometry::{self, TankLayers};
 use mps_nostd::{Capacity, Error, Kind, Params, Solver};
@@ -46,7 +50,7 @@ pub const GOLDEN_DIGEST: u64 = parse_hex(include_str!("../golden_digest.txt"));
 
 /// Parses 1 to 16 hex digits with optional `0x` and surrounding whitespace, at compile
 /// time: a malformed `golden_digest.txt` is a build error, not a test failure.
-const fn parse_hex(s: &str) -> u64 {
+pub(crate) const fn parse_hex(s: &str) -> u64 {
     let b = s.as_bytes();
     let mut start = 0;
     let mut end = b.len();

@@ -76,3 +76,25 @@ fn golden_case_reports_too_small_arenas_as_errors() {
         "{err}"
     );
 }
+
+/// The 3D golden case ends with the digest of `golden_digest_3d.txt`, in dirty arenas
+/// too, and its capacity constants are exact.
+#[test]
+fn golden_3d_case_digest_matches_on_this_build() {
+    let capacity = golden::three_d::capacity();
+    assert_eq!(capacity, golden::three_d::CAPACITY);
+    assert_eq!(capacity.f64_words(), golden::three_d::F64_WORDS);
+    assert_eq!(capacity.u32_words(), golden::three_d::U32_WORDS);
+    let (mut f64s, mut u32s) = (
+        vec![f64::NAN; capacity.f64_words()],
+        vec![u32::MAX; capacity.u32_words()],
+    );
+    let digest = golden::three_d::run(&mut f64s, &mut u32s).expect("3D golden case runs");
+    assert_eq!(
+        digest,
+        golden::three_d::GOLDEN_DIGEST,
+        "digest {digest:016x} differs from the golden {:016x} (tests/golden-case/golden_digest_3d.txt); {} particles",
+        golden::three_d::GOLDEN_DIGEST,
+        golden::three_d::particles(),
+    );
+}

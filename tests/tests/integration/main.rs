@@ -10,6 +10,7 @@
 //!   and reference solutions at coarse resolutions;
 //! - [`solids`]: obstacles and polygons in the tank, from particles to resting water
 //!   and the SPHERIC Test 2 section;
+//! - [`three_d`]: the solver in 3D, from the cubic lattice to still water in a box;
 //! - [`bad_cases`]: the corpus of bad case files and random mutations of a good one.
 
 mod bad_cases;
@@ -21,5 +22,6 @@ mod noise;
 mod physics;
 mod ppe;
 mod solids;
+mod three_d;
 mod validation;
 mod zhou;

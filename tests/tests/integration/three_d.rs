@@ -1,0 +1,335 @@
+//! The solver in three dimensions (`Solver<3>`): the cubic lattice's constants by hand,
+//! the 27-cell grid search against brute force, number density and gradient on exact
+//! fields, still water in a box, the same bits on any number of threads and through a
+//! checkpoint, and the 2D-only models refused by name.
+
+use mps_host::run::threads::Threads;
+use mps_nostd::boundary::mirror::Walls;
+use mps_nostd::geometry::TankLayers;
+use mps_nostd::models::gradient::{self, GradientModel};
+use mps_nostd::models::kernel::KernelConstants;
+
+use mps_nostd::particles::{boxes, Vec3, View};
+use mps_nostd::{Capacity, Error, GradientVariant, Kind, Param, Params, Preconditioner, Solver};
+
+type Sink<'s> = dyn FnMut(Kind, Vec3) -> Result<(), Error> + 's;
+
+/// 3D parameters over the box `[min, max]`: the paper's water, the PPE radius of 3D
+/// codes (3.1 l0) and Jacobi CG (the deflation is 2D).
+fn params_3d(l0: f64, dt: f64, min: Vec3, max: Vec3) -> Params {
+    let mut p = Params::water(l0, dt, [min[0], min[1]], [max[0], max[1]]);
+    p.depth = Some([min[2], max[2]]);
+    p.re_large_ratio = 3.1;
+    p.preconditioner = Preconditioner::Jacobi;
+    p
+}
+
+/// Builds the particles of `build` into a prepared `Solver<3>` under `p` and hands it
+/// to `f`.
+fn with_solver<R>(
+    p: Params,
+    build: impl Fn(&mut Sink) -> Result<(), Error>,
+    f: impl FnOnce(&mut Solver<3>) -> R,
+) -> R {
+    let mut n = 0;
+    build(&mut |_, _| {
+        n += 1;
+        Ok(())
+    })
+    .unwrap();
+    let cap = Capacity::for_particles(n, &p);
+    assert_eq!(cap.dimension, 3);
+    let (mut fa, mut ua) = (vec![0.0; cap.f64_words()], vec![0; cap.u32_words()]);
+    let mut s = Solver::<3>::new(p, cap, &mut fa, &mut ua).unwrap();
+    build(&mut |k, r| s.add_at(k, r, [0.0; 3])).unwrap();
+    s.prepare().unwrap();
+    f(&mut s)
+}
+
+/// A deterministic jitter in `[-a, a]` for particle `i`, component `c`.
+fn jitter(i: usize, c: usize, a: f64) -> f64 {
+    let mut h = (i as u64 * 3 + c as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+    h ^= h >> 29;
+    h = h.wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    h ^= h >> 32;
+    a * (2.0 * (h % 1_000_001) as f64 / 1e6 - 1.0)
+}
+
+/// A cube of `m^3` fluid particles, spacing `l0`, each moved by up to `a l0` per axis.
+fn jittered_cube(m: usize, l0: f64, a: f64) -> impl Fn(&mut Sink) -> Result<(), Error> {
+    move |sink| {
+        let mut i = 0;
+        boxes::fluid_box([0.0; 3], [m as f64 * l0; 3], l0, &mut |k, r| {
+            let r = [0, 1, 2].map(|c| r[c] + jitter(i, c, a * l0));
+            i += 1;
+            sink(k, r)
+        })
+    }
+}
+
+/// Parameters without gravity around a cube of side `m l0`.
+fn cube_params(m: usize, l0: f64) -> Params {
+    let side = m as f64 * l0;
+    let mut p = params_3d(l0, 1e-4, [-side; 3], [2.0 * side; 3]);
+    p.gravity = [0.0, 0.0];
+    p
+}
+
+/// At `re = 2.1 l0` the cubic lattice has 6 neighbours at `l0`, 12 at `sqrt 2 l0`, 8 at
+/// `sqrt 3 l0` and 6 at `2 l0`: `N0 = 32`, and `n0`, `lambda` are their sums.
+#[test]
+fn cubic_lattice_constants_by_hand() {
+    let k = KernelConstants::on_lattice::<3>(2.1, 1.0);
+    let shells = [(6.0, 1.0), (12.0, 2.0), (8.0, 3.0), (6.0, 4.0)];
+    let w = |r2: f64| 2.1 / r2.sqrt() - 1.0;
+    let n0: f64 = shells.iter().map(|&(m, r2)| m * w(r2)).sum();
+    let wr2: f64 = shells.iter().map(|&(m, r2)| m * w(r2) * r2).sum();
+    assert_eq!(k.count0, 32);
+    assert!((k.n0 - n0).abs() < 1e-12, "{} vs {n0}", k.n0);
+    assert!((k.lambda - wr2 / n0).abs() < 1e-12);
+    assert_eq!(k.dimension, 3.0);
+    assert_eq!(k.gradient_coefficient(), 3.0 / k.n0);
+    // The 2D constants are those of the square lattice (the 3D sum's k = 0 plane).
+    assert_eq!(KernelConstants::on_lattice::<2>(2.1, 1.0).count0, 12);
+}
+
+/// Every list holds exactly the particles within the list radius (brute force over all
+/// pairs), the near ones first, in a jittered cube.
+#[test]
+fn grid_lists_equal_brute_force_in_3d() {
+    let (m, l0) = (9, 0.01);
+    let p = cube_params(m, l0);
+    with_solver(p, jittered_cube(m, l0, 0.3), |s| {
+        let (x, y, z) = (s.x(), s.y(), s.z());
+        let lists = s.neighbour_lists();
+        let (radius, near) = (p.list_radius(), p.near_radius());
+        for i in 0..s.len() {
+            let d2 =
+                |j: usize| (x[j] - x[i]).powi(2) + (y[j] - y[i]).powi(2) + (z[j] - z[i]).powi(2);
+            let mut brute: Vec<u32> = (0..s.len())
+                .filter(|&j| j != i && d2(j) < radius * radius)
+                .map(|j| j as u32)
+                .collect();
+            let mut listed = lists.of(i).to_vec();
+            let k = lists.near[i] as usize;
+            assert!(listed[..k].iter().all(|&j| d2(j as usize) < near * near));
+            assert!(listed[k..].iter().all(|&j| d2(j as usize) >= near * near));
+            brute.sort_unstable();
+            listed.sort_unstable();
+            assert_eq!(listed, brute, "particle {i}");
+        }
+    });
+}
+
+/// The gradient of `P = a . r` at the centre of a cube: eq. (4) exactly on the lattice
+/// (its moments are `n0/3 I`), and with the corrective matrix exactly on a jittered
+/// cube, where eq. (4) alone misses.
+#[test]
+fn gradient_of_a_linear_field_is_exact_in_3d() {
+    let (m, l0) = (11, 0.01);
+    let a = [3.0e4, -1.0e4, 2.0e4];
+    let centre = (m / 2) * m * m + (m / 2) * m + m / 2;
+    for (jitter_amount, corrected) in [(0.0, false), (0.2, true), (0.2, false)] {
+        let p = cube_params(m, l0);
+        with_solver(p, jittered_cube(m, l0, jitter_amount), |s| {
+            let k = *s.large_kernel();
+            let v = s.view();
+            let pressure: Vec<f64> = (0..s.len())
+                .map(|i| a[0] * v.x[i] + a[1] * v.y[i] + a[2] * v.z[i])
+                .collect();
+            let view = View { p: &pressure, ..v };
+            let model = GradientModel {
+                corrected,
+                ..GradientModel::of(GradientVariant::Plain)
+            };
+            let g = gradient::at(
+                centre,
+                &k,
+                model,
+                &Walls::default(),
+                &view,
+                s.neighbour_lists(),
+            );
+            let err = (0..3).map(|c| (g[c] - a[c]).powi(2)).sum::<f64>().sqrt() / 3.0e4;
+            if jitter_amount == 0.0 || corrected {
+                assert!(
+                    err < 1e-9,
+                    "jitter {jitter_amount}, corrected {corrected}: {g:?}"
+                );
+                let n = s.number_density()[centre];
+                if jitter_amount == 0.0 {
+                    let n0 = s.small_kernel().n0;
+                    assert!((n - n0).abs() < 1e-12 * n0, "n = {n}, n0 = {n0}");
+                }
+            } else {
+                assert!(err > 1e-3, "the jitter must matter: {err}");
+            }
+        });
+    }
+}
+
+/// A small 3D dam break: a column 0.04 x 0.08 x 0.04 m at `l0` = 0.01 m in a tank
+/// 0.12 x 0.10 x 0.04 m, `dt` = 1 ms.
+fn small_dam_break() -> (Params, impl Fn(&mut Sink) -> Result<(), Error>) {
+    let l0 = 0.01;
+    let layers = TankLayers::filling(2, 3.1 * l0, l0);
+    let out = (layers.total() as f64 + 1.0) * l0;
+    let tank = [0.12, 0.10, 0.04];
+    let p = params_3d(
+        l0,
+        1e-3,
+        [-out; 3],
+        [tank[0] + out, tank[1] + 0.1, tank[2] + out],
+    );
+    let build = move |sink: &mut Sink| {
+        boxes::dam_break([0.04, 0.08, 0.04], tank, l0, layers, &mut |k, r| sink(k, r))
+    };
+    (p, build)
+}
+
+/// The same bits on 1, 2 and 3 threads, and a run continued from a checkpoint gives the
+/// bits of the run that wrote it.
+#[test]
+fn a_3d_run_is_the_same_bits_on_any_threads_and_through_a_checkpoint() {
+    let (p, build) = small_dam_break();
+    let mut digests = Vec::new();
+    for threads in [1, 2, 3] {
+        let pool = Threads::new(threads).unwrap();
+        let d = with_solver(p, &build, |s| {
+            for _ in 0..20 {
+                pool.install(|| s.step_on(&pool)).unwrap();
+            }
+            assert!(s.w().iter().any(|&w| w != 0.0), "the flow is 3D");
+            s.digest()
+        });
+        digests.push(d);
+    }
+    assert!(digests.iter().all(|&d| d == digests[0]), "{digests:x?}");
+    let (straight, resumed) = with_solver(p, &build, |s| {
+        for _ in 0..10 {
+            s.step().unwrap();
+        }
+        let mut words = Vec::new();
+        s.save_state(&mut |w| words.push(w));
+        for _ in 0..10 {
+            s.step().unwrap();
+        }
+        let straight = s.digest();
+        s.restore_state(&mut words.into_iter()).unwrap();
+        for _ in 0..10 {
+            s.step().unwrap();
+        }
+        (straight, s.digest())
+    });
+    assert_eq!(straight, resumed);
+    assert_eq!(straight, digests[0]);
+}
+
+/// Mirror walls, extrapolated walls and the deflation are 2D models: a 3D run refuses
+/// each by name, and a solver refuses parameters of the other dimension.
+#[test]
+fn two_dimensional_models_are_refused_in_3d() {
+    let (p, _) = small_dam_break();
+    let refused = |q: Params| {
+        let cap = Capacity::for_particles(10, &q);
+        let (mut fa, mut ua) = (vec![0.0; cap.f64_words()], vec![0; cap.u32_words()]);
+        Solver::<3>::new(q, cap, &mut fa, &mut ua).err()
+    };
+    let deflation = Params {
+        preconditioner: Preconditioner::Deflation,
+        ..p
+    };
+    assert_eq!(
+        refused(deflation),
+        Some(Error::NotIn3d {
+            name: Param::Preconditioner
+        })
+    );
+    let extrapolated = Params {
+        wall_pressure: mps_nostd::WallPressure::Extrapolated,
+        ..p
+    };
+    assert_eq!(
+        refused(extrapolated),
+        Some(Error::NotIn3d {
+            name: Param::WallPressure
+        })
+    );
+    let flat = Params { depth: None, ..p };
+    assert_eq!(
+        refused(flat),
+        Some(Error::Dimension {
+            params: 2,
+            solver: 3
+        })
+    );
+    let cap = Capacity::for_particles(10, &p);
+    let (mut fa, mut ua) = (vec![0.0; cap.f64_words()], vec![0; cap.u32_words()]);
+    let as_2d = Solver::<2>::new(p, cap, &mut fa, &mut ua).err();
+    assert_eq!(
+        as_2d,
+        Some(Error::Dimension {
+            params: 3,
+            solver: 2
+        })
+    );
+    let text = Error::NotIn3d { name: Param::Plane }.to_string();
+    assert!(text.contains("mirror walls"), "{text}");
+}
+
+/// Water 0.2 m deep at rest in a box 0.1 x 0.1 m (l0 = 0.01 m, 8896 particles, the
+/// bundled scheme: mixed source, gradient correction, PPE radius 3.1 l0), 0.5 s
+/// undamped: the floor pressure within 2 % of `rho g h` (measured 0.983; 0.973 at 0.1 m
+/// deep, so the deficit is the surface's, about 0.35 l0 of depth) and the jitter below
+/// 0.03 sqrt(g h) (measured 0.020). With 4.0 l0 at 0.1 m: 0.997 and 0.046; eq. (12):
+/// 1.009 and 0.092.
+#[test]
+fn hydrostatic_box_in_3d() {
+    let (l0, h, side) = (0.01, 0.2, 0.1);
+    let layers = TankLayers::filling(2, 3.1 * l0, l0);
+    let out = (layers.total() as f64 + 1.0) * l0;
+    let mut p = params_3d(l0, 1e-3, [-out; 3], [side + out, h + 0.1, side + out]);
+    p.source = mps_nostd::PpeSource::Mixed { gamma: 0.01 };
+    p.gradient_correction = true;
+    let build = move |sink: &mut Sink| {
+        boxes::fluid_box([0.0; 3], [side, h, side], l0, &mut |k, r| sink(k, r))?;
+        boxes::tank([side, h + 0.05, side], l0, layers, &mut |k, r| sink(k, r))
+    };
+    with_solver(p, build, |s| {
+        let fluid: Vec<usize> = (0..s.len()).filter(|&i| s.kind(i) == Kind::Fluid).collect();
+        let inner = |s: &Solver<3>, i: usize| {
+            let lo = 3.0 * l0;
+            s.y()[i] < l0
+                && [s.x()[i], s.z()[i]]
+                    .iter()
+                    .all(|&c| c > lo && c < side - lo)
+        };
+        let bottom: Vec<usize> = fluid.iter().copied().filter(|&i| inner(s, i)).collect();
+        let (steps, mut sum, mut exact, mut v2, mut samples) = (500, 0.0, 0.0, 0.0, 0);
+        let mut iterations = 0;
+        for k in 0..steps {
+            let st = s.step().unwrap();
+            iterations += st.cg_iterations;
+            if k >= steps / 2 {
+                for &i in &bottom {
+                    sum += s.pressure()[i];
+                    exact += p.density * 9.81 * (h - s.y()[i]);
+                }
+                for &i in &fluid {
+                    v2 += s.u()[i].powi(2) + s.v()[i].powi(2) + s.w()[i].powi(2);
+                }
+                samples += 1;
+            }
+        }
+        let ratio = sum / exact;
+        let vrms = (v2 / (samples * fluid.len()) as f64).sqrt() / (9.81 * h).sqrt();
+        eprintln!(
+            "3D hydrostatic box: {} particles, floor pressure / rho g h = {ratio:.4}, rms speed {vrms:.4} sqrt(g h), {:.1} CG iterations a step",
+            s.len(),
+            iterations as f64 / steps as f64
+        );
+        assert_eq!(s.retired(), 0);
+        assert!((ratio - 1.0).abs() < 0.02, "floor pressure ratio {ratio}");
+        assert!(vrms < 0.03, "rms speed {vrms} sqrt(g h)");
+    });
+}
