@@ -1,5 +1,6 @@
-//! Builders of the 3D arrangement on the cubic lattice: fluid boxes and an open box
-//! tank of wall and dummy layers, the 3D counterparts of [`super::geometry`].
+//! Builders of the 3D arrangement on the cubic lattice: fluid boxes, an open box tank of
+//! wall and dummy layers and box obstacles inside it, the 3D counterparts of
+//! [`super::geometry`] and [`super::solids`].
 //!
 //! Builders write into a sink `FnMut(Kind, [x, y, z]) -> Result<(), Error>`, so the same
 //! code counts the particles of a case before any buffer exists and then fills the
@@ -7,6 +8,7 @@
 
 use crate::error::Error;
 use crate::particles::geometry::{lattice_count, TankLayers};
+use crate::particles::solids::node;
 use crate::particles::{Kind, Vec3};
 
 /// Fluid particles filling the box `[min, min + size]`, one per lattice cell, at the
@@ -84,4 +86,138 @@ pub fn dam_break(
 ) -> Result<(), Error> {
     fluid_box([0.0; 3], column, l0, sink)?;
     tank(tank_size, l0, layers, sink)
+}
+
+/// An axis-aligned box solid, `[min, max]` (m), closed: a node on its face is inside.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BoxSolid {
+    /// The corner of least x, y and z.
+    pub min: Vec3,
+    /// The corner of greatest x, y and z.
+    pub max: Vec3,
+}
+
+impl BoxSolid {
+    /// Whether `p` lies in the box (faces included).
+    pub fn contains(&self, p: Vec3) -> bool {
+        (0..3).all(|c| p[c] >= self.min[c] && p[c] <= self.max[c])
+    }
+
+    /// The lattice cells `[first, last]` along each axis that hold its nodes (a
+    /// superset: the caller tests each node).
+    fn cells(&self, l0: f64) -> [[i64; 2]; 3] {
+        let cell = |c: f64| libm::floor(c / l0) as i64;
+        [0, 1, 2].map(|c| [cell(self.min[c]), cell(self.max[c])])
+    }
+}
+
+/// The box solids of a 3D tank: obstacles on the fluid's lattice, classified like the
+/// 2D solids ([`super::solids::Solids`]): every node inside a box is a particle of the
+/// first box holding it, in layer `m - 1` where `m` is its Chebyshev distance to the
+/// nearest open node (inside the tank and in no box); `layers.wall` layers of wall
+/// particles, dummies behind them, nothing deeper.
+#[derive(Clone, Copy, Debug)]
+pub struct BoxSolids<'a> {
+    /// The boxes.
+    pub bodies: &'a [BoxSolid],
+    /// The tank's inside `[width, height, depth]`: open nodes lie in it (and above it).
+    pub tank: Vec3,
+    /// Lattice spacing `l0` (m).
+    pub l0: f64,
+}
+
+impl BoxSolids<'_> {
+    /// The first box containing `p`.
+    pub fn owner(&self, p: Vec3) -> Option<usize> {
+        self.bodies.iter().position(|b| b.contains(p))
+    }
+
+    /// Whether `p` lies in any box: a fluid box leaves such nodes empty.
+    pub fn occupied(&self, p: Vec3) -> bool {
+        self.owner(p).is_some()
+    }
+
+    /// Whether the node of lattice indices `ijk` is open.
+    fn open(&self, ijk: [i64; 3]) -> bool {
+        let p = ijk.map(|c| node(c, self.l0));
+        let inside = p[0] > 0.0 && p[0] < self.tank[0] && p[1] > 0.0;
+        inside && p[2] > 0.0 && p[2] < self.tank[2] && !self.occupied(p)
+    }
+
+    /// The Chebyshev distance of node `ijk` to the nearest open node, if within `reach`.
+    fn distance_to_open(&self, ijk: [i64; 3], reach: i64) -> Option<i64> {
+        let [i, j, k] = ijk;
+        (1..=reach).find(|&d| {
+            (-d..=d).any(|a| {
+                (-d..=d).any(|b| {
+                    (-d..=d).any(|c| {
+                        let far = a.unsigned_abs().max(b.unsigned_abs()).max(c.unsigned_abs());
+                        let on_shell = far == d as u64;
+                        on_shell && self.open([i + a, j + b, k + c])
+                    })
+                })
+            })
+        })
+    }
+
+    /// Feeds the particles of every box to `sink`, box by box, x fastest, then y, then
+    /// z: the nodes it owns within `layers.total()` of an open node, as wall or dummy by
+    /// their layer.
+    pub fn particles(
+        &self,
+        layers: TankLayers,
+        sink: &mut impl FnMut(Kind, Vec3) -> Result<(), Error>,
+    ) -> Result<(), Error> {
+        let reach = layers.total() as i64;
+        for (owner, b) in self.bodies.iter().enumerate() {
+            let [[i0, i1], [j0, j1], [k0, k1]] = b.cells(self.l0);
+            for k in k0..=k1 {
+                for j in j0..=j1 {
+                    for i in i0..=i1 {
+                        let p = [i, j, k].map(|c| node(c, self.l0));
+                        if self.owner(p) != Some(owner) {
+                            continue;
+                        }
+                        if let Some(d) = self.distance_to_open([i, j, k], reach) {
+                            sink(layers.kind(d as usize - 1), p)?;
+                        }
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A box of 10 x 6 x 4 nodes on the floor of a tank, away from its walls: layers
+    /// grow from its top and four sides, not from the floor.
+    #[test]
+    fn a_box_on_the_floor_has_a_wall_skin_and_dummies_inside() {
+        let bodies = [BoxSolid {
+            min: [1.0, 0.0, 1.0],
+            max: [2.0, 0.6, 1.4],
+        }];
+        let s = BoxSolids {
+            bodies: &bodies,
+            tank: [4.0, 2.0, 3.0],
+            l0: 0.1,
+        };
+        let layers = TankLayers { wall: 1, dummy: 1 };
+        let mut count = [0usize; 3];
+        s.particles(layers, &mut |kind, p| {
+            assert!(bodies[0].contains(p));
+            count[kind.code() as usize] += 1;
+            Ok(())
+        })
+        .unwrap();
+        // 240 nodes. The skin (an open node one step away) is the top layer and the four
+        // sides; the 8 x 5 x 2 core under it is two steps from open water: dummies.
+        assert_eq!(count[Kind::Wall.code() as usize], 240 - 8 * 5 * 2);
+        assert_eq!(count[Kind::Dummy.code() as usize], 8 * 5 * 2);
+        assert_eq!(count[Kind::Fluid.code() as usize], 0);
+    }
 }

@@ -1,7 +1,7 @@
 //! The solver in three dimensions (`Solver<3>`): the cubic lattice's constants by hand,
 //! the 27-cell grid search against brute force, number density and gradient on exact
 //! fields, still water in a box, the same bits on any number of threads and through a
-//! checkpoint, and the 2D-only models refused by name.
+//! checkpoint, the 2D-only models refused by name, and still water over a box obstacle.
 
 use mps_host::run::threads::Threads;
 use mps_nostd::boundary::mirror::Walls;
@@ -331,5 +331,91 @@ fn hydrostatic_box_in_3d() {
         assert_eq!(s.retired(), 0);
         assert!((ratio - 1.0).abs() < 0.02, "floor pressure ratio {ratio}");
         assert!(vrms < 0.03, "rms speed {vrms} sqrt(g h)");
+    });
+}
+
+/// Still water 0.12 m deep over a box obstacle 0.04 x 0.05 x 0.04 m on the floor of a
+/// 0.1 x 0.1 m tank (the 3D solids on the fluid's lattice), 0.3 s: no fluid particle
+/// gets into the box, the water stays at rest (measured 0.028 sqrt(g h)), and the fluid
+/// just above the box's top reads the hydrostatic pressure of the 7 layers over it
+/// (measured 0.959: the surface's deficit of about 0.35 l0, as in the open box).
+#[test]
+fn still_water_over_a_box_obstacle_in_3d() {
+    let (l0, h, side) = (0.01, 0.12, 0.1);
+    let layers = TankLayers::filling(2, 3.1 * l0, l0);
+    let out = (layers.total() as f64 + 1.0) * l0;
+    let mut p = params_3d(l0, 1e-3, [-out; 3], [side + out, h + 0.1, side + out]);
+    p.source = mps_nostd::PpeSource::Mixed { gamma: 0.01 };
+    p.gradient_correction = true;
+    let obstacle = boxes::BoxSolid {
+        min: [0.03, 0.0, 0.03],
+        max: [0.07, 0.05, 0.07],
+    };
+    let bodies = [obstacle];
+    let solids = boxes::BoxSolids {
+        bodies: &bodies,
+        tank: [side, h + 0.05, side],
+        l0,
+    };
+    let build = move |sink: &mut Sink| {
+        boxes::fluid_box([0.0; 3], [side, h, side], l0, &mut |k, r| {
+            if solids.occupied(r) {
+                Ok(())
+            } else {
+                sink(k, r)
+            }
+        })?;
+        boxes::tank(solids.tank, l0, layers, &mut |k, r| sink(k, r))?;
+        solids.particles(layers, &mut |k, r| sink(k, r))
+    };
+    with_solver(p, build, |s| {
+        let fluid: Vec<usize> = (0..s.len()).filter(|&i| s.kind(i) == Kind::Fluid).collect();
+        let at = |s: &Solver<3>, i: usize| [s.x()[i], s.y()[i], s.z()[i]];
+        let deep = boxes::BoxSolid {
+            min: obstacle.min.map(|c| c + 0.5 * l0),
+            max: [
+                obstacle.max[0] - 0.5 * l0,
+                obstacle.max[1] - 0.5 * l0,
+                obstacle.max[2] - 0.5 * l0,
+            ],
+        };
+        let above: Vec<usize> = fluid
+            .iter()
+            .copied()
+            .filter(|&i| {
+                let r = at(s, i);
+                r[1] > 0.05
+                    && r[1] < 0.05 + l0
+                    && [r[0], r[2]].iter().all(|&c| c > 0.04 && c < 0.06)
+            })
+            .collect();
+        assert!(!above.is_empty());
+        let (steps, mut sum, mut exact, mut v2, mut samples) = (300, 0.0, 0.0, 0.0, 0);
+        for k in 0..steps {
+            s.step().unwrap();
+            assert!(
+                fluid.iter().all(|&i| !deep.contains(at(s, i))),
+                "step {k}: fluid in the box"
+            );
+            if k >= steps / 2 {
+                for &i in &above {
+                    sum += s.pressure()[i];
+                    exact += p.density * 9.81 * (h - s.y()[i]);
+                }
+                for &i in &fluid {
+                    v2 += s.u()[i].powi(2) + s.v()[i].powi(2) + s.w()[i].powi(2);
+                }
+                samples += 1;
+            }
+        }
+        let ratio = sum / exact;
+        let vrms = (v2 / (samples * fluid.len()) as f64).sqrt() / (9.81 * h).sqrt();
+        eprintln!(
+            "3D water over a box: {} particles, pressure over the top / rho g (h - y) = {ratio:.4}, rms speed {vrms:.4} sqrt(g h)",
+            s.len()
+        );
+        assert_eq!(s.retired(), 0);
+        assert!((ratio - 1.0).abs() < 0.06, "pressure over the box {ratio}");
+        assert!(vrms < 0.04, "rms speed {vrms} sqrt(g h)");
     });
 }
