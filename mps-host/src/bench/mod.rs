@@ -1,7 +1,8 @@
 //! `mps bench`: particle-steps per second, time per phase and CG iterations per step on
 //! a case at several resolutions (single thread); [`spmv`], the PPE's product against
-//! the memory-bandwidth limit.
+//! the memory-bandwidth limit; [`box3d`], the 3D core on a case's column made a box.
 
+pub mod box3d;
 pub mod spmv;
 
 use crate::case::{Case, ModelSpec, Source, WallPressureSpec};
@@ -42,8 +43,8 @@ pub fn bench(case: &Case, l0: f64, steps: u64, exec: &Threads) -> Result<BenchRo
 }
 
 /// Times `steps` steps of `s`, phase by phase.
-fn timed(
-    s: &mut mps_nostd::Solver,
+fn timed<const D: usize>(
+    s: &mut mps_nostd::Solver<D>,
     label: String,
     l0: f64,
     steps: u64,

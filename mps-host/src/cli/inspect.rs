@@ -65,6 +65,10 @@ pub struct BenchArgs {
     /// copy of the same bytes at each spacing: how far CG is from the bandwidth limit.
     #[arg(long, conflicts_with = "schemes")]
     spmv: bool,
+    /// Time the 3D solver instead: the case's column and tank made a box this deep (m),
+    /// across the whole depth, with Jacobi CG (3D case files are not built yet).
+    #[arg(long, conflicts_with_all = ["schemes", "spmv"], allow_negative_numbers = true)]
+    depth: Option<f64>,
     #[command(flatten)]
     threads: super::run::ThreadsArg,
 }
@@ -234,6 +238,16 @@ pub(super) fn bench(a: BenchArgs) -> Result<()> {
     let mut rows = Vec::new();
     if a.schemes {
         rows = crate::bench::bench_schemes(&c, a.l0[0], a.warmup, a.steps, &exec)?;
+    } else if let Some(depth) = a.depth {
+        for l in a.l0 {
+            rows.push(crate::bench::box3d::bench_box(
+                &c,
+                (l, depth),
+                a.warmup,
+                a.steps,
+                &exec,
+            )?);
+        }
     } else {
         for l in a.l0 {
             rows.push(crate::bench::bench_after(&c, l, a.warmup, a.steps, &exec)?);

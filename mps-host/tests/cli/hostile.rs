@@ -501,3 +501,35 @@ fn mutated_prof_files_are_refused_by_check_never_a_panic() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// `mps bench --depth` builds one column and the tank in 3D: a gate or a non-positive
+/// depth is refused with the option named, and a coarse 3D box runs.
+#[test]
+fn bench_in_3d_refuses_what_it_cannot_build() {
+    refused(
+        &run(&[
+            "bench",
+            "dam_break_dry_gate",
+            "--depth",
+            "0.03",
+            "--steps",
+            "1",
+        ]),
+        &["--depth", "gate"],
+    );
+    refused(
+        &run(&["bench", "--depth", "-1", "--steps", "1", "--l0", "0.02"]),
+        &["--depth -1"],
+    );
+    let out = run(&["bench", "--depth", "0.04", "--steps", "2", "--l0", "0.02"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains("(3D)") && text.contains("per particle"),
+        "{text}"
+    );
+}

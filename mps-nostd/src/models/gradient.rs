@@ -155,13 +155,14 @@ pub fn neighbour_min<const D: usize>(
     lists: &NeighbourLists,
 ) -> f64 {
     let re2 = k.re * k.re;
+    let (pts, ri) = (view.points(), view.points().at(i));
     let mut pmin = view.p[i];
     for &j in lists.within(i, k.re) {
         let j = j as usize;
         if !model.carries(view.kind[j]) {
             continue;
         }
-        let d = view.offset(i, j);
+        let d = pts.offset_from(&ri, j);
         let pj = model.pressure_of(view, side, i, j, (d[0], d[1]));
         if dot::<D>(&d, &d) < re2 && pj < pmin {
             pmin = pj;
@@ -219,13 +220,14 @@ fn sums<const D: usize>(
     (base, moments): (f64, bool),
 ) -> Sums {
     let re2 = k.re * k.re;
+    let (pts, ri) = (view.points(), view.points().at(i));
     let mut s = Sums::default();
     for &j in lists.within(i, k.re) {
         let j = j as usize;
         if !model.carries(view.kind[j]) {
             continue;
         }
-        let d = view.offset(i, j);
+        let d = pts.offset_from(&ri, j);
         let r2 = dot::<D>(&d, &d);
         if r2 >= re2 || r2 == 0.0 {
             continue;

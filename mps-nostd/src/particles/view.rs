@@ -42,6 +42,14 @@ impl<const D: usize> Points<'_, D> {
         [self.x[j] - self.x[i], self.y[j] - self.y[i], dz]
     }
 
+    /// `r_j - ri` for a position `ri` read once before a loop over `j` (third
+    /// component 0 in 2D); the same bits as [`Points::offset`] from `ri = at(i)`.
+    #[inline(always)]
+    pub fn offset_from(&self, ri: &Vec3, j: usize) -> Vec3 {
+        let dz = if D == 3 { self.z[j] - ri[2] } else { 0.0 };
+        [self.x[j] - ri[0], self.y[j] - ri[1], dz]
+    }
+
     /// The position of particle `i` (third component 0 in 2D).
     #[inline(always)]
     pub fn at(&self, i: usize) -> Vec3 {
