@@ -10,7 +10,8 @@
 //!   and reference solutions at coarse resolutions;
 //! - [`solids`]: obstacles and polygons in the tank, from particles to resting water
 //!   and the SPHERIC Test 2 section;
-//! - [`three_d`]: the solver in 3D, from the cubic lattice to still water in a box;
+//! - [`three_d`] and [`three_d_flows`]: the solver in 3D, from the cubic lattice to
+//!   still water, a box obstacle and the dam break;
 //! - [`bad_cases`]: the corpus of bad case files and random mutations of a good one.
 
 mod bad_cases;
@@ -23,5 +24,6 @@ mod physics;
 mod ppe;
 mod solids;
 mod three_d;
+mod three_d_flows;
 mod validation;
 mod zhou;

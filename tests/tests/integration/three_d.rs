@@ -1,7 +1,8 @@
 //! The solver in three dimensions (`Solver<3>`): the cubic lattice's constants by hand,
 //! the 27-cell grid search against brute force, number density and gradient on exact
 //! fields, still water in a box, the same bits on any number of threads and through a
-//! checkpoint, the 2D-only models refused by name, and still water over a box obstacle.
+//! checkpoint, and the 2D-only models refused by name. Flows in 3D are in
+//! [`super::three_d_flows`].
 
 use mps_host::run::threads::Threads;
 use mps_nostd::boundary::mirror::Walls;
@@ -12,11 +13,11 @@ use mps_nostd::models::kernel::KernelConstants;
 use mps_nostd::particles::{boxes, Vec3, View};
 use mps_nostd::{Capacity, Error, GradientVariant, Kind, Param, Params, Preconditioner, Solver};
 
-type Sink<'s> = dyn FnMut(Kind, Vec3) -> Result<(), Error> + 's;
+pub(super) type Sink<'s> = dyn FnMut(Kind, Vec3) -> Result<(), Error> + 's;
 
 /// 3D parameters over the box `[min, max]`: the paper's water, the PPE radius of 3D
 /// codes (3.1 l0) and Jacobi CG (the deflation is 2D).
-fn params_3d(l0: f64, dt: f64, min: Vec3, max: Vec3) -> Params {
+pub(super) fn params_3d(l0: f64, dt: f64, min: Vec3, max: Vec3) -> Params {
     let mut p = Params::water(l0, dt, [min[0], min[1]], [max[0], max[1]]);
     p.depth = Some([min[2], max[2]]);
     p.re_large_ratio = 3.1;
@@ -26,7 +27,7 @@ fn params_3d(l0: f64, dt: f64, min: Vec3, max: Vec3) -> Params {
 
 /// Builds the particles of `build` into a prepared `Solver<3>` under `p` and hands it
 /// to `f`.
-fn with_solver<R>(
+pub(super) fn with_solver<R>(
     p: Params,
     build: impl Fn(&mut Sink) -> Result<(), Error>,
     f: impl FnOnce(&mut Solver<3>) -> R,
@@ -275,147 +276,4 @@ fn two_dimensional_models_are_refused_in_3d() {
     );
     let text = Error::NotIn3d { name: Param::Plane }.to_string();
     assert!(text.contains("mirror walls"), "{text}");
-}
-
-/// Water 0.2 m deep at rest in a box 0.1 x 0.1 m (l0 = 0.01 m, 8896 particles, the
-/// bundled scheme: mixed source, gradient correction, PPE radius 3.1 l0), 0.5 s
-/// undamped: the floor pressure within 2 % of `rho g h` (measured 0.983; 0.973 at 0.1 m
-/// deep, so the deficit is the surface's, about 0.35 l0 of depth) and the jitter below
-/// 0.03 sqrt(g h) (measured 0.020). With 4.0 l0 at 0.1 m: 0.997 and 0.046; eq. (12):
-/// 1.009 and 0.092.
-#[test]
-fn hydrostatic_box_in_3d() {
-    let (l0, h, side) = (0.01, 0.2, 0.1);
-    let layers = TankLayers::filling(2, 3.1 * l0, l0);
-    let out = (layers.total() as f64 + 1.0) * l0;
-    let mut p = params_3d(l0, 1e-3, [-out; 3], [side + out, h + 0.1, side + out]);
-    p.source = mps_nostd::PpeSource::Mixed { gamma: 0.01 };
-    p.gradient_correction = true;
-    let build = move |sink: &mut Sink| {
-        boxes::fluid_box([0.0; 3], [side, h, side], l0, &mut |k, r| sink(k, r))?;
-        boxes::tank([side, h + 0.05, side], l0, layers, &mut |k, r| sink(k, r))
-    };
-    with_solver(p, build, |s| {
-        let fluid: Vec<usize> = (0..s.len()).filter(|&i| s.kind(i) == Kind::Fluid).collect();
-        let inner = |s: &Solver<3>, i: usize| {
-            let lo = 3.0 * l0;
-            s.y()[i] < l0
-                && [s.x()[i], s.z()[i]]
-                    .iter()
-                    .all(|&c| c > lo && c < side - lo)
-        };
-        let bottom: Vec<usize> = fluid.iter().copied().filter(|&i| inner(s, i)).collect();
-        let (steps, mut sum, mut exact, mut v2, mut samples) = (500, 0.0, 0.0, 0.0, 0);
-        let mut iterations = 0;
-        for k in 0..steps {
-            let st = s.step().unwrap();
-            iterations += st.cg_iterations;
-            if k >= steps / 2 {
-                for &i in &bottom {
-                    sum += s.pressure()[i];
-                    exact += p.density * 9.81 * (h - s.y()[i]);
-                }
-                for &i in &fluid {
-                    v2 += s.u()[i].powi(2) + s.v()[i].powi(2) + s.w()[i].powi(2);
-                }
-                samples += 1;
-            }
-        }
-        let ratio = sum / exact;
-        let vrms = (v2 / (samples * fluid.len()) as f64).sqrt() / (9.81 * h).sqrt();
-        eprintln!(
-            "3D hydrostatic box: {} particles, floor pressure / rho g h = {ratio:.4}, rms speed {vrms:.4} sqrt(g h), {:.1} CG iterations a step",
-            s.len(),
-            iterations as f64 / steps as f64
-        );
-        assert_eq!(s.retired(), 0);
-        assert!((ratio - 1.0).abs() < 0.02, "floor pressure ratio {ratio}");
-        assert!(vrms < 0.03, "rms speed {vrms} sqrt(g h)");
-    });
-}
-
-/// Still water 0.12 m deep over a box obstacle 0.04 x 0.05 x 0.04 m on the floor of a
-/// 0.1 x 0.1 m tank (the 3D solids on the fluid's lattice), 0.3 s: no fluid particle
-/// gets into the box, the water stays at rest (measured 0.028 sqrt(g h)), and the fluid
-/// just above the box's top reads the hydrostatic pressure of the 7 layers over it
-/// (measured 0.959: the surface's deficit of about 0.35 l0, as in the open box).
-#[test]
-fn still_water_over_a_box_obstacle_in_3d() {
-    let (l0, h, side) = (0.01, 0.12, 0.1);
-    let layers = TankLayers::filling(2, 3.1 * l0, l0);
-    let out = (layers.total() as f64 + 1.0) * l0;
-    let mut p = params_3d(l0, 1e-3, [-out; 3], [side + out, h + 0.1, side + out]);
-    p.source = mps_nostd::PpeSource::Mixed { gamma: 0.01 };
-    p.gradient_correction = true;
-    let obstacle = boxes::BoxSolid {
-        min: [0.03, 0.0, 0.03],
-        max: [0.07, 0.05, 0.07],
-    };
-    let bodies = [obstacle];
-    let solids = boxes::BoxSolids {
-        bodies: &bodies,
-        tank: [side, h + 0.05, side],
-        l0,
-    };
-    let build = move |sink: &mut Sink| {
-        boxes::fluid_box([0.0; 3], [side, h, side], l0, &mut |k, r| {
-            if solids.occupied(r) {
-                Ok(())
-            } else {
-                sink(k, r)
-            }
-        })?;
-        boxes::tank(solids.tank, l0, layers, &mut |k, r| sink(k, r))?;
-        solids.particles(layers, &mut |k, r| sink(k, r))
-    };
-    with_solver(p, build, |s| {
-        let fluid: Vec<usize> = (0..s.len()).filter(|&i| s.kind(i) == Kind::Fluid).collect();
-        let at = |s: &Solver<3>, i: usize| [s.x()[i], s.y()[i], s.z()[i]];
-        let deep = boxes::BoxSolid {
-            min: obstacle.min.map(|c| c + 0.5 * l0),
-            max: [
-                obstacle.max[0] - 0.5 * l0,
-                obstacle.max[1] - 0.5 * l0,
-                obstacle.max[2] - 0.5 * l0,
-            ],
-        };
-        let above: Vec<usize> = fluid
-            .iter()
-            .copied()
-            .filter(|&i| {
-                let r = at(s, i);
-                r[1] > 0.05
-                    && r[1] < 0.05 + l0
-                    && [r[0], r[2]].iter().all(|&c| c > 0.04 && c < 0.06)
-            })
-            .collect();
-        assert!(!above.is_empty());
-        let (steps, mut sum, mut exact, mut v2, mut samples) = (300, 0.0, 0.0, 0.0, 0);
-        for k in 0..steps {
-            s.step().unwrap();
-            assert!(
-                fluid.iter().all(|&i| !deep.contains(at(s, i))),
-                "step {k}: fluid in the box"
-            );
-            if k >= steps / 2 {
-                for &i in &above {
-                    sum += s.pressure()[i];
-                    exact += p.density * 9.81 * (h - s.y()[i]);
-                }
-                for &i in &fluid {
-                    v2 += s.u()[i].powi(2) + s.v()[i].powi(2) + s.w()[i].powi(2);
-                }
-                samples += 1;
-            }
-        }
-        let ratio = sum / exact;
-        let vrms = (v2 / (samples * fluid.len()) as f64).sqrt() / (9.81 * h).sqrt();
-        eprintln!(
-            "3D water over a box: {} particles, pressure over the top / rho g (h - y) = {ratio:.4}, rms speed {vrms:.4} sqrt(g h)",
-            s.len()
-        );
-        assert_eq!(s.retired(), 0);
-        assert!((ratio - 1.0).abs() < 0.06, "pressure over the box {ratio}");
-        assert!(vrms < 0.04, "rms speed {vrms} sqrt(g h)");
-    });
 }
