@@ -6,60 +6,94 @@ use mps_nostd::geometry::TankLayers;
 use mps_nostd::particles::boxes;
 use mps_nostd::{Capacity, Kind, Params, Preconditioner, Solver};
 
-/// Water 0.2 m deep at rest in a box 0.1 x 0.1 m (l0 = 0.01 m, 8896 particles, the
-/// bundled scheme: mixed source, gradient correction, PPE radius 3.1 l0), 0.5 s
-/// undamped: the floor pressure within 2 % of `rho g h` (measured 0.983; 0.973 at 0.1 m
-/// deep, so the deficit is the surface's, about 0.35 l0 of depth) and the jitter below
-/// 0.03 sqrt(g h) (measured 0.020). With 4.0 l0 at 0.1 m: 0.997 and 0.046; eq. (12):
-/// 1.009 and 0.092.
-#[test]
-fn hydrostatic_box_in_3d() {
-    let (l0, h, side) = (0.01, 0.2, 0.1);
+/// The bundled scheme (mixed source, gradient correction, PPE radius 3.1 l0) for still
+/// water `h` deep in a box `side` wide, with the domain around it.
+fn still_params(l0: f64, h: f64, side: f64) -> (Params, TankLayers) {
     let layers = TankLayers::filling(2, 3.1 * l0, l0);
     let out = (layers.total() as f64 + 1.0) * l0;
     let mut p = params_3d(l0, 1e-3, [-out; 3], [side + out, h + 0.1, side + out]);
     p.source = mps_nostd::PpeSource::Mixed { gamma: 0.01 };
     p.gradient_correction = true;
+    (p, layers)
+}
+
+/// What [`still_water`] measured: the probe particles' mean pressure over `rho g (h -
+/// y)`, the rms speed over `sqrt(g h)` (both over the second half of the steps) and the
+/// CG iterations a step.
+struct Still {
+    ratio: f64,
+    vrms: f64,
+    iterations: f64,
+}
+
+/// Steps `s` (still water `h` deep) `steps` times, calling `check(s, step)` after each.
+fn still_water(
+    s: &mut Solver<3>,
+    (h, steps): (f64, usize),
+    probe: &[usize],
+    mut check: impl FnMut(&Solver<3>, usize),
+) -> Still {
+    let fluid: Vec<usize> = (0..s.len()).filter(|&i| s.kind(i) == Kind::Fluid).collect();
+    let (mut sum, mut exact, mut v2, mut samples, mut iterations) = (0.0, 0.0, 0.0, 0, 0);
+    for k in 0..steps {
+        iterations += s.step().unwrap().cg_iterations;
+        check(s, k);
+        if k >= steps / 2 {
+            for &i in probe {
+                sum += s.pressure()[i];
+                exact += 1000.0 * 9.81 * (h - s.y()[i]);
+            }
+            for &i in &fluid {
+                v2 += s.u()[i].powi(2) + s.v()[i].powi(2) + s.w()[i].powi(2);
+            }
+            samples += 1;
+        }
+    }
+    assert_eq!(s.retired(), 0);
+    Still {
+        ratio: sum / exact,
+        vrms: (v2 / (samples * fluid.len()) as f64).sqrt() / (9.81 * h).sqrt(),
+        iterations: iterations as f64 / steps as f64,
+    }
+}
+
+/// The fluid particles of `s` at `r` for which `keep(r)`.
+fn fluid_where(s: &Solver<3>, keep: impl Fn([f64; 3]) -> bool) -> Vec<usize> {
+    (0..s.len())
+        .filter(|&i| s.kind(i) == Kind::Fluid && keep([s.x()[i], s.y()[i], s.z()[i]]))
+        .collect()
+}
+
+/// Water 0.2 m deep at rest in a box 0.1 x 0.1 m (l0 = 0.01 m, 8896 particles, the
+/// bundled scheme), 0.5 s undamped: the floor pressure within 2 % of `rho g h`
+/// (measured 0.983; 0.973 at 0.1 m deep, so the deficit is the surface's, about 0.35 l0
+/// of depth) and the jitter below 0.03 sqrt(g h) (measured 0.020). With 4.0 l0 at 0.1 m:
+/// 0.997 and 0.046; eq. (12): 1.009 and 0.092.
+#[test]
+fn hydrostatic_box_in_3d() {
+    let (l0, h, side) = (0.01, 0.2, 0.1);
+    let (p, layers) = still_params(l0, h, side);
     let build = move |sink: &mut Sink| {
         boxes::fluid_box([0.0; 3], [side, h, side], l0, &mut |k, r| sink(k, r))?;
         boxes::tank([side, h + 0.05, side], l0, layers, &mut |k, r| sink(k, r))
     };
     with_solver(p, build, |s| {
-        let fluid: Vec<usize> = (0..s.len()).filter(|&i| s.kind(i) == Kind::Fluid).collect();
-        let inner = |s: &Solver<3>, i: usize| {
-            let lo = 3.0 * l0;
-            s.y()[i] < l0
-                && [s.x()[i], s.z()[i]]
-                    .iter()
-                    .all(|&c| c > lo && c < side - lo)
-        };
-        let bottom: Vec<usize> = fluid.iter().copied().filter(|&i| inner(s, i)).collect();
-        let (steps, mut sum, mut exact, mut v2, mut samples) = (500, 0.0, 0.0, 0.0, 0);
-        let mut iterations = 0;
-        for k in 0..steps {
-            let st = s.step().unwrap();
-            iterations += st.cg_iterations;
-            if k >= steps / 2 {
-                for &i in &bottom {
-                    sum += s.pressure()[i];
-                    exact += p.density * 9.81 * (h - s.y()[i]);
-                }
-                for &i in &fluid {
-                    v2 += s.u()[i].powi(2) + s.v()[i].powi(2) + s.w()[i].powi(2);
-                }
-                samples += 1;
-            }
-        }
-        let ratio = sum / exact;
-        let vrms = (v2 / (samples * fluid.len()) as f64).sqrt() / (9.81 * h).sqrt();
+        let inner = |c: f64| c > 3.0 * l0 && c < side - 3.0 * l0;
+        let bottom = fluid_where(s, |r| r[1] < l0 && inner(r[0]) && inner(r[2]));
+        let m = still_water(s, (h, 500), &bottom, |_, _| ());
         eprintln!(
-            "3D hydrostatic box: {} particles, floor pressure / rho g h = {ratio:.4}, rms speed {vrms:.4} sqrt(g h), {:.1} CG iterations a step",
+            "3D hydrostatic box: {} particles, floor pressure / rho g h = {:.4}, rms speed {:.4} sqrt(g h), {:.1} CG iterations a step",
             s.len(),
-            iterations as f64 / steps as f64
+            m.ratio,
+            m.vrms,
+            m.iterations
         );
-        assert_eq!(s.retired(), 0);
-        assert!((ratio - 1.0).abs() < 0.02, "floor pressure ratio {ratio}");
-        assert!(vrms < 0.03, "rms speed {vrms} sqrt(g h)");
+        assert!(
+            (m.ratio - 1.0).abs() < 0.02,
+            "floor pressure ratio {}",
+            m.ratio
+        );
+        assert!(m.vrms < 0.03, "rms speed {} sqrt(g h)", m.vrms);
     });
 }
 
@@ -71,16 +105,11 @@ fn hydrostatic_box_in_3d() {
 #[test]
 fn still_water_over_a_box_obstacle_in_3d() {
     let (l0, h, side) = (0.01, 0.12, 0.1);
-    let layers = TankLayers::filling(2, 3.1 * l0, l0);
-    let out = (layers.total() as f64 + 1.0) * l0;
-    let mut p = params_3d(l0, 1e-3, [-out; 3], [side + out, h + 0.1, side + out]);
-    p.source = mps_nostd::PpeSource::Mixed { gamma: 0.01 };
-    p.gradient_correction = true;
-    let obstacle = boxes::BoxSolid {
+    let (p, layers) = still_params(l0, h, side);
+    let bodies = [boxes::BoxSolid {
         min: [0.03, 0.0, 0.03],
         max: [0.07, 0.05, 0.07],
-    };
-    let bodies = [obstacle];
+    }];
     let solids = boxes::BoxSolids {
         bodies: &bodies,
         tank: [side, h + 0.05, side],
@@ -97,55 +126,33 @@ fn still_water_over_a_box_obstacle_in_3d() {
         boxes::tank(solids.tank, l0, layers, &mut |k, r| sink(k, r))?;
         solids.particles(layers, &mut |k, r| sink(k, r))
     };
+    // More than l0/2 inside the box.
+    let deep = boxes::BoxSolid {
+        min: bodies[0].min.map(|c| c + 0.5 * l0),
+        max: bodies[0].max.map(|c| c - 0.5 * l0),
+    };
     with_solver(p, build, |s| {
-        let fluid: Vec<usize> = (0..s.len()).filter(|&i| s.kind(i) == Kind::Fluid).collect();
-        let at = |s: &Solver<3>, i: usize| [s.x()[i], s.y()[i], s.z()[i]];
-        let deep = boxes::BoxSolid {
-            min: obstacle.min.map(|c| c + 0.5 * l0),
-            max: [
-                obstacle.max[0] - 0.5 * l0,
-                obstacle.max[1] - 0.5 * l0,
-                obstacle.max[2] - 0.5 * l0,
-            ],
-        };
-        let above: Vec<usize> = fluid
-            .iter()
-            .copied()
-            .filter(|&i| {
-                let r = at(s, i);
-                r[1] > 0.05
-                    && r[1] < 0.05 + l0
-                    && [r[0], r[2]].iter().all(|&c| c > 0.04 && c < 0.06)
-            })
-            .collect();
+        let over = |c: f64| c > 0.04 && c < 0.06;
+        let above = fluid_where(s, |r| {
+            r[1] > 0.05 && r[1] < 0.05 + l0 && over(r[0]) && over(r[2])
+        });
         assert!(!above.is_empty());
-        let (steps, mut sum, mut exact, mut v2, mut samples) = (300, 0.0, 0.0, 0.0, 0);
-        for k in 0..steps {
-            s.step().unwrap();
-            assert!(
-                fluid.iter().all(|&i| !deep.contains(at(s, i))),
-                "step {k}: fluid in the box"
-            );
-            if k >= steps / 2 {
-                for &i in &above {
-                    sum += s.pressure()[i];
-                    exact += p.density * 9.81 * (h - s.y()[i]);
-                }
-                for &i in &fluid {
-                    v2 += s.u()[i].powi(2) + s.v()[i].powi(2) + s.w()[i].powi(2);
-                }
-                samples += 1;
-            }
-        }
-        let ratio = sum / exact;
-        let vrms = (v2 / (samples * fluid.len()) as f64).sqrt() / (9.81 * h).sqrt();
+        let m = still_water(s, (h, 300), &above, |s, k| {
+            let inside = fluid_where(s, |r| deep.contains(r));
+            assert!(inside.is_empty(), "step {k}: fluid in the box: {inside:?}");
+        });
         eprintln!(
-            "3D water over a box: {} particles, pressure over the top / rho g (h - y) = {ratio:.4}, rms speed {vrms:.4} sqrt(g h)",
-            s.len()
+            "3D water over a box: {} particles, pressure over the top / rho g (h - y) = {:.4}, rms speed {:.4} sqrt(g h)",
+            s.len(),
+            m.ratio,
+            m.vrms
         );
-        assert_eq!(s.retired(), 0);
-        assert!((ratio - 1.0).abs() < 0.06, "pressure over the box {ratio}");
-        assert!(vrms < 0.04, "rms speed {vrms} sqrt(g h)");
+        assert!(
+            (m.ratio - 1.0).abs() < 0.06,
+            "pressure over the box {}",
+            m.ratio
+        );
+        assert!(m.vrms < 0.04, "rms speed {} sqrt(g h)", m.vrms);
     });
 }
 
