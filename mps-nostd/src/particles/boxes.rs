@@ -19,14 +19,27 @@ pub fn fluid_box(
     l0: f64,
     sink: &mut impl FnMut(Kind, Vec3) -> Result<(), Error>,
 ) -> Result<(), Error> {
+    block(Kind::Fluid, min, size, l0, sink)
+}
+
+/// Particles of `kind` at the lattice cell centres of the box `[min, min + size]`, in
+/// the order of [`fluid_box`]: a water block, or a plate of wall particles such as a
+/// gate (every layer a wall layer, so both faces may touch water).
+pub fn block(
+    kind: Kind,
+    min: Vec3,
+    size: Vec3,
+    l0: f64,
+    sink: &mut impl FnMut(Kind, Vec3) -> Result<(), Error>,
+) -> Result<(), Error> {
     let [nx, ny, nz] = size.map(|s| lattice_count(s, l0));
     for k in 0..nz {
         for j in 0..ny {
             for i in 0..nx {
-                let p = [i, j, k].map(|c| c as f64 + 0.5);
+                let c = [i, j, k].map(|c| c as f64 + 0.5);
                 sink(
-                    Kind::Fluid,
-                    [min[0] + p[0] * l0, min[1] + p[1] * l0, min[2] + p[2] * l0],
+                    kind,
+                    [min[0] + c[0] * l0, min[1] + c[1] * l0, min[2] + c[2] * l0],
                 )?;
             }
         }
