@@ -24,12 +24,15 @@
 //! u32 words = N * (U32_PER_PARTICLE_3D + K) + ceil(N K / 2) + N + 1 + C + 1
 //! ```
 //!
-//! `carve` is the one place that splits the arenas.
+//! `carve` (in `memory/carve.rs`) is the one place that splits the arenas.
 
 use crate::error::{Error, Resource};
-use crate::linalg::deflation::{self, CoarseBuffers};
-use crate::neighbours::{Grid, NeighbourLists};
+use crate::linalg::deflation;
 use crate::params::Params;
+
+mod carve;
+
+pub(crate) use carve::{carve, Fields, PpeBuffers, Sort, Vectors};
 
 /// `f64` words per particle slot besides the neighbour row: x, y, u, v, p, n, the CG
 /// vectors (b, r, z, d, q, the inverse diagonal, the solution), the PPE diagonal and
@@ -98,7 +101,7 @@ pub struct Capacity {
 
 impl Capacity {
     /// Whether the arenas hold a 3D solver.
-    const fn three_d(&self) -> bool {
+    pub(crate) const fn three_d(&self) -> bool {
         self.dimension == 3
     }
 
@@ -112,7 +115,7 @@ impl Capacity {
     }
 
     /// Words of the coarse space's `f64` band and vector (none in 3D).
-    const fn coarse_f64_words(&self) -> usize {
+    pub(crate) const fn coarse_f64_words(&self) -> usize {
         if self.three_d() {
             0
         } else {
@@ -218,182 +221,6 @@ impl Capacity {
         }
         Ok(())
     }
-}
-
-/// The particle fields that carry state from one step to the next.
-pub(crate) struct Fields<'a> {
-    pub x: &'a mut [f64],
-    pub y: &'a mut [f64],
-    /// Empty in 2D.
-    pub z: &'a mut [f64],
-    pub u: &'a mut [f64],
-    pub v: &'a mut [f64],
-    /// Empty in 2D.
-    pub w: &'a mut [f64],
-    pub p: &'a mut [f64],
-    /// `n*` of the last step (small radius).
-    pub nd: &'a mut [f64],
-    pub kind: &'a mut [u32],
-    pub flags: &'a mut [u32],
-}
-
-/// Particle-length vectors: the PPE's right-hand side `b`, the CG vectors and the
-/// solution `xs` (dense over the unknowns during the solve), which the other phases
-/// borrow as scratch (`u*` and the correction in `b`, `r`; collided velocities in `z`,
-/// `d`), and the inverse diagonal of the Jacobi preconditioner.
-pub(crate) struct Vectors<'a> {
-    pub b: &'a mut [f64],
-    pub r: &'a mut [f64],
-    pub z: &'a mut [f64],
-    pub d: &'a mut [f64],
-    pub q: &'a mut [f64],
-    pub inv_diag: &'a mut [f64],
-    pub xs: &'a mut [f64],
-}
-
-/// The assembled PPE in unknown numbering and the work lists of the unknowns and of the
-/// group search.
-pub(crate) struct PpeBuffers<'a> {
-    pub diag: &'a mut [f64],
-    /// Values of the stored upper-triangle entries.
-    pub val: &'a mut [f64],
-    pub col: &'a mut [u32],
-    pub start: &'a mut [u32],
-    /// The particle of each unknown.
-    pub unknowns: &'a mut [u32],
-    /// Particle -> unknown during assembly, then the union-find parents.
-    pub label: &'a mut [u32],
-    /// The group search's second work list.
-    pub queue: &'a mut [u32],
-}
-
-/// The counting sort of the particles into grid cells.
-pub(crate) struct Sort<'a> {
-    pub cell_of: &'a mut [u32],
-    pub sorted: &'a mut [u32],
-    pub cell_start: &'a mut [u32],
-}
-
-/// Every buffer of a solver, carved from its two arenas.
-pub(crate) struct Buffers<'a> {
-    pub fields: Fields<'a>,
-    pub vectors: Vectors<'a>,
-    pub ppe: PpeBuffers<'a>,
-    pub coarse: CoarseBuffers<'a>,
-    pub sort: Sort<'a>,
-    pub lists: NeighbourLists<'a>,
-}
-
-/// Splits the arenas into the buffers of `capacity` on the grid `grid` (whose cells are
-/// at most `capacity.cells`; the caller has checked the arenas' sizes), with neighbour
-/// lists whose near part reaches `near_radius`.
-pub(crate) fn carve<'a>(
-    capacity: &Capacity,
-    grid: &Grid,
-    near_radius: f64,
-    f64s: &'a mut [f64],
-    u32s: &'a mut [u32],
-) -> Buffers<'a> {
-    let np = capacity.particles;
-    let nk = np * capacity.neighbours;
-    // The 3D fields, and the 2D coarse space: what the other dimension leaves empty.
-    let (n3, n2, c2) = if capacity.three_d() {
-        (np, 0, 0)
-    } else {
-        (0, np, capacity.cells)
-    };
-    let (mut f, mut w) = (f64s, u32s);
-    let (x, y, u, v, p, nd) = (
-        take(&mut f, np),
-        take(&mut f, np),
-        take(&mut f, np),
-        take(&mut f, np),
-        take(&mut f, np),
-        take(&mut f, np),
-    );
-    let (b, r, z, d, q) = (
-        take(&mut f, np),
-        take(&mut f, np),
-        take(&mut f, np),
-        take(&mut f, np),
-        take(&mut f, np),
-    );
-    let inv_diag = take(&mut f, np);
-    let (diag, val, xs) = (take(&mut f, np), take(&mut f, nk), take(&mut f, np));
-    let vectors = Vectors {
-        b,
-        r,
-        z,
-        d,
-        q,
-        inv_diag,
-        xs,
-    };
-    let (az, band) = (
-        take(&mut f, 9 * n2),
-        take(&mut f, capacity.coarse_f64_words()),
-    );
-    let (band, g) = band.split_at_mut(band.len() - band.len().min(c2 + 1));
-    let (z, w3) = (take(&mut f, n3), take(&mut f, n3));
-    let fields = Fields {
-        x,
-        y,
-        z,
-        u,
-        v,
-        w: w3,
-        p,
-        nd,
-        kind: take(&mut w, np),
-        flags: take(&mut w, np),
-    };
-    let (cell_of, sorted) = (take(&mut w, np), take(&mut w, np));
-    let (unknowns, label, queue) = (take(&mut w, np), take(&mut w, np), take(&mut w, np));
-    let sort = Sort {
-        cell_of,
-        sorted,
-        cell_start: take(&mut w, grid.cells() + 1),
-    };
-    let nb = take(&mut w, 9 * n2);
-    let ppe = PpeBuffers {
-        diag,
-        val,
-        col: take(&mut w, capacity.ppe_columns()),
-        start: take(&mut w, np + 1),
-        unknowns,
-        label,
-        queue,
-    };
-    let coarse = CoarseBuffers {
-        active: take(&mut w, c2),
-        nb,
-        az,
-        band,
-        g,
-    };
-    let lists = NeighbourLists {
-        width: capacity.neighbours,
-        count: take(&mut w, np),
-        near: take(&mut w, np),
-        near_radius,
-        index: take(&mut w, nk),
-    };
-    Buffers {
-        fields,
-        vectors,
-        ppe,
-        coarse,
-        sort,
-        lists,
-    }
-}
-
-/// Takes the first `n` items off an arena (safe splitting, no `unsafe`).
-pub(crate) fn take<'a, T>(arena: &mut &'a mut [T], n: usize) -> &'a mut [T] {
-    let whole = core::mem::take(arena);
-    let (head, tail) = whole.split_at_mut(n);
-    *arena = tail;
-    head
 }
 
 #[cfg(test)]
