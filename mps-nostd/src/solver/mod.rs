@@ -44,6 +44,20 @@ macro_rules! view {
 }
 pub(crate) use view;
 
+/// The borrowed [`crate::particles::Points`] (positions and kinds) of the first `$n`
+/// particles of a [`Fields`], for phases that write the flag words beside them.
+macro_rules! points {
+    ($f:expr, $n:expr) => {
+        $crate::particles::Points::<D> {
+            x: &$f.x[..$n],
+            y: &$f.y[..$n],
+            z: &$f.z[..$n.min($f.z.len())],
+            kind: &$f.kind[..$n],
+        }
+    };
+}
+pub(crate) use points;
+
 /// What one step did.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct StepStats {

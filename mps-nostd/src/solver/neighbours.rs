@@ -1,10 +1,10 @@
 //! The neighbour phase: the lists are rebuilt when some pair may have closed in by more
 //! than the Verlet skin, and particles that left the grid domain are retired.
 
-use super::Solver;
+use super::{points, Solver};
 use crate::error::Error;
 use crate::neighbours::{lists, NO_CELL};
-use crate::particles::{Points, DUMMY, FLUID, RETIRED};
+use crate::particles::{DUMMY, FLUID, RETIRED};
 
 impl<const D: usize> Solver<'_, D> {
     /// Rebuilds the neighbour lists when they are stale: not yet built, or some pair may
@@ -21,12 +21,7 @@ impl<const D: usize> Solver<'_, D> {
         let (f, s) = (&self.f, &mut self.sort);
         lists::sort_into_cells(&s.cell_of[..n], s.cell_start, &mut s.sorted[..n]);
         let kind = &*f.kind;
-        let pts: Points<D> = Points {
-            x: &f.x[..n],
-            y: &f.y[..n],
-            z: &f.z[..n.min(f.z.len())],
-            kind: &f.kind[..n],
-        };
+        let pts = points!(f, n);
         lists::build_lists(
             &self.grid,
             &pts,

@@ -1,7 +1,7 @@
 //! The pressure phases: number density `n*` (eq. 5), the free surface (eq. 17), the
 //! pressure Poisson equation (eq. 12) assembled, deflated and solved by CG.
 
-use super::{view, Solver, StepStats};
+use super::{points, view, Solver, StepStats};
 use crate::boundary::mirror::update_masks;
 use crate::error::Error;
 use crate::linalg::cg::{self, Preconditioner, Work};
@@ -11,7 +11,6 @@ use crate::memory::PpeBuffers;
 use crate::models::number_density;
 use crate::parallel::{each_particle, each_particle2, Executor};
 use crate::particles::flags::UNKNOWN;
-use crate::particles::Points;
 use crate::pressure::assembly::{self, Assembled, DensitySource, Neumann};
 use crate::pressure::source::StartOfStep;
 use crate::pressure::walls::{self, WallPressure};
@@ -111,12 +110,7 @@ impl<const D: usize> Solver<'_, D> {
         let mut surface = surface::detect(prm.beta, n0, walls, &f.kind[..n], f.nd, f.flags);
         if let Some(ratio) = self.params.surface_count_ratio {
             let min_count = libm::ceil(ratio * self.small.count0 as f64) as u32;
-            let pts: Points<D> = Points {
-                x: &f.x[..n],
-                y: &f.y[..n],
-                z: &f.z[..n.min(f.z.len())],
-                kind: &f.kind[..n],
-            };
+            let pts = points!(f, n);
             surface -= surface::keep_crowded_interior(
                 min_count,
                 self.small.re,
@@ -155,12 +149,7 @@ impl<const D: usize> Solver<'_, D> {
             val: &mut *ppe.val,
             b: &mut *self.vec.b,
         };
-        let pts: Points<D> = Points {
-            x: &f.x[..n],
-            y: &f.y[..n],
-            z: &f.z[..n.min(f.z.len())],
-            kind: &f.kind[..n],
-        };
+        let pts = points!(f, n);
         let neumann = (!walls).then_some(Neumann {
             rho_dt: prm.density / dt,
             rho_g: [prm.density * prm.gravity[0], prm.density * prm.gravity[1]],

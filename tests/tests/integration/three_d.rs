@@ -25,6 +25,11 @@ pub(super) fn params_3d(l0: f64, dt: f64, min: Vec3, max: Vec3) -> Params {
     p
 }
 
+/// Zeroed arenas for `cap`.
+pub(super) fn arenas(cap: &Capacity) -> (Vec<f64>, Vec<u32>) {
+    (vec![0.0; cap.f64_words()], vec![0; cap.u32_words()])
+}
+
 /// Builds the particles of `build` into a prepared `Solver<3>` under `p` and hands it
 /// to `f`.
 pub(super) fn with_solver<R>(
@@ -40,7 +45,7 @@ pub(super) fn with_solver<R>(
     .unwrap();
     let cap = Capacity::for_particles(n, &p);
     assert_eq!(cap.dimension, 3);
-    let (mut fa, mut ua) = (vec![0.0; cap.f64_words()], vec![0; cap.u32_words()]);
+    let (mut fa, mut ua) = arenas(&cap);
     let mut s = Solver::<3>::new(p, cap, &mut fa, &mut ua).unwrap();
     build(&mut |k, r| s.add_at(k, r, [0.0; 3])).unwrap();
     s.prepare().unwrap();
@@ -233,7 +238,7 @@ fn two_dimensional_models_are_refused_in_3d() {
     let (p, _) = small_dam_break();
     let refused = |q: Params| {
         let cap = Capacity::for_particles(10, &q);
-        let (mut fa, mut ua) = (vec![0.0; cap.f64_words()], vec![0; cap.u32_words()]);
+        let (mut fa, mut ua) = arenas(&cap);
         Solver::<3>::new(q, cap, &mut fa, &mut ua).err()
     };
     let deflation = Params {
@@ -265,7 +270,7 @@ fn two_dimensional_models_are_refused_in_3d() {
         })
     );
     let cap = Capacity::for_particles(10, &p);
-    let (mut fa, mut ua) = (vec![0.0; cap.f64_words()], vec![0; cap.u32_words()]);
+    let (mut fa, mut ua) = arenas(&cap);
     let as_2d = Solver::<2>::new(p, cap, &mut fa, &mut ua).err();
     assert_eq!(
         as_2d,

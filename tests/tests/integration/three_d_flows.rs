@@ -1,7 +1,7 @@
 //! Flows of the 3D solver: still water in a box and over a box obstacle, the dry dam
 //! break against the 2D run and Koshizuka & Oka's curve, and a gate that lifts.
 
-use super::three_d::{params_3d, with_solver, Sink};
+use super::three_d::{arenas, params_3d, with_solver, Sink};
 use mps_nostd::geometry::TankLayers;
 use mps_nostd::particles::boxes;
 use mps_nostd::{Capacity, Error, Kind, Params, Preconditioner, Solver};
@@ -219,7 +219,7 @@ fn the_3d_dam_break_front_follows_the_2d_one() {
             n
         };
         let cap = Capacity::for_particles(cap_n, &p2);
-        let (mut fa, mut ua) = (vec![0.0; cap.f64_words()], vec![0; cap.u32_words()]);
+        let (mut fa, mut ua) = arenas(&cap);
         let mut s = Solver::<2>::new(p2, cap, &mut fa, &mut ua).unwrap();
         mps_nostd::geometry::dam_break(
             width,
@@ -327,7 +327,7 @@ fn a_gate_holds_the_column_then_lifts_in_3d() {
     })
     .unwrap();
     let cap = Capacity::for_particles(n, &p);
-    let (mut fa, mut ua) = (vec![0.0; cap.f64_words()], vec![0; cap.u32_words()]);
+    let (mut fa, mut ua) = arenas(&cap);
     let mut s = Solver::<3>::new(p, cap, &mut fa, &mut ua).unwrap();
     build(&mut |k, r, moving| {
         if moving {
