@@ -115,8 +115,14 @@ pub fn case_files(case: &crate::case::Case) -> anyhow::Result<Vec<Input>> {
         .iter()
         .filter_map(|p| p.read_from.as_deref())
         .map(|p| ("polygon", p));
+    let surfaces = g
+        .surfaces
+        .iter()
+        .filter_map(|s| s.read_from.as_deref())
+        .map(|p| ("surface", p));
     initial
         .chain(polygons)
+        .chain(surfaces)
         .map(|(role, p)| Input::of_file(role, p))
         .collect()
 }

@@ -35,10 +35,22 @@ pub struct BenchRow {
 
 /// Runs `steps` steps of `case` refined to `l0` and times them.
 pub fn bench(case: &Case, l0: f64, steps: u64, exec: &Threads) -> Result<BenchRow> {
-    let mut c = case.clone();
-    c.refine(l0)?;
-    let mut arenas = Arenas::for_case(&c)?;
-    let mut s = arenas.solver(&c)?;
+    bench_after(case, l0, 0.0, steps, exec)
+}
+
+/// The solver of `c` in its dimension `D`, stepped untimed to `warmup` s, then timed.
+fn warm_and_time<const D: usize>(
+    c: &Case,
+    arenas: &mut Arenas,
+    warmup: f64,
+    steps: u64,
+    exec: &Threads,
+) -> Result<BenchRow> {
+    let mut s = arenas.solver::<D>(c)?;
+    while s.time() < warmup {
+        s.step_on(exec)?;
+    }
+    let l0 = c.geometry.l0;
     timed(&mut s, format!("{l0}"), l0, steps, exec)
 }
 
@@ -154,17 +166,13 @@ pub fn bench_after(
     steps: u64,
     exec: &Threads,
 ) -> Result<BenchRow> {
-    if warmup <= 0.0 {
-        return bench(case, l0, steps, exec);
-    }
     let mut c = case.clone();
     c.refine(l0)?;
     let mut arenas = Arenas::for_case(&c)?;
-    let mut s = arenas.solver(&c)?;
-    while s.time() < warmup {
-        s.step_on(exec)?;
+    match c.dimension() {
+        3 => warm_and_time::<3>(&c, &mut arenas, warmup, steps, exec),
+        _ => warm_and_time::<2>(&c, &mut arenas, warmup, steps, exec),
     }
-    timed(&mut s, format!("{l0}"), l0, steps, exec)
 }
 
 /// Prints the table of [`bench()`] rows as Markdown.

@@ -53,7 +53,7 @@ pub fn spmv_limit(case: &Case, l0: f64, warmup_steps: u64) -> Result<SpmvRow> {
     let mut c = case.clone();
     c.refine(l0)?;
     let mut arenas = Arenas::for_case(&c)?;
-    let mut s = arenas.solver(&c)?;
+    let mut s = arenas.solver::<2>(&c)?;
     let mut last = None;
     for _ in 0..warmup_steps.max(1) {
         last = Some(s.step()?);

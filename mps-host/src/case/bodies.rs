@@ -11,7 +11,8 @@ use mps_nostd::{geometry, Solid, Solids};
 impl Case {
     /// Whether the case has obstacles or polygons.
     pub fn has_solids(&self) -> bool {
-        !self.geometry.obstacles.is_empty() || !self.geometry.polygons.is_empty()
+        let g = &self.geometry;
+        !g.obstacles.is_empty() || !g.polygons.is_empty() || !g.surfaces.is_empty()
     }
 
     /// The solid bodies, obstacles first, then polygons, with the key each comes from.
@@ -47,8 +48,22 @@ impl Case {
     /// The wall faces of the solids as segments `[x0, y0, x1, y1]`: an obstacle's four
     /// sides, a polygon's edges.
     pub fn solid_faces(&self) -> Vec<[f64; 4]> {
+        self.solid_faces_at(None)
+    }
+
+    /// [`Case::solid_faces`] of the solids whose z range holds `z` (to within `l0 / 2`;
+    /// every solid when `z` is `None`).
+    pub fn solid_faces_at(&self, z: Option<f64>) -> Vec<[f64; 4]> {
+        let tol = 0.5 * self.geometry.l0;
+        let holds = |k: usize| {
+            let o = &self.geometry.obstacles[k];
+            let [z0, z1] = self.z_range(o.z, o.depth);
+            z.is_none_or(|z| z >= z0 - tol && z <= z1 + tol)
+        };
         let mut v = Vec::new();
-        for (_, s) in self.solid_bodies() {
+        let bodies = self.solid_bodies().into_iter().enumerate();
+        let obstacles = self.geometry.obstacles.len();
+        for (_, (_, s)) in bodies.filter(|(k, _)| *k >= obstacles || holds(*k)) {
             match s {
                 Solid::Rect { x0, y0, x1, y1 } => v.extend([
                     [x0, y0, x1, y0],
@@ -92,7 +107,10 @@ impl Case {
         for (k, p) in g.polygons.iter().enumerate() {
             check_polygon(&format!("geometry.polygons[{k}]"), &p.points, w, h, g.l0)?;
         }
-        self.check_nodes()?;
+        if !self.is_3d() {
+            // 3D boxes are checked apart in all three axes (`three_d.rs`).
+            self.check_nodes()?;
+        }
         self.check_clear_of_moving_walls()
     }
 

@@ -7,7 +7,10 @@ pub mod output;
 pub mod particles;
 pub mod range;
 pub mod schema;
+pub mod sensors;
 pub mod solids;
+pub mod surfaces;
+pub mod three_d;
 pub mod to_core;
 pub mod validate;
 
@@ -26,6 +29,10 @@ pub const BUNDLED: &[(&str, &str)] = &[
         include_str!("../../../cases/dam_break_dry.toml"),
     ),
     (
+        "dam_break_dry_3d",
+        include_str!("../../../cases/dam_break_dry_3d.toml"),
+    ),
+    (
         "dam_break_dry_mirror",
         include_str!("../../../cases/dam_break_dry_mirror.toml"),
     ),
@@ -42,6 +49,10 @@ pub const BUNDLED: &[(&str, &str)] = &[
         include_str!("../../../cases/dam_break_wet_janosi.toml"),
     ),
     ("zhou_1999", include_str!("../../../cases/zhou_1999.toml")),
+    (
+        "kleefsman_2005",
+        include_str!("../../../cases/kleefsman_2005.toml"),
+    ),
     (
         "kleefsman_2005_2d",
         include_str!("../../../cases/kleefsman_2005_2d.toml"),
@@ -85,6 +96,9 @@ impl Case {
             })?;
         for (k, p) in case.geometry.polygons.iter_mut().enumerate() {
             p.load_file(&format!("geometry.polygons[{k}]"), base)?;
+        }
+        for (k, s) in case.geometry.surfaces.iter_mut().enumerate() {
+            s.load_file(&format!("geometry.surfaces[{k}]"), base)?;
         }
         case.validate()?;
         Ok(case)
@@ -248,11 +262,17 @@ impl Case {
     /// and floor `y = 0`, an obstacle's side, a polygon's edge) is within `l0 / 2` of the
     /// point, or when two are (a corner).
     pub fn wall_face(&self, x: f64, y: f64) -> Option<(f64, f64)> {
+        self.wall_face_at(x, y, None)
+    }
+
+    /// [`Case::wall_face`] in 3D at `z`: an obstacle's sides count where its z range
+    /// holds `z` (to within `l0 / 2`).
+    pub fn wall_face_at(&self, x: f64, y: f64, z: Option<f64>) -> Option<(f64, f64)> {
         let g = &self.geometry;
         let tol = 0.5 * g.l0;
         let (w, h) = (g.tank_width, g.tank_height);
         let mut faces = vec![[0.0, 0.0, 0.0, h], [w, 0.0, w, h], [0.0, 0.0, w, 0.0]];
-        faces.extend(self.solid_faces());
+        faces.extend(self.solid_faces_at(z));
         let mut near = faces.iter().filter(|f| segment_distance(f, x, y) <= tol);
         match (near.next(), near.next()) {
             (Some(f), None) => {

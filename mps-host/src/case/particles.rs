@@ -1,6 +1,7 @@
 //! The particles a case starts from: its columns, bed layer, tank and gate, or the
 //! particles of a `.prof` file.
 
+use super::three_d::PointSink;
 use super::Case;
 use crate::output::prof::{self, Particle};
 use anyhow::{bail, Context, Result};
@@ -43,7 +44,7 @@ impl Counts {
     }
 
     /// The counts of the particles of `s`.
-    pub fn of_solver(s: &Solver) -> Self {
+    pub fn of_solver<const D: usize>(s: &Solver<D>) -> Self {
         Counts::of((0..s.len()).map(|i| s.kind(i)))
     }
 }
@@ -68,7 +69,20 @@ impl Case {
                 ((x1 - x0) / g.l0 + 1.0) * ((y1 - y0) / g.l0 + 1.0)
             })
             .sum();
+        if self.is_3d() {
+            return self.estimated_particles_3d(fluid + solids);
+        }
         fluid + tank + solids
+    }
+
+    /// Feeds every particle of the case, 2D or 3D, to `sink(kind, [x, y, z], motion)`
+    /// (z = 0 in 2D), in the order of [`Case::build_parts`] or its 3D counterpart.
+    pub fn build_points(&self, sink: &mut PointSink) -> Result<(), mps_nostd::Error> {
+        if self.is_3d() {
+            self.build_parts_3d(sink)
+        } else {
+            self.build_parts(&mut |k, x, y, m| sink(k, [x, y, 0.0], m))
+        }
     }
 
     /// Feeds every particle to `sink(kind, x, y, motion)`: the columns and the bed layer
@@ -144,10 +158,10 @@ impl Case {
     }
 
     /// Adds every particle of the case to `s` (moving ones with their motion).
-    pub fn fill(&self, s: &mut Solver) -> Result<(), mps_nostd::Error> {
-        self.build_parts(&mut |k, x, y, m| match m {
-            Some(m) => s.add_in_motion(k, x, y, m),
-            None => s.add(k, x, y),
+    pub fn fill<const D: usize>(&self, s: &mut Solver<D>) -> Result<(), mps_nostd::Error> {
+        self.build_points(&mut |k, r, m| match m {
+            Some(m) => s.add_in_motion_at(k, r, m),
+            None => s.add_at(k, r, [0.0; 3]),
         })
     }
 
@@ -169,6 +183,9 @@ impl Case {
                 .with_context(|| format!("in `geometry.initial` = {path}"))?;
             return Ok(v);
         }
+        if self.is_3d() {
+            bail!("case `{}` is 3D: its particles are not 2D `.prof` particles (count them with `Case::counts`)", self.name);
+        }
         let mut v = Vec::new();
         self.build_parts(&mut |kind, x, y, _| {
             v.push(Particle {
@@ -186,7 +203,7 @@ impl Case {
     /// Particle counts per kind of the generated particles (without building them).
     pub fn counts(&self) -> Counts {
         let mut c = Counts::default();
-        let _ = self.build_parts(&mut |k, _, _, _| {
+        let _ = self.build_points(&mut |k, _, _| {
             c.add(k);
             Ok(())
         });

@@ -4,6 +4,7 @@
 //! the parameter, so each default is written once.
 
 pub use super::output::OutputSpec;
+pub use super::sensors::{GaugeSpec, ProbeOn, ProbeSpec, WallLoadSpec};
 use super::solids::{ObstacleSpec, PolygonSpec};
 use mps_nostd::{GradientVariant, Params, Preconditioner, WallCondition};
 use serde::{Deserialize, Serialize};
@@ -60,6 +61,10 @@ pub struct GeometrySpec {
     pub tank_width: f64,
     /// Height of the tank walls (m); the top is open.
     pub tank_height: f64,
+    /// Inner tank extent across the flow (m, z from 0): given, the case is 3D (`y` stays
+    /// vertical); absent, it is a 2D section.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tank_depth: Option<f64>,
     /// Layers of wall particles (PPE unknowns); dummy layers are added to fill the
     /// largest kernel radius.
     #[serde(default = "default_wall_layers")]
@@ -89,6 +94,9 @@ pub struct GeometrySpec {
     /// Solid polygons in the tank: sloped beds, walls of any shape ([`super::solids`]).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub polygons: Vec<PolygonSpec>,
+    /// 3D only: solids bounded by the closed surface of an STL file ([`super::surfaces`]).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub surfaces: Vec<super::surfaces::SurfaceSpec>,
 }
 
 fn default_wall_layers() -> usize {
@@ -145,6 +153,12 @@ pub struct ColumnSpec {
     pub width: f64,
     /// Height (m).
     pub height: f64,
+    /// 3D only: the face of least z (m); defaults to 0.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub z: Option<f64>,
+    /// 3D only: the extent in z (m); defaults to the tank depth from `z`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub depth: Option<f64>,
 }
 
 /// `[fluid]`.
@@ -415,76 +429,4 @@ impl Default for SolverSpec {
             max_memory_gb: DEFAULT_MAX_MEMORY_GB,
         }
     }
-}
-
-/// `[[probe]]`: a pressure probe averaging over a disc (see [`crate::measure::probes`]).
-#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
-#[serde(deny_unknown_fields)]
-pub struct ProbeSpec {
-    /// Column name in `probes.csv` (`p_<name>`, Pa).
-    pub name: String,
-    /// Centre x (m).
-    pub x: f64,
-    /// Centre y (m).
-    pub y: f64,
-    /// Averaging radius (m).
-    pub radius: f64,
-    /// Which particles the probe averages.
-    #[serde(default, skip_serializing_if = "ProbeOn::is_default")]
-    pub on: ProbeOn,
-    /// Leave free-surface particles out of the mean (default `false`: they count with
-    /// their `P = 0`).
-    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
-    pub skip_surface: bool,
-}
-
-/// What a `[[probe]]` averages.
-#[derive(Clone, Copy, Debug, Default, Deserialize, Serialize, PartialEq, Eq)]
-#[serde(rename_all = "lowercase")]
-pub enum ProbeOn {
-    /// Every fluid and wall particle strictly within the radius of the centre.
-    #[default]
-    Particles,
-    /// Fluid particles only, strictly within the radius.
-    Fluid,
-    /// The first layer of wall particles behind the tank face the centre lies on (normal
-    /// distance from the face below `l0`), within the radius of the centre along the
-    /// face: the wall-face pressure a flush-mounted sensor of diameter `2 radius` sees.
-    Wall,
-    /// Diagnostic: the second layer of wall particles (normal distance from the face in
-    /// `[l0, 2 l0)`), within the radius along the face. Its pressure is a PPE unknown that
-    /// keeps the first layer's neighbourhood full, not a pressure on the face.
-    Wall2,
-}
-
-impl ProbeOn {
-    fn is_default(&self) -> bool {
-        *self == ProbeOn::Particles
-    }
-}
-
-/// `[[wall_load]]`: a segment of a wall face whose force and impulse are integrated.
-#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
-#[serde(deny_unknown_fields)]
-pub struct WallLoadSpec {
-    /// Column names in `probes.csv` (`F_<name>`, N/m, and `I_<name>`, N s/m).
-    pub name: String,
-    /// First end x (m).
-    pub x0: f64,
-    /// First end y (m).
-    pub y0: f64,
-    /// Second end x (m).
-    pub x1: f64,
-    /// Second end y (m).
-    pub y1: f64,
-}
-
-/// `[[gauge]]`: a water-depth gauge at a fixed x.
-#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
-#[serde(deny_unknown_fields)]
-pub struct GaugeSpec {
-    /// Column name in `probes.csv` (`h_<name>`, m).
-    pub name: String,
-    /// Position (m) from the back wall.
-    pub x: f64,
 }

@@ -12,7 +12,7 @@ use std::path::{Path, PathBuf};
 /// Most vertices a polygon may have.
 pub const MAX_VERTICES: usize = 10_000;
 
-/// `[[geometry.obstacles]]`: a solid rectangle (a box in 2D) standing in the tank.
+/// `[[geometry.obstacles]]`: a solid rectangle in 2D, a box in 3D, standing in the tank.
 #[derive(Clone, Debug, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct ObstacleSpec {
@@ -24,6 +24,12 @@ pub struct ObstacleSpec {
     pub width: f64,
     /// Height (m).
     pub height: f64,
+    /// 3D only: the face of least z (m); defaults to 0.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub z: Option<f64>,
+    /// 3D only: the extent in z (m); defaults to the tank depth from `z`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub depth: Option<f64>,
 }
 
 /// `[[geometry.polygons]]`: a solid bounded by the closed polyline through `points`

@@ -89,6 +89,9 @@ impl Case {
             [-depth, -depth],
             [g.tank_width + depth, top + 4.0 * g.l0],
         );
+        if self.is_3d() {
+            p.depth = Some([-depth, self.tank_depth() + depth]);
+        }
         let m = &self.model;
         p.re_small_ratio = m.re_small;
         p.re_large_ratio = m.re_large;

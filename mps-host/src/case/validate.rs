@@ -14,6 +14,7 @@ impl Case {
     pub fn validate(&self) -> Result<()> {
         validate_name(&self.name)?;
         self.validate_geometry()?;
+        self.validate_dimension()?;
         self.validate_model()?;
         self.validate_gate()?;
         self.validate_solids()?;
@@ -219,8 +220,8 @@ impl Case {
             within(&key("x"), p.x, -l0, xmax)?;
             within(&key("y"), p.y, -l0, ymax)?;
             within(&key("radius"), p.radius, 0.5 * l0, g.tank_height)?;
-            if matches!(p.on, ProbeOn::Wall | ProbeOn::Wall2) && self.wall_face(p.x, p.y).is_none()
-            {
+            let on_wall = matches!(p.on, ProbeOn::Wall | ProbeOn::Wall2);
+            if on_wall && self.wall_face_at(p.x, p.y, p.z).is_none() {
                 bail!(
                     "`{}` = \"wall\" needs the centre ({}, {}) within l0/2 of exactly one wall face (the tank's x = 0, x = {}, y = 0, or a side of a solid in `geometry.obstacles` / `geometry.polygons`)",
                     key("on"),

@@ -105,6 +105,9 @@ fn spheric2(case: &Case, rows: &[FrontRow], dir: &std::path::Path) -> Result<()>
     let samples = Samples::read(&dir.join("probes.csv"))?;
     let gauges = kleefsman::compare(&samples).map_err(|e| tag(Exit::BadInput, e))?;
     print!("{}", kleefsman::report(&gauges));
+    if case.is_3d() {
+        return Ok(());
+    }
     let face = case.geometry.obstacles[0].x;
     let l = case.reference_width();
     match rows.iter().find(|r| r.z_over_l * l >= face) {

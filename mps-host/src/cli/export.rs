@@ -67,6 +67,15 @@ pub(super) fn plot(a: PlotArgs) -> Result<()> {
 
 pub(super) fn export_prof(a: ExportProfArgs) -> Result<()> {
     let snap = crate::output::read_snapshot(&a.snapshot)?;
+    if !snap.z.is_empty() {
+        return Err(crate::exit::tag(
+            crate::exit::Exit::BadInput,
+            anyhow::anyhow!(
+                "{} is a 3D snapshot: a `.prof` file starts a 2D run (`geometry.initial`), so its z would be lost",
+                a.snapshot.display()
+            ),
+        ));
+    }
     let t = a.time.or_else(|| vtk::snapshot_time(&a.snapshot));
     if t.is_none() {
         eprintln!("note: time of {} unknown, writing 0", a.snapshot.display());

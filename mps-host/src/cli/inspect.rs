@@ -39,8 +39,10 @@ pub struct BenchArgs {
     /// Case file or bundled case name.
     #[arg(default_value = "dam_break_dry")]
     case: String,
-    /// Spacings to run (m), comma-separated (default: about 3k, 5k, 10k, 20k particles).
-    #[arg(long, value_delimiter = ',', allow_negative_numbers = true, default_values_t = vec![0.005, 0.0038, 0.0025, 0.0017])]
+    /// Spacings to run (m), comma-separated (default: for a 2D case 0.005, 0.0038,
+    /// 0.0025, 0.0017, about 3k, 5k, 10k and 20k particles of the dry case; for a 3D case
+    /// its own spacing).
+    #[arg(long, value_delimiter = ',', allow_negative_numbers = true)]
     l0: Vec<f64>,
     /// Steps timed at each spacing (after `--warmup`).
     #[arg(long, default_value_t = 100, allow_negative_numbers = true)]
@@ -66,7 +68,7 @@ pub struct BenchArgs {
     #[arg(long, conflicts_with = "schemes")]
     spmv: bool,
     /// Time the 3D solver instead: the case's column and tank made a box this deep (m),
-    /// across the whole depth, with Jacobi CG (3D case files are not built yet).
+    /// across the whole depth, with Jacobi CG (a 2D case; a 3D case file is timed as it is).
     #[arg(long, conflicts_with_all = ["schemes", "spmv"], allow_negative_numbers = true)]
     depth: Option<f64>,
     #[command(flatten)]
@@ -75,28 +77,32 @@ pub struct BenchArgs {
 
 pub(super) fn check(a: CheckArgs) -> Result<()> {
     let c = super::load(&a.case, a.l0, &a.sets)?;
-    let mut n = crate::case::Counts::default();
-    for p in c.particles()? {
-        n.add(p.kind);
-    }
+    let n = match c.geometry.initial {
+        Some(_) => crate::case::Counts::of(c.particles()?.iter().map(|p| p.kind)),
+        None => c.counts(),
+    };
     let p = c.params();
     let cap = Capacity::for_particles(n.total, &p);
-    println!("case {}: {}", c.name, c.description);
+    println!("case {} ({}D): {}", c.name, c.dimension(), c.description);
     println!(
         "particles: fluid {}, wall {}, dummy {}, total {}",
         n.fluid, n.wall, n.dummy, n.total
     );
     let bytes = crate::run::arenas::check_memory(&cap, c.memory_limit())?;
     println!(
-        "capacity: {} neighbours/particle, {} grid cells; memory {} (limit {})",
+        "capacity: {} neighbours/particle, {} grid cells; memory {} ({} bytes per particle; limit {})",
         cap.neighbours,
         cap.cells,
         crate::run::arenas::gigabytes(bytes),
+        bytes / n.total.max(1) as u64,
         crate::run::arenas::gigabytes(c.memory_limit())
     );
     // What `run` does before its first step: particles into the solver, lists, n*.
     let mut arenas = crate::run::arenas_for(&c)?;
-    crate::run::start(&c, &mut arenas)?;
+    match c.dimension() {
+        3 => crate::run::start::<3>(&c, &mut arenas).map(|_| ())?,
+        _ => crate::run::start::<2>(&c, &mut arenas).map(|_| ())?,
+    }
     let courant = courant_estimate(&c);
     println!(
         "dt = {:e} s, {} steps to t = {} s; Courant estimate at {:.2} m/s ({}): {:.3} (limit {}); diffusion number nu dt/l0^2 = {:.2e}",
@@ -225,6 +231,18 @@ pub(super) fn bench(a: BenchArgs) -> Result<()> {
         c.solver.cg_tolerance = t;
     }
     c.validate()?;
+    let refuse = |m: &str| crate::exit::tag(crate::exit::Exit::BadInput, anyhow::anyhow!("{m}"));
+    if c.is_3d() && (a.spmv || a.depth.is_some()) {
+        return Err(refuse("--spmv and --depth are for 2D cases: the case is 3D (`geometry.tank_depth`); time it with `mps bench CASE`"));
+    }
+    let mut a = a;
+    if a.l0.is_empty() {
+        a.l0 = if c.is_3d() {
+            vec![c.geometry.l0]
+        } else {
+            vec![0.005, 0.0038, 0.0025, 0.0017]
+        };
+    }
     if a.spmv {
         let rows: Vec<_> =
             a.l0.iter()

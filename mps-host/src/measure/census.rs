@@ -17,8 +17,9 @@ pub struct FluidCensus {
     pub retired: usize,
 }
 
-/// Counts the fluid particles of `s` in the tank `[0, width] x [0, inf)`.
-pub fn census(s: &Solver, width: f64) -> FluidCensus {
+/// Counts the fluid particles of `s` in the tank `[0, width] x [0, inf)` (and
+/// `[0, depth]` across in 3D).
+pub fn census<const D: usize>(s: &Solver<D>, width: f64, depth: f64) -> FluidCensus {
     let h = 0.5 * s.params().l0;
     let mut c = FluidCensus {
         retired: s.retired(),
@@ -27,7 +28,8 @@ pub fn census(s: &Solver, width: f64) -> FluidCensus {
     for i in 0..s.len() {
         if s.kind(i) == Kind::Fluid {
             let (x, y) = (s.x()[i], s.y()[i]);
-            if x > -h && x < width + h && y > -h {
+            let across = D == 2 || (s.z()[i] > -h && s.z()[i] < depth + h);
+            if x > -h && x < width + h && y > -h && across {
                 c.in_tank += 1;
             } else {
                 c.outside_tank += 1;
@@ -42,7 +44,7 @@ pub fn census(s: &Solver, width: f64) -> FluidCensus {
 /// is half a spacing beyond it). Leaving over the rim is not this: such particles fly
 /// on and are retired (counted) when they leave the grid domain. Returns a message
 /// naming the particle, the quantity (position) and the wall.
-pub fn escaped(s: &Solver, case: &Case) -> Option<String> {
+pub fn escaped<const D: usize>(s: &Solver<D>, case: &Case) -> Option<String> {
     let l0 = s.params().l0;
     let (w, h) = (case.geometry.tank_width, case.geometry.tank_height);
     for i in 0..s.len() {
@@ -50,17 +52,21 @@ pub fn escaped(s: &Solver, case: &Case) -> Option<String> {
             continue;
         }
         let (x, y) = (s.x()[i], s.y()[i]);
+        let z = if D == 3 { s.z()[i] } else { 0.0 };
+        let side = D == 3 && (z < -l0 || z > case.tank_depth_on_lattice() + l0);
         let wall = if y < -l0 {
             "floor"
         } else if y < h && x < -l0 {
             "back wall (x = 0)"
         } else if y < h && x > w + l0 {
             "far wall"
+        } else if y < h && side {
+            "side wall (z = 0 or z = tank_depth)"
         } else {
             continue;
         };
         return Some(format!(
-            "fluid particle {i} went through the {wall}: position ({x:.6}, {y:.6}) m, tank [0, {w}] x [0, {h}] m"
+            "fluid particle {i} went through the {wall}: position ({x:.6}, {y:.6}, {z:.6}) m, tank [0, {w}] x [0, {h}] m (x, y)"
         ));
     }
     None

@@ -31,8 +31,8 @@ struct Bins {
 impl Bins {
     /// Bins over `[start, end)` of the coordinates `along(i)` of the fluid particles for
     /// which `keep(i)`.
-    fn of(
-        s: &Solver,
+    fn of<const D: usize>(
+        s: &Solver<D>,
         start: f64,
         end: f64,
         along: impl Fn(usize) -> f64,
@@ -63,7 +63,8 @@ impl Bins {
     }
 
     /// The depth (m) at bin `b`: the particles of the [`WINDOW`] bins centred on it
-    /// times `l0^2`, over their width (at the ends, over the bins that exist).
+    /// times `l0^2`, over their width (at the ends, over the bins that exist); `l0` is
+    /// the depth one particle per bin adds ([`per_particle`]).
     fn depth(&self, b: usize, l0: f64) -> f64 {
         let half = WINDOW / 2;
         let lo = b.saturating_sub(half);
@@ -107,15 +108,21 @@ impl Bins {
     }
 }
 
+/// The depth (m) one particle adds to a bin one spacing wide: `l0` in 2D (`l0^2` per
+/// metre of width), `l0^2 / tank_depth` in 3D (`l0^3` spread over the tank's depth).
+fn per_particle(case: &Case, l0: f64) -> f64 {
+    l0 * case.cross_share()
+}
+
 /// The front of the water on a dry floor: the furthest fluid particle in the last of
 /// the wet bins (depth at least [`dry_threshold`]) that run without a gap from the
 /// first column's left edge, plus `l0/2` (so the initial column reads exactly its
 /// right edge).
-pub fn water_front(case: &Case, s: &Solver) -> f64 {
+pub fn water_front<const D: usize>(case: &Case, s: &Solver<D>) -> f64 {
     let l0 = s.params().l0;
     let x0 = case.geometry.columns[0].x;
     let bins = Bins::of(s, x0, case.geometry.tank_width + l0, |i| s.x()[i], |_| true);
-    bins.reach(dry_threshold(l0), l0)
+    bins.reach(dry_threshold(l0), per_particle(case, l0))
         .map_or(x0, |x| x + 0.5 * l0)
 }
 
@@ -131,7 +138,7 @@ pub fn bore_threshold(bed: f64, h_mid: f64) -> f64 {
 /// the start of the bins while there is none (the gate still closed). The run is
 /// searched from downstream because the water behind a bore may drain below the
 /// threshold (a short reservoir empties); a splash ahead makes no run.
-pub fn bore_front(case: &Case, s: &Solver) -> f64 {
+pub fn bore_front<const D: usize>(case: &Case, s: &Solver<D>) -> f64 {
     let l0 = s.params().l0;
     let g = &case.geometry;
     let x0 = case.downstream_start();
@@ -139,12 +146,13 @@ pub fn bore_front(case: &Case, s: &Solver) -> f64 {
         crate::reference::front::stoker(case.reference_height(), g.bed_depth, case.fluid.gravity);
     let threshold = bore_threshold(g.bed_depth, st.h_mid);
     let bins = Bins::of(s, x0, g.tank_width, |i| s.x()[i], |_| true);
-    bins.last_run(threshold, l0).map_or(x0, |x| x + 0.5 * l0)
+    bins.last_run(threshold, per_particle(case, l0))
+        .map_or(x0, |x| x + 0.5 * l0)
 }
 
 /// The front of `front.csv`: [`water_front`] on a dry floor, [`bore_front`] on a wet
 /// one.
-pub fn case_front(case: &Case, s: &Solver) -> f64 {
+pub fn case_front<const D: usize>(case: &Case, s: &Solver<D>) -> f64 {
     if case.geometry.bed_depth > 0.0 {
         bore_front(case, s)
     } else {
@@ -154,7 +162,7 @@ pub fn case_front(case: &Case, s: &Solver) -> f64 {
 
 /// The furthest fluid particle plus `l0/2`: what the front was before it measured
 /// water, kept as a diagnostic column.
-pub fn tip(s: &Solver) -> f64 {
+pub fn tip<const D: usize>(s: &Solver<D>) -> f64 {
     let l0 = s.params().l0;
     let mut zmax = f64::NEG_INFINITY;
     for i in 0..s.len() {
@@ -166,12 +174,13 @@ pub fn tip(s: &Solver) -> f64 {
 }
 
 /// The water height at the back wall (x = 0): in the strip one spacing wide along the
-/// wall, the highest fluid particle of the occupied height bins that run without a gap
-/// from the floor, plus `l0/2`; 0 when the bottom bin is empty.
-pub fn back_wall_height(s: &Solver) -> f64 {
+/// wall (across the whole depth in 3D), the highest fluid particle of the occupied
+/// height bins that run without a gap from the floor, plus `l0/2`; 0 when the bottom
+/// bin is empty.
+pub fn back_wall_height<const D: usize>(case: &Case, s: &Solver<D>) -> f64 {
     let l0 = s.params().l0;
     let top = s.params().domain_max[1];
     let bins = Bins::of(s, 0.0, top, |i| s.y()[i], |i| s.x()[i] < l0);
-    bins.reach(dry_threshold(l0), l0)
+    bins.reach(dry_threshold(l0), per_particle(case, l0))
         .map_or(0.0, |y| y + 0.5 * l0)
 }

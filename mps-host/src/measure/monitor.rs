@@ -119,9 +119,17 @@ impl Monitor {
             faces: case
                 .probes
                 .iter()
-                .map(|p| case.wall_face(p.x, p.y))
+                .map(|p| case.wall_face_at(p.x, p.y, p.z))
                 .collect(),
-            loads: case.wall_loads.clone(),
+            loads: case
+                .wall_loads
+                .iter()
+                .map(|w| WallLoadSpec {
+                    z0: case.is_3d().then(|| w.z0.unwrap_or(0.0)),
+                    z1: case.is_3d().then(|| w.z1.unwrap_or(case.tank_depth())),
+                    ..w.clone()
+                })
+                .collect(),
             gauges: case.gauges.clone(),
             impulse: vec![0.0; case.wall_loads.len()],
             kinds: Vec::new(),
@@ -172,7 +180,7 @@ impl Monitor {
     }
 
     /// Samples the state after a step of length `dt` (0 for the initial state).
-    pub fn sample(&mut self, s: &Solver, dt: f64) -> Result<()> {
+    pub fn sample<const D: usize>(&mut self, s: &Solver<D>, dt: f64) -> Result<()> {
         self.kinds.clear();
         self.kinds.extend((0..s.len()).map(|i| s.kind(i)));
         self.surface.clear();
@@ -182,6 +190,7 @@ impl Monitor {
         let ps = Particles {
             x: s.x(),
             y: s.y(),
+            z: if D == 3 { s.z() } else { &[] },
             p: s.pressure(),
             kind: &self.kinds,
             l0: s.params().l0,
@@ -192,8 +201,7 @@ impl Monitor {
         for (p, face) in self.probes.iter().zip(&self.faces) {
             row.push(probe_mean(
                 ps,
-                p.x,
-                p.y,
+                (p.x, p.y, p.z.unwrap_or(0.0)),
                 p.radius,
                 p.on,
                 p.skip_surface,
@@ -207,7 +215,7 @@ impl Monitor {
             row.push(*imp);
         }
         for h in &self.gauges {
-            row.push(gauge_depth(ps, h.x));
+            row.push(gauge_depth(ps, h.x, h.z.unwrap_or(0.0)));
         }
         if let Some(f) = &mut self.file {
             if let Some(k) = row.iter().position(|v| !v.is_finite()) {

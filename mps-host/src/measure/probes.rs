@@ -29,6 +29,14 @@
 //!   vertical strip `|x_i - x| < 2 l0` divided by the strip's width:
 //!   `h = count * l0^2 / (4 l0)`. On the initial lattice this is exactly the column's
 //!   height; droplets above the surface add their volume, air pockets do not.
+//!
+//! In 3D (the particles have a z) each set gains the third axis: a probe's disc is a
+//! ball of `radius` about `(x, y, z)`; a wall probe's disc lies in the face, the
+//! distance along it `sqrt(s^2 + dz^2)` for the offset `s` along the face line; a wall
+//! load is the face strip `z0 <= z < z1` behind the segment, reported per metre of the
+//! strip's width, `F = sum_i P_i l0^2 / (z1 - z0)` (N/m, as in 2D); a gauge is the
+//! vertical square column `|x_i - x| < 2 l0`, `|z_i - z| < 2 l0`, `h = count l0^3 /
+//! (4 l0)^2`.
 
 use crate::case::{ProbeOn, WallLoadSpec};
 use mps_nostd::Kind;
@@ -40,6 +48,8 @@ pub struct Particles<'a> {
     pub x: &'a [f64],
     /// y positions.
     pub y: &'a [f64],
+    /// z positions: 3D only, empty in 2D.
+    pub z: &'a [f64],
     /// Pressures.
     pub p: &'a [f64],
     /// Kinds.
@@ -54,14 +64,19 @@ impl Particles<'_> {
     fn on_surface(&self, i: usize) -> bool {
         self.surface.get(i).copied().unwrap_or(false)
     }
+
+    /// The z offset of particle `i` from `z` (0 in 2D).
+    fn dz(&self, i: usize, z: f64) -> f64 {
+        self.z.get(i).map_or(0.0, |&zi| zi - z)
+    }
 }
 
-/// The mean a probe reads: `on` selects the particle set (for `Wall`, `face` is the face
-/// tangent), `skip_surface` leaves free-surface particles out (0 when the set is empty).
+/// The mean a probe at `(cx, cy)` (and `cz` in 3D; ignored in 2D) reads: `on` selects
+/// the particle set (for `Wall`, `face` is the face tangent), `skip_surface` leaves
+/// free-surface particles out (0 when the set is empty).
 pub fn probe_mean(
     ps: Particles,
-    cx: f64,
-    cy: f64,
+    (cx, cy, cz): (f64, f64, f64),
     radius: f64,
     on: ProbeOn,
     skip_surface: bool,
@@ -71,22 +86,16 @@ pub fn probe_mean(
     let (tx, ty) = face.unwrap_or((0.0, 1.0));
     let (mut sum, mut n) = (0.0, 0usize);
     for i in 0..ps.x.len() {
-        let (dx, dy) = (ps.x[i] - cx, ps.y[i] - cy);
+        let (dx, dy, dz) = (ps.x[i] - cx, ps.y[i] - cy, ps.dz(i, cz));
+        let ball = dx * dx + dy * dy + dz * dz < r2;
+        let (normal, along) = ((dx * ty - dy * tx).abs(), dx * tx + dy * ty);
+        let on_face = along * along + dz * dz < r2;
         let inside = match on {
-            ProbeOn::Particles => {
-                matches!(ps.kind[i], Kind::Fluid | Kind::Wall) && dx * dx + dy * dy < r2
-            }
-            ProbeOn::Fluid => ps.kind[i] == Kind::Fluid && dx * dx + dy * dy < r2,
-            ProbeOn::Wall => {
-                ps.kind[i] == Kind::Wall
-                    && (dx * ty - dy * tx).abs() < ps.l0
-                    && (dx * tx + dy * ty).abs() < radius
-            }
+            ProbeOn::Particles => matches!(ps.kind[i], Kind::Fluid | Kind::Wall) && ball,
+            ProbeOn::Fluid => ps.kind[i] == Kind::Fluid && ball,
+            ProbeOn::Wall => ps.kind[i] == Kind::Wall && normal < ps.l0 && on_face,
             ProbeOn::Wall2 => {
-                ps.kind[i] == Kind::Wall
-                    && (dx * ty - dy * tx).abs() >= ps.l0
-                    && (dx * ty - dy * tx).abs() < 2.0 * ps.l0
-                    && (dx * tx + dy * ty).abs() < radius
+                ps.kind[i] == Kind::Wall && normal >= ps.l0 && normal < 2.0 * ps.l0 && on_face
             }
         };
         if inside && !(skip_surface && ps.on_surface(i)) {
@@ -104,10 +113,16 @@ pub fn probe_mean(
 /// Force per unit width (N/m) on the wall segment `w`: `sum P_i l0` over the first-layer
 /// wall particles behind it (see the module notes). Returns the force and the number of
 /// particles integrated.
+///
+/// In 3D the strip `z0 <= z < z1` of the face (both given: the monitor fills in the
+/// defaults), per metre of its width.
 pub fn wall_force(ps: Particles, w: &WallLoadSpec) -> (f64, usize) {
     let (tx, ty) = (w.x1 - w.x0, w.y1 - w.y0);
     let len = tx.hypot(ty);
     let (tx, ty) = (tx / len, ty / len);
+    let (z0, z1) = (w.z0.unwrap_or(0.0), w.z1.unwrap_or(0.0));
+    let deep = !ps.z.is_empty();
+    let share = if deep { ps.l0 / (z1 - z0) } else { 1.0 };
     let (mut f, mut n) = (0.0, 0usize);
     for i in 0..ps.x.len() {
         if ps.kind[i] != Kind::Wall {
@@ -116,8 +131,9 @@ pub fn wall_force(ps: Particles, w: &WallLoadSpec) -> (f64, usize) {
         let (rx, ry) = (ps.x[i] - w.x0, ps.y[i] - w.y0);
         let s = rx * tx + ry * ty;
         let d = (rx * ty - ry * tx).abs();
-        if d < ps.l0 && s >= 0.0 && s < len {
-            f += ps.p[i] * ps.l0;
+        let in_strip = !deep || (ps.z[i] >= z0 && ps.z[i] < z1);
+        if d < ps.l0 && s >= 0.0 && s < len && in_strip {
+            f += ps.p[i] * ps.l0 * share;
             n += 1;
         }
     }
@@ -125,13 +141,19 @@ pub fn wall_force(ps: Particles, w: &WallLoadSpec) -> (f64, usize) {
 }
 
 /// Water depth (m) at `x`: fluid particles in the strip `|x_i - x| < 2 l0`, times
-/// `l0^2`, over the strip width `4 l0`.
-pub fn gauge_depth(ps: Particles, x: f64) -> f64 {
+/// `l0^2`, over the strip width `4 l0`; in 3D at `(x, z)`, the particles in the square
+/// column `|x_i - x|, |z_i - z| < 2 l0` times `l0^3` over its section `(4 l0)^2`.
+pub fn gauge_depth(ps: Particles, x: f64, z: f64) -> f64 {
     let half = 2.0 * ps.l0;
+    let deep = !ps.z.is_empty();
     let count = (0..ps.x.len())
-        .filter(|&i| ps.kind[i] == Kind::Fluid && (ps.x[i] - x).abs() < half)
+        .filter(|&i| {
+            let near = (ps.x[i] - x).abs() < half && (!deep || (ps.z[i] - z).abs() < half);
+            ps.kind[i] == Kind::Fluid && near
+        })
         .count();
-    count as f64 * ps.l0 * ps.l0 / (2.0 * half)
+    let per = if deep { ps.l0 / (2.0 * half) } else { 1.0 };
+    count as f64 * ps.l0 * ps.l0 / (2.0 * half) * per
 }
 
 #[cfg(test)]
@@ -141,12 +163,12 @@ mod tests {
 
     /// The default probe: fluid and wall particles within the radius.
     fn probe_pressure(ps: Particles, cx: f64, cy: f64, radius: f64) -> f64 {
-        probe_mean(ps, cx, cy, radius, ProbeOn::Particles, false, None)
+        probe_mean(ps, (cx, cy, 0.0), radius, ProbeOn::Particles, false, None)
     }
 
     /// The wall-face probe along the face with tangent `t`.
     fn wall_probe_pressure(ps: Particles, cx: f64, cy: f64, radius: f64, t: (f64, f64)) -> f64 {
-        probe_mean(ps, cx, cy, radius, ProbeOn::Wall, false, Some(t))
+        probe_mean(ps, (cx, cy, 0.0), radius, ProbeOn::Wall, false, Some(t))
     }
 
     /// Still water of depth `h` against a vertical wall at x = 0 (wall to the left),
@@ -190,6 +212,7 @@ mod tests {
         Particles {
             x,
             y,
+            z: &[],
             p,
             kind,
             l0,
@@ -208,6 +231,8 @@ mod tests {
             y0: 0.0,
             x1: 0.0,
             y1: h,
+            z0: None,
+            z1: None,
         };
         let (f, n) = wall_force(ps, &seg);
         let exact = 1000.0 * 9.81 * h * h / 2.0;
@@ -287,7 +312,14 @@ mod tests {
         // The disc probe takes the fluid and the second layer (marked -1e6) too; "wall2"
         // is the second layer only.
         assert!(probe_pressure(ps, 0.0, 0.3, 0.04) < 0.0);
-        let w2 = probe_mean(ps, 0.0, 0.3, 0.04, ProbeOn::Wall2, false, Some((0.0, 1.0)));
+        let w2 = probe_mean(
+            ps,
+            (0.0, 0.3, 0.0),
+            0.04,
+            ProbeOn::Wall2,
+            false,
+            Some((0.0, 1.0)),
+        );
         assert_eq!(w2, -1e6);
         // Nothing in reach: 0.
         assert_eq!(wall_probe_pressure(ps, 0.0, 5.0, 0.045, (0.0, 1.0)), 0.0);
@@ -317,9 +349,9 @@ mod tests {
             }
             s / n as f64
         };
-        let all = probe_mean(ps, cx, cy, r, ProbeOn::Particles, false, None);
-        let wet = probe_mean(ps, cx, cy, r, ProbeOn::Particles, true, None);
-        let fluid = probe_mean(ps, cx, cy, r, ProbeOn::Fluid, false, None);
+        let all = probe_mean(ps, (cx, cy, 0.0), r, ProbeOn::Particles, false, None);
+        let wet = probe_mean(ps, (cx, cy, 0.0), r, ProbeOn::Particles, true, None);
+        let fluid = probe_mean(ps, (cx, cy, 0.0), r, ProbeOn::Fluid, false, None);
         assert_eq!(all, probe_pressure(ps, cx, cy, r));
         assert_eq!(all, brute(&|i| kind[i] != Kind::Dummy));
         assert_eq!(wet, brute(&|i| kind[i] != Kind::Dummy && !surface[i]));
@@ -357,15 +389,70 @@ mod tests {
         assert!(e.contains("probe[0].on"), "{e}");
     }
 
+    /// [`lattice`] made `nz` layers deep: every particle repeated at
+    /// `z = (k + 1/2) l0`.
+    fn lattice_3d(h: f64, l0: f64, nz: usize) -> [Vec<f64>; 4] {
+        let (x, y, p, _) = lattice(h, l0, 2);
+        let n = x.len();
+        let z = (0..nz * n).map(|m| ((m / n) as f64 + 0.5) * l0).collect();
+        let rep = |v: &[f64]| (0..nz).flat_map(|_| v.iter().copied()).collect();
+        [rep(&x), rep(&y), z, rep(&p)]
+    }
+
+    #[test]
+    fn in_3d_the_sensors_are_exact_on_the_hydrostatic_lattice() {
+        let (l0, h, nz) = (0.01, 0.6, 10);
+        let [x, y, z, p] = lattice_3d(h, l0, nz);
+        let kind: Vec<Kind> = (0..nz).flat_map(|_| lattice(h, l0, 2).3).collect();
+        let ps = Particles {
+            z: &z,
+            ..view(&x, &y, &p, &kind, l0, &[])
+        };
+        // The whole face and its upper half: per metre of the strip, as in 2D.
+        let seg = |y0: f64, z0: f64, z1: f64| WallLoadSpec {
+            name: "w".into(),
+            x0: 0.0,
+            y0,
+            x1: 0.0,
+            y1: h,
+            z0: Some(z0),
+            z1: Some(z1),
+        };
+        let exact = 1000.0 * 9.81 * h * h / 2.0;
+        let (f, n) = wall_force(ps, &seg(0.0, 0.0, 0.1));
+        assert_eq!(n, 60 * nz);
+        assert!((f - exact).abs() < 1e-9 * exact, "{f} vs {exact}");
+        let (f, n) = wall_force(ps, &seg(h / 2.0, 0.03, 0.07));
+        assert_eq!(n, 30 * 4);
+        assert!((f - exact / 4.0).abs() < 1e-9 * exact, "{f}");
+        // The gauge's square column holds 4 x 4 columns of particles: the height.
+        assert!((gauge_depth(ps, 0.04, 0.05) - h).abs() < 1e-12);
+        // A wall probe on the face: rows and layers symmetric about its centre.
+        let at = (0.0, 0.3, 0.05);
+        let got = probe_mean(ps, at, 0.025, ProbeOn::Wall, false, Some((0.0, 1.0)));
+        let want = 1000.0 * 9.81 * 0.3;
+        assert!((got - want).abs() < 1e-9 * want, "{got} vs {want}");
+        let (mut s, mut m) = (0.0, 0);
+        for i in 0..x.len() {
+            let d2 = (y[i] - 0.3).powi(2) + (z[i] - 0.05).powi(2);
+            if kind[i] == Kind::Wall && x[i] > -l0 && d2 < 0.025 * 0.025 {
+                s += p[i];
+                m += 1;
+            }
+        }
+        assert_eq!(m, 16, "the disc of radius 2.5 l0 on the face");
+        assert_eq!(got, s / m as f64);
+    }
+
     #[test]
     fn gauge_reads_the_lattice_column_height() {
         let (l0, h) = (0.01, 0.6);
         let (x, y, p, kind) = lattice(h, l0, 2);
         let ps = view(&x, &y, &p, &kind, l0, &[]);
         // Strip centred on a lattice line between fluid columns: 4 columns inside.
-        let d = gauge_depth(ps, 0.04);
+        let d = gauge_depth(ps, 0.04, 0.0);
         assert!((d - h).abs() < 1e-12, "{d}");
         // At the wall face only the two fluid columns on one side count: half.
-        assert!((gauge_depth(ps, 0.0) - h / 2.0).abs() < 1e-12);
+        assert!((gauge_depth(ps, 0.0, 0.0) - h / 2.0).abs() < 1e-12);
     }
 }

@@ -7,11 +7,14 @@ use crate::case::Case;
 use mps_nostd::{Kind, Solver};
 
 /// The rms speed of the fluid particles over `sqrt(g H0)` (0 without fluid).
-pub fn rms_speed(case: &Case, s: &Solver) -> f64 {
+pub fn rms_speed<const D: usize>(case: &Case, s: &Solver<D>) -> f64 {
     let (mut v2, mut n) = (0.0, 0usize);
     for i in 0..s.len() {
         if s.kind(i) == Kind::Fluid {
             v2 += s.u()[i] * s.u()[i] + s.v()[i] * s.v()[i];
+            if D == 3 {
+                v2 += s.w()[i] * s.w()[i];
+            }
             n += 1;
         }
     }
@@ -26,7 +29,7 @@ pub fn rms_speed(case: &Case, s: &Solver) -> f64 {
 /// The mean pressure of the bottom row of the first column's fluid particles (centre
 /// below `l0`, at least `3 l0` from the column's sides) over the hydrostatic pressure
 /// `rho g (H0 - y)` at each: 1 for a column at rest (0 without such particles).
-pub fn floor_pressure_ratio(case: &Case, s: &Solver) -> f64 {
+pub fn floor_pressure_ratio<const D: usize>(case: &Case, s: &Solver<D>) -> f64 {
     let l0 = s.params().l0;
     let c = &case.geometry.columns[0];
     let (rho, g) = (case.fluid.density, case.fluid.gravity);
@@ -48,7 +51,7 @@ pub fn floor_pressure_ratio(case: &Case, s: &Solver) -> f64 {
 
 /// The share of interior (not free-surface) fluid particles whose pressure is exactly 0:
 /// clamped negative PPE pressures, holes in the field (0 without interior fluid).
-pub fn interior_zero_share(s: &Solver) -> f64 {
+pub fn interior_zero_share<const D: usize>(s: &Solver<D>) -> f64 {
     let (mut zero, mut interior) = (0usize, 0usize);
     for i in 0..s.len() {
         if s.kind(i) == Kind::Fluid && !s.is_surface(i) {

@@ -11,6 +11,10 @@ use std::path::Path;
 /// Units in the names (m, m/s, Pa); `n` is the particle number density (1).
 pub const HEADER: &str = "id,kind,x_m,y_m,u_m_s,v_m_s,p_Pa,n,surface";
 
+/// The header of a 3D snapshot CSV: [`HEADER`] with z and its velocity `w` after `y`
+/// and `v`.
+pub const HEADER_3D: &str = "id,kind,x_m,y_m,z_m,u_m_s,v_m_s,w_m_s,p_Pa,n,surface";
+
 /// The particle columns of one snapshot.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Snapshot {
@@ -20,6 +24,10 @@ pub struct Snapshot {
     pub x: Vec<f64>,
     /// y (m).
     pub y: Vec<f64>,
+    /// z (m): 3D only, empty in 2D.
+    pub z: Vec<f64>,
+    /// Velocity z (m/s): 3D only, empty in 2D.
+    pub w: Vec<f64>,
     /// Velocity x (m/s).
     pub u: Vec<f64>,
     /// Velocity y (m/s).
@@ -34,12 +42,15 @@ pub struct Snapshot {
 
 impl Snapshot {
     /// The current state of `s`.
-    pub fn from_solver(s: &Solver) -> Self {
+    pub fn from_solver<const D: usize>(s: &Solver<D>) -> Self {
         let n = s.len();
+        let third = |a: &[f64]| if D == 3 { a[..n].to_vec() } else { Vec::new() };
         Snapshot {
             kind: (0..n).map(|i| s.kind(i)).collect(),
             x: s.x()[..n].to_vec(),
             y: s.y()[..n].to_vec(),
+            z: third(s.z()),
+            w: third(s.w()),
             u: s.u()[..n].to_vec(),
             v: s.v()[..n].to_vec(),
             p: s.pressure()[..n].to_vec(),
@@ -71,6 +82,8 @@ impl Snapshot {
             ],
             x: vec![0.0, 0.1, 0.2, 0.3, 0.4],
             y: vec![1.0, 1.1, 1.2, 1.3, 1.4],
+            z: Vec::new(),
+            w: Vec::new(),
             u: vec![0.5, -0.5, 0.0, 0.0, 2.0],
             v: vec![-1.0, 0.0, 0.0, 0.0, 3.0],
             p: vec![100.0, 200.0, 0.0, 0.0, 0.0],
@@ -79,9 +92,13 @@ impl Snapshot {
         }
     }
 
-    /// The CSV text of the state of `s` (header [`HEADER`], one row per particle).
-    pub fn csv_of(s: &Solver) -> String {
+    /// The CSV text of the state of `s` (header [`HEADER`], one row per particle; in 3D
+    /// [`HEADER_3D`]).
+    pub fn csv_of<const D: usize>(s: &Solver<D>) -> String {
         let mut out = String::with_capacity(s.len() * 96);
+        if D == 3 {
+            return Self::csv_of_3d(s, out);
+        }
         out.push_str(HEADER);
         out.push('\n');
         for i in 0..s.len() {
@@ -102,7 +119,32 @@ impl Snapshot {
         out
     }
 
-    /// Parses the text of a snapshot CSV (columns found by name).
+    /// The rows of a 3D snapshot CSV after `out`.
+    fn csv_of_3d<const D: usize>(s: &Solver<D>, mut out: String) -> String {
+        out.push_str(HEADER_3D);
+        out.push('\n');
+        for i in 0..s.len() {
+            let _ = writeln!(
+                out,
+                "{},{},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{}",
+                i,
+                s.kind(i).code(),
+                s.x()[i],
+                s.y()[i],
+                s.z()[i],
+                s.u()[i],
+                s.v()[i],
+                s.w()[i],
+                s.pressure()[i],
+                s.number_density()[i],
+                u8::from(s.is_surface(i))
+            );
+        }
+        out
+    }
+
+    /// Parses the text of a snapshot CSV (columns found by name; `z` and `w` when the
+    /// file has them).
     pub fn parse_csv(text: &str, source: &str) -> Result<Self> {
         let t = Table::parse(text, source)?;
         let kinds = t.numbers_of(&["kind"])?;
@@ -113,10 +155,18 @@ impl Snapshot {
             }
             kind.push(Kind::from_code(code as u32));
         }
+        let has = |c: &str| t.columns().iter().any(|h| h == c);
+        let (z, w) = if has("z_m") && has("w_m_s") {
+            (t.numbers_of(&["z_m"])?, t.numbers_of(&["w_m_s"])?)
+        } else {
+            (Vec::new(), Vec::new())
+        };
         Ok(Snapshot {
             kind,
             x: t.numbers_of(&["x", "x_m"])?,
             y: t.numbers_of(&["y", "y_m"])?,
+            z,
+            w,
             u: t.numbers_of(&["u", "u_m_s"])?,
             v: t.numbers_of(&["v", "v_m_s"])?,
             p: t.numbers_of(&["p", "p_Pa"])?,

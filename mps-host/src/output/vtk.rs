@@ -107,7 +107,9 @@ pub fn vtu(snap: &Snapshot, time: f64, compress: bool) -> String {
         .flat_map(|k| (k.code() as i32).to_le_bytes())
         .collect();
     array(&mut out, "Int32", "kind", 1, &kind);
-    let vel = le_f64((0..n).flat_map(|i| [snap.u[i], snap.v[i], 0.0]));
+    // The third components: z and w in 3D, 0 in 2D.
+    let third = |a: &[f64], i: usize| a.get(i).copied().unwrap_or(0.0);
+    let vel = le_f64((0..n).flat_map(|i| [snap.u[i], snap.v[i], third(&snap.w, i)]));
     array(&mut out, "Float64", "velocity", 3, &vel);
     array(
         &mut out,
@@ -126,7 +128,7 @@ pub fn vtu(snap: &Snapshot, time: f64, compress: bool) -> String {
     let surf: Vec<u8> = snap.surface.iter().map(|&b| u8::from(b)).collect();
     array(&mut out, "UInt8", "surface", 1, &surf);
     out.push_str("      </PointData>\n      <Points>\n");
-    let pts = le_f64((0..n).flat_map(|i| [snap.x[i], snap.y[i], 0.0]));
+    let pts = le_f64((0..n).flat_map(|i| [snap.x[i], snap.y[i], third(&snap.z, i)]));
     array(&mut out, "Float64", "", 3, &pts);
     out.push_str("      </Points>\n      <Cells>\n");
     let conn: Vec<u8> = (0..n as i64).flat_map(i64::to_le_bytes).collect();

@@ -99,10 +99,19 @@ pub fn parse(text: &str) -> Result<Snapshot> {
     let n = kinds.len();
     let vel = f64s(&array("velocity", "PointData")?);
     let pts = f64s(&array("", "Points")?);
+    // A 2D snapshot writes 0 for z and w: a file with any other third component is 3D.
+    let (z, w): (Vec<f64>, Vec<f64>) = (
+        pts.iter().skip(2).step_by(3).copied().collect(),
+        vel.iter().skip(2).step_by(3).copied().collect(),
+    );
+    let planar = z.iter().chain(&w).all(|&c| c == 0.0);
+    let (z, w) = if planar { Default::default() } else { (z, w) };
     let s = Snapshot {
         kind: kinds,
         x: pts.iter().step_by(3).copied().collect(),
         y: pts.iter().skip(1).step_by(3).copied().collect(),
+        z,
+        w,
         u: vel.iter().step_by(3).copied().collect(),
         v: vel.iter().skip(1).step_by(3).copied().collect(),
         p: f64s(&array("pressure", "PointData")?),
@@ -145,6 +154,10 @@ mod tests {
             parse(&vtu(&Snapshot::default(), 0.0, true)).unwrap().len(),
             0
         );
+        let mut deep = Snapshot::sample();
+        deep.z = vec![0.05, 0.15, 0.25, 0.35, 0.45];
+        deep.w = vec![0.0, 0.0, 0.0, 0.0, -1.5];
+        assert_eq!(parse(&vtu(&deep, 0.5, true)).unwrap(), deep, "3D");
     }
 
     #[test]
@@ -155,6 +168,8 @@ mod tests {
             kind: vec![Kind::Fluid; n],
             x: (0..n).map(|i| (i % 200) as f64 * 0.01).collect(),
             y: (0..n).map(|i| (i / 200) as f64 * 0.01).collect(),
+            z: Vec::new(),
+            w: Vec::new(),
             u: vec![0.0; n],
             v: vec![-0.5; n],
             p: (0..n).map(|i| 9810.0 * (i / 200) as f64 * 0.01).collect(),

@@ -43,11 +43,28 @@ pub struct Frame {
     pub pscale: f64,
 }
 
-/// The particles drawn: not retired, at a finite position.
-fn live(snap: &Snapshot) -> impl Iterator<Item = usize> + '_ {
-    (0..snap.len()).filter(|&i| {
-        snap.kind[i] != Kind::Retired && snap.x[i].is_finite() && snap.y[i].is_finite()
+/// The particles drawn: not retired, at a finite position; of a 3D snapshot, those
+/// within `l0 / 2` of the middle plane of its z range (the tank's centre section; one or
+/// two lattice layers), so that the side walls do not cover the picture.
+fn live(snap: &Snapshot, l0: f64) -> impl Iterator<Item = usize> + '_ {
+    let slab = middle_slab(snap, l0);
+    (0..snap.len()).filter(move |&i| {
+        let in_slab = slab.is_none_or(|(zc, half)| (snap.z[i] - zc).abs() <= half);
+        snap.kind[i] != Kind::Retired && snap.x[i].is_finite() && snap.y[i].is_finite() && in_slab
     })
+}
+
+/// Of a 3D snapshot, the middle plane of the z range of its particles and the slab's
+/// half width `l0 / 2` (a hair more, for the layers on its faces); `None` in 2D.
+fn middle_slab(snap: &Snapshot, l0: f64) -> Option<(f64, f64)> {
+    if snap.z.is_empty() {
+        return None;
+    }
+    let zs = (0..snap.len())
+        .filter(|&i| snap.kind[i] != Kind::Retired && snap.z[i].is_finite())
+        .map(|i| snap.z[i]);
+    let (lo, hi) = zs.fold((f64::MAX, f64::MIN), |(a, b), z| (a.min(z), b.max(z)));
+    Some((0.5 * (lo + hi), 0.5 * l0 * (1.0 + 1e-6)))
 }
 
 impl Frame {
@@ -55,7 +72,14 @@ impl Frame {
     pub fn of(snap: &Snapshot, l0: Option<f64>) -> Result<Self> {
         let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
         let mut count = 0usize;
-        for i in live(snap) {
+        // A 3D snapshot's slab needs the spacing first: the case's, else the cube root
+        // of the volume per particle.
+        let l0_3d = match (l0, snap.z.is_empty()) {
+            (Some(l), _) => l,
+            (None, true) => 0.0,
+            (None, false) => volume_spacing(snap),
+        };
+        for i in live(snap, l0_3d) {
             x0 = x0.min(snap.x[i]);
             x1 = x1.max(snap.x[i]);
             y0 = y0.min(snap.y[i]);
@@ -65,10 +89,14 @@ impl Frame {
         if count == 0 {
             bail!("snapshot has no particles to draw");
         }
-        let l0 = l0.unwrap_or_else(|| ((x1 - x0) * (y1 - y0) / count as f64).sqrt());
+        let l0 = match l0 {
+            Some(l) => l,
+            None if l0_3d > 0.0 => l0_3d,
+            None => ((x1 - x0) * (y1 - y0) / count as f64).sqrt(),
+        };
         // Colour scale to the 98th percentile of the fluid pressures, so that a few
         // spikes do not wash out the field (higher values get the top colour).
-        let mut ps: Vec<f64> = live(snap)
+        let mut ps: Vec<f64> = live(snap, l0)
             .filter(|&i| snap.kind[i] == Kind::Fluid && snap.p[i].is_finite())
             .map(|i| snap.p[i])
             .collect();
@@ -92,6 +120,18 @@ impl Frame {
             ..self
         }
     }
+}
+
+/// The spacing of a 3D snapshot from its bounding box: `(volume / count)^(1/3)`.
+fn volume_spacing(snap: &Snapshot) -> f64 {
+    let span = |v: &[f64]| {
+        let (a, b) = v
+            .iter()
+            .fold((f64::MAX, f64::MIN), |(a, b), &c| (a.min(c), b.max(c)));
+        (b - a).max(0.0)
+    };
+    let volume = span(&snap.x) * span(&snap.y) * span(&snap.z);
+    (volume / snap.len().max(1) as f64).cbrt()
 }
 
 /// Margins of the picture (px): colour bar width, left, bottom, top.
@@ -170,13 +210,13 @@ fn draw_particles<DB: DrawingBackend>(
         (Kind::Wall, WALL_GREY, "wall particles"),
         (Kind::Dummy, DUMMY_GREY, "dummy particles"),
     ] {
-        let of_kind = live(snap).filter(|&i| snap.kind[i] == kind);
+        let of_kind = live(snap, frame.l0).filter(|&i| snap.kind[i] == kind);
         c.draw_series(of_kind.map(|i| Circle::new((snap.x[i], snap.y[i]), radius, col.filled())))
             .map_err(perr)?
             .label(label)
             .legend(move |(x, y)| Circle::new((x + 8, y), 5, col.filled()));
     }
-    let fluid = live(snap).filter(|&i| snap.kind[i] == Kind::Fluid);
+    let fluid = live(snap, frame.l0).filter(|&i| snap.kind[i] == Kind::Fluid);
     c.draw_series(fluid.map(|i| {
         let col = colormap(snap.p[i] / frame.pscale);
         Circle::new((snap.x[i], snap.y[i]), radius, col.filled())

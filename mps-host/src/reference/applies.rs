@@ -177,9 +177,16 @@ fn kleefsman(c: &Case) -> Verdict {
         && (g.obstacles[0].x - KLEEFSMAN_BOX_FACE).abs() <= g.l0
         && near(g.obstacles[0].width, 0.161, 0.05)
         && near(g.obstacles[0].height, 0.161, 0.05);
-    if !tank || !boxed {
+    // In 3D the tank is 1.0 m wide and the box 0.403 m of it, in the middle.
+    let across = !boxed || !c.is_3d() || {
+        let [z0, z1] = c.z_range(g.obstacles[0].z, g.obstacles[0].depth);
+        near(c.tank_depth(), 1.0, 0.02)
+            && near(z1 - z0, 0.403, 0.05)
+            && (z0 + z1 - 1.0).abs() <= g.l0
+    };
+    if !tank || !boxed || !across {
         return Err(format!(
-            "it is for the MARIN tank of 3.22 m with a 1.228 m x 0.55 m column and one 0.161 m box whose upstream face is at x = {KLEEFSMAN_BOX_FACE} m (`mps cases --show kleefsman_2005_2d`)"
+            "it is for the MARIN tank of 3.22 m with a 1.228 m x 0.55 m column and one 0.161 m box whose upstream face is at x = {KLEEFSMAN_BOX_FACE} m (`mps cases --show kleefsman_2005`)"
         ));
     }
     let missing: Vec<&str> = super::kleefsman::GAUGES
@@ -188,6 +195,19 @@ fn kleefsman(c: &Case) -> Verdict {
         .collect();
     if !missing.is_empty() {
         return Err(format!("the case has no gauge {}", missing.join(", ")));
+    }
+    let off_line = c
+        .gauges
+        .iter()
+        .any(|h| h.z.is_some_and(|z| (z - 0.5).abs() > g.l0));
+    if off_line {
+        return Err(
+            "its gauges are not on the tank's centre line (z = 0.5 m), where H1-H4 were measured"
+                .into(),
+        );
+    }
+    if c.is_3d() {
+        return Ok("the heights H1-H4 against the measurement, in the experiment's 3D tank".into());
     }
     Ok("the heights H1-H4 against the measurement; in 2D the box spans the tank, so only the flow before the surge reaches it is the experiment's".into())
 }

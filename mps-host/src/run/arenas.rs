@@ -83,9 +83,10 @@ impl Arenas {
         Arenas::allocate(capacity, case.memory_limit())
     }
 
-    /// A prepared solver with the case's generated particles.
-    pub fn solver(&mut self, case: &Case) -> Result<Solver<'_>> {
-        let mut s = Solver::<2>::new(case.params(), self.capacity, &mut self.f64s, &mut self.u32s)?;
+    /// A prepared solver with the case's generated particles, in the case's dimension
+    /// `D` (the core refuses another).
+    pub fn solver<const D: usize>(&mut self, case: &Case) -> Result<Solver<'_, D>> {
+        let mut s = Solver::<D>::new(case.params(), self.capacity, &mut self.f64s, &mut self.u32s)?;
         case.fill(&mut s)?;
         s.prepare()?;
         Ok(s)

@@ -88,8 +88,16 @@ pub struct Outcome {
 pub fn run(case: &Case, opts: &RunOptions) -> Result<Outcome> {
     let case = bad_input(with_options(case, opts))?;
     let mut arenas = bad_input(arenas_for(&case))?;
+    match case.dimension() {
+        3 => run_in::<3>(case, opts, &mut arenas),
+        _ => run_in::<2>(case, opts, &mut arenas),
+    }
+}
+
+/// [`run`] in `D` dimensions, in arenas sized for the case.
+fn run_in<const D: usize>(case: Case, opts: &RunOptions, arenas: &mut Arenas) -> Result<Outcome> {
     let capacity = arenas.capacity;
-    let mut s = bad_input(start(&case, &mut arenas))?;
+    let mut s = bad_input(start::<D>(&case, arenas))?;
     // Held until the run returns: one writer per folder.
     let claim = match &opts.out {
         Some(dir) => Some(folder::claim(dir).map_err(|e| tag(Exit::Io, e))?),
@@ -118,7 +126,10 @@ pub fn run(case: &Case, opts: &RunOptions) -> Result<Outcome> {
 /// The arenas a run of `case` needs (its particles, from the case or its `.prof` file),
 /// checked against its memory limit before they are allocated.
 pub fn arenas_for(case: &Case) -> Result<Arenas> {
-    let n = case.particles()?.len();
+    let n = match case.geometry.initial {
+        Some(_) => case.particles()?.len(),
+        None => case.counts().total,
+    };
     Arenas::allocate(
         Capacity::for_particles(n, &case.params()),
         case.memory_limit(),
@@ -126,13 +137,14 @@ pub fn arenas_for(case: &Case) -> Result<Arenas> {
 }
 
 /// The prepared solver a run of `case` starts from, in `arenas`: what `mps run` does
-/// before its first step, and what `mps check` does to refuse what `run` would.
-pub fn start<'a>(case: &Case, arenas: &'a mut Arenas) -> Result<Solver<'a>> {
+/// before its first step, and what `mps check` does to refuse what `run` would. `D` is
+/// the case's dimension ([`Case::dimension`]); the core refuses another.
+pub fn start<'a, const D: usize>(case: &Case, arenas: &'a mut Arenas) -> Result<Solver<'a, D>> {
     let capacity = arenas.capacity;
-    let mut s = Solver::<2>::new(case.params(), capacity, &mut arenas.f64s, &mut arenas.u32s)?;
+    let mut s = Solver::<D>::new(case.params(), capacity, &mut arenas.f64s, &mut arenas.u32s)?;
     if case.geometry.initial.is_some() {
         for (i, p) in case.particles()?.iter().enumerate() {
-            s.add_moving(p.kind, p.x, p.y, p.u, p.v)
+            s.add_at(p.kind, [p.x, p.y, 0.0], [p.u, p.v, 0.0])
                 .with_context(|| format!("particle {i} at ({:e}, {:e})", p.x, p.y))?;
         }
     } else {
@@ -174,10 +186,10 @@ fn write_case(dir: &Path, case: &Case) -> Result<()> {
 }
 
 /// The row files of a new run in its claimed, emptied folder.
-fn open_outputs(
+fn open_outputs<const D: usize>(
     dir: &Path,
     digest_every: u64,
-    s: &Solver,
+    s: &Solver<D>,
 ) -> Result<(Option<RowFile>, Option<RowFile>)> {
     let front = RowFile::create(&dir.join("front.csv"), FrontRow::HEADER)?;
     let digests = if digest_every > 0 {
@@ -253,29 +265,15 @@ pub fn resume(dir: &Path, opts: &ResumeOptions) -> Result<Outcome> {
                 continue;
             }
         };
-        let mut s = Solver::<2>::new(case.params(), capacity, &mut arenas.f64s, &mut arenas.u32s)?;
-        if let Err(e) = s.restore_state(&mut ck.core.iter().copied()) {
-            refused.push(format!("{}: {e}", path.display()));
-            continue;
-        }
-        if !opts.quiet {
-            for r in &refused {
-                eprintln!("note: skipped {r}");
-            }
-            eprintln!(
-                "resuming from {} (step {step}, t = {:.6} s)",
-                path.display(),
-                s.time()
-            );
-        }
-        let mut inputs = vec![Input::of_file("checkpoint", path)?];
-        inputs.extend(provenance::case_files(&case)?);
-        let setup = Setup {
-            provenance: Provenance::now(inputs),
-            threads: threads::Threads::for_run(opts.threads, s.len())?,
+        let from = (ck, *step, path.as_path());
+        let resumed = match case.dimension() {
+            3 => resume_in::<3>(dir, case, from, &mut arenas, opts, &refused),
+            _ => resume_in::<2>(dir, case, from, &mut arenas, opts, &refused),
         };
-        let session = Session::resume(dir, case, (ck, *step), capacity, &s, opts, setup)?;
-        return session.drive(&mut s);
+        match resumed {
+            Ok(outcome) => return outcome,
+            Err(why) => refused.push(why),
+        }
     }
     Err(tag(
         Exit::BadInput,
@@ -285,4 +283,43 @@ pub fn resume(dir: &Path, opts: &ResumeOptions) -> Result<Outcome> {
             refused.join("; ")
         ),
     ))
+}
+
+/// Resumes the run in `dir` from the checkpoint `ck` (step `step`, read from `path`) in
+/// `D` dimensions; `Err` with the reason when the core refuses its state (the caller
+/// tries an older checkpoint), else the outcome of the resumed run.
+fn resume_in<const D: usize>(
+    dir: &Path,
+    case: Case,
+    (ck, step, path): (checkpoint::Checkpoint, u64, &Path),
+    arenas: &mut Arenas,
+    opts: &ResumeOptions,
+    refused: &[String],
+) -> Result<Result<Outcome>, String> {
+    let capacity = arenas.capacity;
+    let made = Solver::<D>::new(case.params(), capacity, &mut arenas.f64s, &mut arenas.u32s);
+    let mut s = made.map_err(|e| format!("{}: {e}", path.display()))?;
+    if let Err(e) = s.restore_state(&mut ck.core.iter().copied()) {
+        return Err(format!("{}: {e}", path.display()));
+    }
+    if !opts.quiet {
+        for r in refused {
+            eprintln!("note: skipped {r}");
+        }
+        eprintln!(
+            "resuming from {} (step {step}, t = {:.6} s)",
+            path.display(),
+            s.time()
+        );
+    }
+    Ok((|| {
+        let mut inputs = vec![Input::of_file("checkpoint", path)?];
+        inputs.extend(provenance::case_files(&case)?);
+        let setup = Setup {
+            provenance: Provenance::now(inputs),
+            threads: threads::Threads::for_run(opts.threads, s.len())?,
+        };
+        let session = Session::resume(dir, case, (ck, step), capacity, &s, opts, setup)?;
+        session.drive(&mut s)
+    })())
 }

@@ -56,11 +56,11 @@ pub(super) struct Setup {
 
 impl Session {
     /// A new run's session, its row files (front, digests) already created.
-    pub(super) fn start(
+    pub(super) fn start<const D: usize>(
         case: Case,
         opts: &RunOptions,
         capacity: Capacity,
-        s: &Solver,
+        s: &Solver<D>,
         (front_file, digests): (Option<RowFile>, Option<RowFile>),
         setup: Setup,
     ) -> Result<Self> {
@@ -91,7 +91,7 @@ impl Session {
     }
 
     /// The rows of the initial state: probes, the first front row, the first snapshot.
-    pub(super) fn first_rows(&mut self, s: &Solver) -> Result<()> {
+    pub(super) fn first_rows<const D: usize>(&mut self, s: &Solver<D>) -> Result<()> {
         if let Some(m) = &mut self.monitor {
             m.sample(s, 0.0)?;
         }
@@ -104,12 +104,12 @@ impl Session {
 
     /// The session of a run resumed from the checkpoint `ck` after `step` steps in
     /// `dir`: the outputs are cut back to what they held then.
-    pub(super) fn resume(
+    pub(super) fn resume<const D: usize>(
         dir: &Path,
         case: Case,
         (ck, step): (Checkpoint, u64),
         capacity: Capacity,
-        s: &Solver,
+        s: &Solver<D>,
         opts: &ResumeOptions,
         setup: Setup,
     ) -> Result<Self> {
@@ -154,13 +154,13 @@ impl Session {
         (2.0 * self.case.fluid.gravity / self.case.reference_width()).sqrt()
     }
 
-    fn record(&mut self, s: &Solver, iters: usize) -> Result<()> {
+    fn record<const D: usize>(&mut self, s: &Solver<D>, iters: usize) -> Result<()> {
         let (case, l) = (&self.case, self.case.reference_width());
         let row = FrontRow {
             t: s.time(),
             t_star: (s.time() - case.release_time()) * self.tscale(),
             z_over_l: front::case_front(case, s) / l,
-            h_over_h0: front::back_wall_height(s) / case.reference_height(),
+            h_over_h0: front::back_wall_height(case, s) / case.reference_height(),
             tip_over_l: front::tip(s) / l,
             u_rms: rest::rms_speed(case, s),
             floor: rest::floor_pressure_ratio(case, s),
@@ -174,7 +174,7 @@ impl Session {
         Ok(())
     }
 
-    fn snapshot(&mut self, s: &Solver) -> Result<()> {
+    fn snapshot<const D: usize>(&mut self, s: &Solver<D>) -> Result<()> {
         let Some(dir) = &self.out else { return Ok(()) };
         let k = s.steps();
         let form = self.case.output;
@@ -200,7 +200,7 @@ impl Session {
         }
     }
 
-    fn checkpoint(&self, s: &Solver, wall: f64) -> Result<()> {
+    fn checkpoint<const D: usize>(&self, s: &Solver<D>, wall: f64) -> Result<()> {
         let Some(dir) = &self.out else { return Ok(()) };
         // The rows a checkpoint counts must be on disk before it is.
         for f in [&self.front_file, &self.digests].into_iter().flatten() {
@@ -237,7 +237,7 @@ impl Session {
     }
 
     /// Steps `s` to the end time, writing the outputs, then the summary.
-    pub(super) fn drive(mut self, s: &mut Solver) -> Result<Outcome> {
+    pub(super) fn drive<const D: usize>(mut self, s: &mut Solver<D>) -> Result<Outcome> {
         let (dt, end) = (self.case.time.dt, self.case.time.run_end());
         // Output times are multiples of the intervals; a step "reaches" a time within a
         // millionth of a step (so fixed-step runs hit every multiple exactly once).
@@ -296,7 +296,12 @@ impl Session {
     }
 
     /// The probe samples and the outputs due after a step.
-    fn outputs_after(&mut self, s: &Solver, st: &StepStats, wall: f64) -> Result<()> {
+    fn outputs_after<const D: usize>(
+        &mut self,
+        s: &Solver<D>,
+        st: &StepStats,
+        wall: f64,
+    ) -> Result<()> {
         if let Some(m) = &mut self.monitor {
             m.sample(s, st.dt)?;
         }
@@ -311,7 +316,12 @@ impl Session {
     }
 
     /// The outputs due after a step: digest, front row, snapshot, checkpoint.
-    fn write_step(&mut self, s: &Solver, st: &StepStats, wall: f64) -> Result<()> {
+    fn write_step<const D: usize>(
+        &mut self,
+        s: &Solver<D>,
+        st: &StepStats,
+        wall: f64,
+    ) -> Result<()> {
         let time = &self.case.time;
         let (end, eps) = (time.run_end(), 1e-6 * time.dt);
         let (out_dt, snap_dt, every) = (
@@ -345,7 +355,12 @@ impl Session {
 
     /// The summary of the run (written as `summary.json` when there is an output
     /// folder) and the outcome.
-    fn finish(self, s: &Solver, wall: f64, error: Option<String>) -> Result<Outcome> {
+    fn finish<const D: usize>(
+        self,
+        s: &Solver<D>,
+        wall: f64,
+        error: Option<String>,
+    ) -> Result<Outcome> {
         let steps = s.steps();
         let summary = Summary {
             case: self.case.name.clone(),
@@ -355,7 +370,11 @@ impl Session {
             },
             counts: self.counts,
             retired: s.retired(),
-            fluid_at_end: census::census(s, self.case.geometry.tank_width),
+            fluid_at_end: census::census(
+                s,
+                self.case.geometry.tank_width,
+                self.case.tank_depth_on_lattice(),
+            ),
             walls_removed: s.walls_removed(),
             put_back: s.put_back(),
             memory_bytes: self.capacity.bytes(),
@@ -408,8 +427,8 @@ fn rate(num: f64, den: f64) -> f64 {
 
 /// Why a run cannot go on measuring water: every fluid particle retired, or none left in
 /// the tank (a step so long that the fluid left the domain at once).
-fn no_fluid_left(s: &Solver, case: &Case) -> Option<String> {
-    let c = census::census(s, case.geometry.tank_width);
+fn no_fluid_left<const D: usize>(s: &Solver<D>, case: &Case) -> Option<String> {
+    let c = census::census(s, case.geometry.tank_width, case.tank_depth_on_lattice());
     (c.in_tank == 0).then(|| {
         format!(
             "no fluid left in the tank ({} fluid particles left the domain, {} are outside the tank)",
@@ -423,7 +442,7 @@ fn vtk_name(step: u64) -> String {
     format!("particles_{step:06}.vtu")
 }
 
-fn note_retired(s: &Solver, new: usize) {
+fn note_retired<const D: usize>(s: &Solver<D>, new: usize) {
     eprintln!(
         "note: {new} fluid particle(s) left the domain at step {}, t = {:.6} s (retired, {} in all; counted in summary.json)",
         s.steps(),

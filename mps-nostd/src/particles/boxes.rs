@@ -101,6 +101,25 @@ pub fn dam_break(
     tank(tank_size, l0, layers, sink)
 }
 
+/// The Chebyshev distance (in lattice steps) of node `ijk` to the nearest node for which
+/// `open` holds, if within `reach`: the layer `d - 1` a solid's node belongs to (wall
+/// particles in the first layers, dummies behind), as for [`BoxSolids`] and any solid a
+/// caller classifies node by node.
+pub fn distance_to_open(ijk: [i64; 3], reach: i64, open: impl Fn([i64; 3]) -> bool) -> Option<i64> {
+    let [i, j, k] = ijk;
+    (1..=reach).find(|&d| {
+        (-d..=d).any(|a| {
+            (-d..=d).any(|b| {
+                (-d..=d).any(|c| {
+                    let far = a.unsigned_abs().max(b.unsigned_abs()).max(c.unsigned_abs());
+                    let on_shell = far == d as u64;
+                    on_shell && open([i + a, j + b, k + c])
+                })
+            })
+        })
+    })
+}
+
 /// An axis-aligned box solid, `[min, max]` (m), closed: a node on its face is inside.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct BoxSolid {
@@ -118,7 +137,7 @@ impl BoxSolid {
 
     /// The lattice cells `[first, last]` along each axis that hold its nodes (a
     /// superset: the caller tests each node).
-    fn cells(&self, l0: f64) -> [[i64; 2]; 3] {
+    pub fn cells(&self, l0: f64) -> [[i64; 2]; 3] {
         let cell = |c: f64| libm::floor(c / l0) as i64;
         [0, 1, 2].map(|c| [cell(self.min[c]), cell(self.max[c])])
     }
@@ -159,18 +178,7 @@ impl BoxSolids<'_> {
 
     /// The Chebyshev distance of node `ijk` to the nearest open node, if within `reach`.
     fn distance_to_open(&self, ijk: [i64; 3], reach: i64) -> Option<i64> {
-        let [i, j, k] = ijk;
-        (1..=reach).find(|&d| {
-            (-d..=d).any(|a| {
-                (-d..=d).any(|b| {
-                    (-d..=d).any(|c| {
-                        let far = a.unsigned_abs().max(b.unsigned_abs()).max(c.unsigned_abs());
-                        let on_shell = far == d as u64;
-                        on_shell && self.open([i + a, j + b, k + c])
-                    })
-                })
-            })
-        })
+        distance_to_open(ijk, reach, |n| self.open(n))
     }
 
     /// Feeds the particles of every box to `sink`, box by box, x fastest, then y, then

@@ -70,7 +70,7 @@ impl TankLayers {
     }
 
     /// The kind of layer `layer` (0 next to the fluid).
-    pub(crate) fn kind(&self, layer: usize) -> Kind {
+    pub fn kind(&self, layer: usize) -> Kind {
         if layer < self.wall {
             Kind::Wall
         } else {

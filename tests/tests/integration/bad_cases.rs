@@ -89,6 +89,15 @@ const EXPECTED: &[(&str, &str)] = &[
         "polygon_overlaps_obstacle",
         "`geometry.obstacles[0]` and `geometry.polygons[0]` overlap",
     ),
+    ("three_d_key_in_2d", "`gauge[0].z` is a 3D key"),
+    ("polygon_in_3d", "`geometry.polygons` is 2D only"),
+    ("deflation_in_3d", "`solver.preconditioner` is 2D only"),
+    ("gauge_without_z_in_3d", "`gauge[0].z` is missing"),
+    (
+        "boxes_overlap_in_3d",
+        "`geometry.obstacles[0]` and `geometry.obstacles[1]` overlap",
+    ),
+    ("column_deeper_than_tank", "geometry.columns[0].depth"),
 ];
 
 fn corpus_dir() -> PathBuf {

@@ -26,7 +26,7 @@ fn closed_gate(boundary: Boundary) {
     let h = case.geometry.columns[0].height;
     let (rho, g) = (case.fluid.density, case.fluid.gravity);
     let mut arenas = Arenas::for_case(&case).unwrap();
-    let mut s = arenas.solver(&case).unwrap();
+    let mut s = arenas.solver::<2>(&case).unwrap();
     let fluid: Vec<usize> = (0..s.len()).filter(|&i| s.kind(i) == Kind::Fluid).collect();
     let bottom: Vec<usize> = fluid
         .iter()
@@ -70,7 +70,7 @@ fn closed_gate(boundary: Boundary) {
     }
     let ratio = sum / exact;
     let vrms = (v2 / (samples * fluid.len()) as f64).sqrt();
-    let census = census::census(&s, case.geometry.tank_width);
+    let census = census::census(&s, case.geometry.tank_width, 0.0);
     let (cx, cy) = com(&s);
     let drift = ((cx - cx0).powi(2) + (cy - cy0).powi(2)).sqrt();
     eprintln!(

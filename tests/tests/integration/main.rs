@@ -24,6 +24,7 @@ mod physics;
 mod ppe;
 mod solids;
 mod three_d;
+mod three_d_cases;
 mod three_d_flows;
 mod validation;
 mod zhou;

@@ -92,6 +92,7 @@ fn back_wall_probe(source: Source, count: f64) -> (f64, f64) {
         name: "back".into(),
         x: 0.0,
         y: 0.05,
+        z: None,
         radius: 0.015,
         on: Default::default(),
         skip_surface: false,

@@ -1,0 +1,347 @@
+//! 3D cases: a case is 3D when `geometry.tank_depth` is given. The tank then runs
+//! across z from 0 to that depth (y stays vertical); columns, the bed layer, obstacles,
+//! the gate and the settling holders become boxes, built by the core's
+//! [`mps_nostd::particles::boxes`]; probes and gauges take a z. This file holds the
+//! dimension, the 3D particles and the checks of the keys of one dimension in the other.
+
+use super::range::{num, positive, within};
+use super::surfaces::{inside_nodes, ranges_of, Solids3};
+use super::{Boundary, Case, Precond, WallPressureSpec};
+use anyhow::{bail, Result};
+use mps_nostd::geometry::lattice_count;
+use mps_nostd::particles::boxes::{self, BoxSolid};
+use mps_nostd::particles::Vec3;
+use mps_nostd::{Error, Kind};
+
+/// Where a builder puts each particle: its kind, position and motion (`Some(0)`: the
+/// gate or a holder).
+pub type PointSink<'s> = dyn FnMut(Kind, Vec3, Option<usize>) -> Result<(), Error> + 's;
+
+impl Case {
+    /// The space dimension: 3 when `geometry.tank_depth` is given, else 2.
+    pub fn dimension(&self) -> usize {
+        if self.geometry.tank_depth.is_some() {
+            3
+        } else {
+            2
+        }
+    }
+
+    /// Whether the case is 3D.
+    pub fn is_3d(&self) -> bool {
+        self.dimension() == 3
+    }
+
+    /// The tank's extent in z (m); 0 in 2D.
+    pub fn tank_depth(&self) -> f64 {
+        self.geometry.tank_depth.unwrap_or(0.0)
+    }
+
+    /// The tank's extent in z as its lattice fills it (whole spacings, rounded to the
+    /// nearest, as the tank builder places its side walls); 0 in 2D.
+    pub fn tank_depth_on_lattice(&self) -> f64 {
+        lattice_count(self.tank_depth(), self.geometry.l0) as f64 * self.geometry.l0
+    }
+
+    /// The z range `[z, z + depth]` of a column or obstacle with the optional keys
+    /// `z` and `depth` (defaults: 0 and the rest of the tank's depth).
+    pub fn z_range(&self, z: Option<f64>, depth: Option<f64>) -> [f64; 2] {
+        let z0 = z.unwrap_or(0.0);
+        [z0, z0 + depth.unwrap_or(self.tank_depth() - z0)]
+    }
+
+    /// The obstacles as 3D boxes.
+    pub fn obstacle_boxes(&self) -> Vec<BoxSolid> {
+        let g = &self.geometry;
+        g.obstacles
+            .iter()
+            .map(|o| {
+                let [z0, z1] = self.z_range(o.z, o.depth);
+                BoxSolid {
+                    min: [o.x, o.y, z0],
+                    max: [o.x + o.width, o.y + o.height, z1],
+                }
+            })
+            .collect()
+    }
+
+    /// The 3D solids: the obstacles' boxes, then the surfaces' inside nodes.
+    pub fn solids_3d(&self) -> Solids3 {
+        let l0 = self.geometry.l0;
+        let surfaces = self.geometry.surfaces.iter().map(|s| {
+            let b = s.bounds();
+            (inside_nodes(&s.triangles, b, l0), ranges_of(b, l0))
+        });
+        let g = &self.geometry;
+        Solids3 {
+            boxes: self.obstacle_boxes(),
+            surfaces: surfaces.collect(),
+            tank: [g.tank_width, g.tank_height, self.tank_depth()],
+            l0,
+        }
+    }
+
+    /// The keys of the 3D solids, in the order of [`Case::solids_3d`].
+    fn solid_keys_3d(&self) -> Vec<String> {
+        let g = &self.geometry;
+        let boxes = (0..g.obstacles.len()).map(|k| format!("geometry.obstacles[{k}]"));
+        let surfaces = (0..g.surfaces.len()).map(|k| format!("geometry.surfaces[{k}]"));
+        boxes.chain(surfaces).collect()
+    }
+
+    /// The width of the tank one particle's volume is spread over when a depth is read
+    /// per unit width (fronts, column height): 1 m in 2D (a particle is `l0^2` per metre),
+    /// `tank_depth / l0` spacings in 3D (a particle is `l0^3` over the whole depth), as a
+    /// factor on the 2D count: `l0 / tank_depth` in 3D, 1 in 2D.
+    pub fn cross_share(&self) -> f64 {
+        if self.is_3d() {
+            self.geometry.l0 / self.tank_depth()
+        } else {
+            1.0
+        }
+    }
+
+    /// Feeds every particle of a 3D case to `sink`: the columns and the bed layer
+    /// (around the obstacles), the tank, the obstacles, the gate and the holders (the
+    /// last two in motion 0), each as the 2D builder orders them.
+    pub(super) fn build_parts_3d(&self, sink: &mut PointSink) -> Result<(), Error> {
+        let g = &self.geometry;
+        let (l0, d) = (g.l0, self.tank_depth());
+        let solids = self.solids_3d();
+        let mut water = |k, r| {
+            if solids.occupied(r) {
+                Ok(())
+            } else {
+                sink(k, r, None)
+            }
+        };
+        for c in &g.columns {
+            let [z0, z1] = self.z_range(c.z, c.depth);
+            let (min, size) = ([c.x, c.y, z0], [c.width, c.height, z1 - z0]);
+            boxes::fluid_box(min, size, l0, &mut water)?;
+        }
+        if g.bed_depth > 0.0 {
+            let x0 = self.downstream_start();
+            let cols = ((g.tank_width - x0) / l0 + 1e-9).floor().max(0.0);
+            let size = [cols * l0, g.bed_depth, d];
+            boxes::fluid_box([x0, 0.0, 0.0], size, l0, &mut water)?;
+        }
+        let layers = self.layers();
+        let size = [g.tank_width, g.tank_height, d];
+        boxes::tank(size, l0, layers, &mut |k, r| sink(k, r, None))?;
+        solids.particles(layers, &mut |k, r| sink(k, r, None))?;
+        let mut moving = |k, r| sink(k, r, Some(0));
+        if let (Some(gate), Some(t), Some(h)) = (&g.gate, self.gate_thickness(), self.gate_height())
+        {
+            boxes::block(Kind::Wall, [gate.x, 0.0, 0.0], [t, h, d], l0, &mut moving)?;
+        }
+        let t = self.holder_rows() as f64 * l0;
+        for (x, fluid_left) in self.holders() {
+            let x0 = if fluid_left { x } else { x - t };
+            let size = [t, g.tank_height, d];
+            boxes::block(Kind::Wall, [x0, 0.0, 0.0], size, l0, &mut moving)?;
+        }
+        Ok(())
+    }
+
+    /// About the particle count of a 3D case: the 2D estimate's fluid and solids times
+    /// the depth in spacings, plus the tank's floor and four walls.
+    pub(super) fn estimated_particles_3d(&self, fluid_and_solids_2d: f64) -> f64 {
+        let g = &self.geometry;
+        let nz = self.tank_depth() / g.l0 + 1.0;
+        let nl = self.layers().total() as f64;
+        let (nx, ny) = (g.tank_width / g.l0 + 2.0 * nl, g.tank_height / g.l0 + nl);
+        let nzw = nz + 2.0 * nl;
+        let shell = nx * ny * nzw - (nx - 2.0 * nl) * (ny - nl) * (nzw - 2.0 * nl);
+        fluid_and_solids_2d * nz + shell
+    }
+
+    /// Every key of the other dimension is refused, naming it: in 2D the z keys; in 3D
+    /// the polygons, mirror walls, a `.prof` start, extrapolated walls and the
+    /// deflation. In 3D the z keys are checked against the tank's depth.
+    pub(super) fn validate_dimension(&self) -> Result<()> {
+        if !self.is_3d() {
+            return match self.first_3d_key() {
+                Some(key) => bail!(
+                    "`{key}` is a 3D key: give `geometry.tank_depth` to make the case 3D, or drop it"
+                ),
+                None => Ok(()),
+            };
+        }
+        let g = &self.geometry;
+        let why = if !g.polygons.is_empty() {
+            Some((
+                "geometry.polygons",
+                "a polygon is a 2D outline; give the solids as `geometry.obstacles` boxes",
+            ))
+        } else if self.model.boundary == Boundary::Mirror {
+            Some((
+                "model.boundary",
+                "mirror walls (eq. 16) are built on 2D lines; use \"dummy\"",
+            ))
+        } else if g.initial.is_some() {
+            Some(("geometry.initial", "a .prof file holds 2D particles"))
+        } else if self.model.wall_pressure == WallPressureSpec::Extrapolated {
+            Some((
+                "model.wall_pressure",
+                "the extrapolation's wall normal is 2D; use \"solved\"",
+            ))
+        } else if self.solver.preconditioner == Precond::Deflation {
+            Some((
+                "solver.preconditioner",
+                "the deflation's coarse space is the 2D cell grid; set it to \"jacobi\"",
+            ))
+        } else {
+            None
+        };
+        if let Some((key, reason)) = why {
+            bail!(
+                "`{key}` is 2D only and this case is 3D (`geometry.tank_depth` is given): {reason}"
+            );
+        }
+        let d = self.tank_depth();
+        positive("geometry.tank_depth", d, 1e3)?;
+        self.check_surfaces_in_tank()?;
+        within("geometry.tank_depth / l0", d / g.l0, 2.0, 1e5)?;
+        for (k, c) in g.columns.iter().enumerate() {
+            self.check_z_extent(&format!("geometry.columns[{k}]"), c.z, c.depth)?;
+        }
+        for (k, o) in g.obstacles.iter().enumerate() {
+            self.check_z_extent(&format!("geometry.obstacles[{k}]"), o.z, o.depth)?;
+        }
+        self.check_boxes_apart()?;
+        self.validate_sensors_3d()
+    }
+
+    /// The first 3D-only key a case gives, named as in the file.
+    fn first_3d_key(&self) -> Option<String> {
+        let g = &self.geometry;
+        if !g.surfaces.is_empty() {
+            return Some("geometry.surfaces".into());
+        }
+        let column = g.columns.iter().enumerate().find_map(|(k, c)| {
+            let f = if c.z.is_some() { "z" } else { "depth" };
+            (c.z.is_some() || c.depth.is_some()).then(|| format!("geometry.columns[{k}].{f}"))
+        });
+        let obstacle = g.obstacles.iter().enumerate().find_map(|(k, o)| {
+            let f = if o.z.is_some() { "z" } else { "depth" };
+            (o.z.is_some() || o.depth.is_some()).then(|| format!("geometry.obstacles[{k}].{f}"))
+        });
+        let probe = self.probes.iter().position(|p| p.z.is_some());
+        let gauge = self.gauges.iter().position(|h| h.z.is_some());
+        let load = self
+            .wall_loads
+            .iter()
+            .position(|w| w.z0.is_some() || w.z1.is_some());
+        column
+            .or(obstacle)
+            .or(probe.map(|k| format!("probe[{k}].z")))
+            .or(gauge.map(|k| format!("gauge[{k}].z")))
+            .or(load.map(|k| format!("wall_load[{k}].z0")))
+    }
+
+    /// A box's `z` and `depth` leave it inside the tank's depth, at least a spacing
+    /// deep, on whole spacings.
+    fn check_z_extent(&self, key: &str, z: Option<f64>, depth: Option<f64>) -> Result<()> {
+        let (l0, d) = (self.geometry.l0, self.tank_depth());
+        let [z0, z1] = self.z_range(z, depth);
+        within(&format!("{key}.z"), z0, 0.0, d - l0)?;
+        within(&format!("{key}.depth"), z1 - z0, l0, d - z0)?;
+        let filled = lattice_count(z1 - z0, l0) as f64 * l0;
+        // The tank's own lattice may round its depth up: a box may fill that.
+        let room = d.max(self.tank_depth_on_lattice());
+        if z0 + filled > room + 1e-9 * d.max(1.0) {
+            bail!(
+                "`{key}.depth` = {} at l0 = {}: its lattice fills {} m from z = {}, past the tank's depth {} m; choose a spacing that divides it",
+                num(z1 - z0),
+                num(l0),
+                num(filled),
+                num(z0),
+                num(d)
+            );
+        }
+        Ok(())
+    }
+
+    /// No lattice node lies in two solids (they may touch), each holds one, no column
+    /// lies wholly inside them.
+    fn check_boxes_apart(&self) -> Result<()> {
+        let solids = self.solids_3d();
+        solids.check_apart(&self.solid_keys_3d())?;
+        for (k, c) in self.geometry.columns.iter().enumerate() {
+            let [z0, z1] = self.z_range(c.z, c.depth);
+            let mut room = 0usize;
+            let size = [c.width, c.height, z1 - z0];
+            let _ = boxes::fluid_box([c.x, c.y, z0], size, self.geometry.l0, &mut |_, r| {
+                room += usize::from(!solids.occupied(r));
+                Ok(())
+            });
+            if room == 0 {
+                bail!("`geometry.columns[{k}]` lies inside the solids: it leaves no room for a single fluid particle");
+            }
+        }
+        Ok(())
+    }
+
+    /// Every surface lies inside the tank, clear of the gate's path and the holders.
+    fn check_surfaces_in_tank(&self) -> Result<()> {
+        let g = &self.geometry;
+        let top = [g.tank_width, g.tank_height, self.tank_depth()];
+        for (k, s) in g.surfaces.iter().enumerate() {
+            let b = s.bounds();
+            for (c, axis) in ["x", "y", "z"].iter().enumerate() {
+                let key = format!(
+                    "geometry.surfaces[{k}] ({axis} from {} to {})",
+                    num(b[0][c]),
+                    num(b[1][c])
+                );
+                within(&key, b[0][c], 0.0, top[c])?;
+                within(&key, b[1][c], b[0][c], top[c])?;
+            }
+            let t = self.holder_rows() as f64 * g.l0;
+            let mut moving: Vec<[f64; 2]> =
+                g.gate.iter().map(|gate| [gate.x, gate.x + t]).collect();
+            moving.extend(
+                self.holders()
+                    .iter()
+                    .map(|&(x, left)| if left { [x, x + t] } else { [x - t, x] }),
+            );
+            if let Some(m) = moving.iter().find(|m| b[0][0] < m[1] && b[1][0] > m[0]) {
+                bail!(
+                    "`geometry.surfaces[{k}]` reaches into a moving wall (the gate or a settling holder, x in [{}, {}]): a moving wall may not pass through a solid",
+                    num(m[0]),
+                    num(m[1])
+                );
+            }
+        }
+        Ok(())
+    }
+
+    /// Probes and gauges give a z inside the tank, a wall probe away from the side walls;
+    /// a wall load's strip `z0 < z1` lies in the tank.
+    fn validate_sensors_3d(&self) -> Result<()> {
+        let (l0, d) = (self.geometry.l0, self.tank_depth());
+        for (k, p) in self.probes.iter().enumerate() {
+            let Some(z) = p.z else {
+                bail!("`probe[{k}].z` is missing: a 3D case's probe needs its position across the tank");
+            };
+            let (lo, hi) = match p.on {
+                super::ProbeOn::Wall | super::ProbeOn::Wall2 => (0.5 * l0, d - 0.5 * l0),
+                _ => (-l0, d + l0),
+            };
+            within(&format!("probe[{k}].z"), z, lo, hi)?;
+        }
+        for (k, h) in self.gauges.iter().enumerate() {
+            let Some(z) = h.z else {
+                bail!("`gauge[{k}].z` is missing: a 3D case's gauge needs its position across the tank");
+            };
+            within(&format!("gauge[{k}].z"), z, 0.0, d)?;
+        }
+        for (k, w) in self.wall_loads.iter().enumerate() {
+            let (z0, z1) = (w.z0.unwrap_or(0.0), w.z1.unwrap_or(d));
+            within(&format!("wall_load[{k}].z0"), z0, 0.0, d - l0)?;
+            within(&format!("wall_load[{k}].z1"), z1, z0 + l0, d)?;
+        }
+        Ok(())
+    }
+}
