@@ -10,7 +10,7 @@
 
 use super::range::num;
 use anyhow::{anyhow, bail, Context, Result};
-use mps_nostd::particles::boxes::{distance_to_open, BoxSolid};
+use mps_nostd::particles::boxes::{BoxSolid, LayeredSolids};
 use mps_nostd::particles::solids::node;
 use mps_nostd::particles::Vec3;
 use mps_nostd::{geometry::TankLayers, Error, Kind};
@@ -204,26 +204,13 @@ impl Solids3 {
         layers: TankLayers,
         sink: &mut impl FnMut(Kind, Vec3) -> Result<(), Error>,
     ) -> Result<(), Error> {
-        let reach = layers.total() as i64;
-        for k in 0..self.len() {
-            let [[i0, i1], [j0, j1], [k0, k1]] = self.range(k);
-            for n in k0..=k1 {
-                for j in j0..=j1 {
-                    for i in i0..=i1 {
-                        if self.owner([i, j, n]) != Some(k) {
-                            continue;
-                        }
-                        if let Some(d) = distance_to_open([i, j, n], reach, |q| self.open(q)) {
-                            sink(
-                                layers.kind(d as usize - 1),
-                                [i, j, n].map(|c| node(c, self.l0)),
-                            )?;
-                        }
-                    }
-                }
-            }
-        }
-        Ok(())
+        let solids = LayeredSolids {
+            count: self.len(),
+            range: |k| self.range(k),
+            owner: |ijk| self.owner(ijk),
+            open: |ijk| self.open(ijk),
+        };
+        solids.particles(layers, self.l0, sink)
     }
 
     /// The nodes each solid owns; refused, naming both keys, when a node lies in two.

@@ -103,9 +103,8 @@ pub fn dam_break(
 
 /// The Chebyshev distance (in lattice steps) of node `ijk` to the nearest node for which
 /// `open` holds, if within `reach`: the layer `d - 1` a solid's node belongs to (wall
-/// particles in the first layers, dummies behind), as for [`BoxSolids`] and any solid a
-/// caller classifies node by node.
-pub fn distance_to_open(ijk: [i64; 3], reach: i64, open: impl Fn([i64; 3]) -> bool) -> Option<i64> {
+/// particles in the first layers, dummies behind) in [`LayeredSolids`].
+fn distance_to_open(ijk: [i64; 3], reach: i64, open: &impl Fn([i64; 3]) -> bool) -> Option<i64> {
     let [i, j, k] = ijk;
     (1..=reach).find(|&d| {
         (-d..=d).any(|a| {
@@ -176,11 +175,6 @@ impl BoxSolids<'_> {
         inside && p[2] > 0.0 && p[2] < self.tank[2] && !self.occupied(p)
     }
 
-    /// The Chebyshev distance of node `ijk` to the nearest open node, if within `reach`.
-    fn distance_to_open(&self, ijk: [i64; 3], reach: i64) -> Option<i64> {
-        distance_to_open(ijk, reach, |n| self.open(n))
-    }
-
     /// Feeds the particles of every box to `sink`, box by box, x fastest, then y, then
     /// z: the nodes it owns within `layers.total()` of an open node, as wall or dummy by
     /// their layer.
@@ -189,18 +183,57 @@ impl BoxSolids<'_> {
         layers: TankLayers,
         sink: &mut impl FnMut(Kind, Vec3) -> Result<(), Error>,
     ) -> Result<(), Error> {
+        let l0 = self.l0;
+        let solids = LayeredSolids {
+            count: self.bodies.len(),
+            range: |k: usize| self.bodies[k].cells(l0),
+            owner: |ijk: [i64; 3]| self.owner(ijk.map(|c| node(c, l0))),
+            open: |ijk| self.open(ijk),
+        };
+        solids.particles(layers, l0, sink)
+    }
+}
+
+/// Solids given node by node, layered like the tank: solid `k` of `0..count` owns the
+/// nodes of `range(k)` for which `owner` is `Some(k)`; those within `layers.total()`
+/// (Chebyshev) of a node for which `open` holds become particles of their layer. The
+/// box obstacles ([`BoxSolids`]) and any solid a caller voxelises (a closed surface)
+/// share it.
+pub struct LayeredSolids<R, O, P> {
+    /// How many solids.
+    pub count: usize,
+    /// The node index ranges `[first, last]` per axis of solid `k`.
+    pub range: R,
+    /// The solid owning a node.
+    pub owner: O,
+    /// Whether a node is open (inside the tank and in no solid).
+    pub open: P,
+}
+
+impl<R, O, P> LayeredSolids<R, O, P>
+where
+    R: Fn(usize) -> [[i64; 2]; 3],
+    O: Fn([i64; 3]) -> Option<usize>,
+    P: Fn([i64; 3]) -> bool,
+{
+    /// Feeds the particles to `sink`, solid by solid, x fastest, then y, then z.
+    pub fn particles(
+        &self,
+        layers: TankLayers,
+        l0: f64,
+        sink: &mut impl FnMut(Kind, Vec3) -> Result<(), Error>,
+    ) -> Result<(), Error> {
         let reach = layers.total() as i64;
-        for (owner, b) in self.bodies.iter().enumerate() {
-            let [[i0, i1], [j0, j1], [k0, k1]] = b.cells(self.l0);
+        for solid in 0..self.count {
+            let [[i0, i1], [j0, j1], [k0, k1]] = (self.range)(solid);
             for k in k0..=k1 {
                 for j in j0..=j1 {
                     for i in i0..=i1 {
-                        let p = [i, j, k].map(|c| node(c, self.l0));
-                        if self.owner(p) != Some(owner) {
+                        if (self.owner)([i, j, k]) != Some(solid) {
                             continue;
                         }
-                        if let Some(d) = self.distance_to_open([i, j, k], reach) {
-                            sink(layers.kind(d as usize - 1), p)?;
+                        if let Some(d) = distance_to_open([i, j, k], reach, &self.open) {
+                            sink(layers.kind(d as usize - 1), [i, j, k].map(|c| node(c, l0)))?;
                         }
                     }
                 }
