@@ -7,6 +7,7 @@
 
 use super::grid::{Grid, NO_CELL};
 use crate::error::{Error, Resource};
+use crate::parallel::{Executor, BLOCK};
 use crate::particles::{dot, Points};
 
 /// Fixed-width neighbour lists: particle `i` owns slots `i*width .. i*width+count[i]`.
@@ -77,74 +78,168 @@ pub fn sort_into_cells(cell_of: &[u32], cell_start: &mut [u32], sorted: &mut [u3
     cell_start[0] = 0;
 }
 
+/// What the rows of the lists are built from.
+struct Sources<'s, const D: usize, W> {
+    grid: &'s Grid,
+    pts: &'s Points<'s, D>,
+    cell_of: &'s [u32],
+    cell_start: &'s [u32],
+    sorted: &'s [u32],
+    r2max: f64,
+    r2near: f64,
+    wants_list: W,
+}
+
+impl<const D: usize, W: Fn(usize) -> bool> Sources<'_, D, W> {
+    /// Fills `row` (its `width` slots) with the neighbours of `i` if it wants a list:
+    /// near ones from the front, far ones from the back, then the far ones moved behind
+    /// the near ones in visiting order. Returns `(count, near)`; a count above the width
+    /// leaves the row partly filled.
+    fn fill_row(&self, i: usize, row: &mut [u32]) -> (usize, usize) {
+        let c = self.cell_of[i];
+        if c == NO_CELL || !(self.wants_list)(i) {
+            return (0, 0);
+        }
+        let width = row.len();
+        let (mut near, mut far) = (0usize, 0usize);
+        self.grid.for_each_cell_around(c as usize, |cell| {
+            let range = self.cell_start[cell] as usize..self.cell_start[cell + 1] as usize;
+            for &j in &self.sorted[range] {
+                if j as usize == i {
+                    continue;
+                }
+                let d = self.pts.offset(i, j as usize);
+                let r2 = dot::<D>(&d, &d);
+                if r2 >= self.r2max {
+                    continue;
+                }
+                let is_near = r2 < self.r2near;
+                if near + far < width {
+                    let slot = if is_near { near } else { width - 1 - far };
+                    row[slot] = j;
+                }
+                if is_near {
+                    near += 1;
+                } else {
+                    far += 1;
+                }
+            }
+        });
+        let count = near + far;
+        if count <= width {
+            row[width - far..].reverse();
+            row.copy_within(width - far.., near);
+        }
+        (count, near)
+    }
+}
+
+/// The rows `first..first + count.len()` of the lists: their slots, counts and near
+/// counts.
+struct Rows<'r> {
+    first: usize,
+    index: &'r mut [u32],
+    count: &'r mut [u32],
+    near: &'r mut [u32],
+}
+
+/// Fills `rows` block by block of [`BLOCK`] particles, halves of whole blocks handed to
+/// `exec.join`; returns the first particle (in index order) whose list overflowed, with
+/// the count it needed.
+fn fill_rows<const D: usize, W: Fn(usize) -> bool + Sync>(
+    exec: &dyn Executor,
+    rows: Rows<'_>,
+    width: usize,
+    src: &Sources<'_, D, W>,
+) -> Option<(usize, usize)> {
+    let n = rows.count.len();
+    if n <= BLOCK {
+        let mut first_overflow = None;
+        for k in 0..n {
+            let i = rows.first + k;
+            let (count, near) = src.fill_row(i, &mut rows.index[k * width..(k + 1) * width]);
+            if count > width && first_overflow.is_none() {
+                first_overflow = Some((i, count));
+            }
+            rows.count[k] = count.min(width) as u32;
+            rows.near[k] = near.min(width) as u32;
+        }
+        return first_overflow;
+    }
+    let mid = n.div_ceil(BLOCK) / 2 * BLOCK;
+    let (i1, i2) = rows.index.split_at_mut(mid * width);
+    let (c1, c2) = rows.count.split_at_mut(mid);
+    let (n1, n2) = rows.near.split_at_mut(mid);
+    let (mut left, mut right) = (None, None);
+    let first = rows.first;
+    exec.join(
+        &mut || {
+            let rows = Rows {
+                first,
+                index: &mut *i1,
+                count: &mut *c1,
+                near: &mut *n1,
+            };
+            left = fill_rows(exec, rows, width, src);
+        },
+        &mut || {
+            let rows = Rows {
+                first: first + mid,
+                index: &mut *i2,
+                count: &mut *c2,
+                near: &mut *n2,
+            };
+            right = fill_rows(exec, rows, width, src);
+        },
+    );
+    left.or(right)
+}
+
 /// Fills the neighbour list of every particle `i` with `wants_list(i)`: all other
 /// particles in a cell within `radius` (strictly closer than `radius`), those closer
 /// than `lists.near_radius` first (near ones from the front of the row, far ones from
 /// its back, in the same visiting order), so that the models of the small kernel radius
-/// visit only those.
+/// visit only those. Each particle's row is its own, so the particles are filled in
+/// blocks on `exec`'s threads with the same lists as on one.
 ///
 /// Returns [`Error::Capacity`] naming the neighbours per particle if one list would
-/// overflow, with the count that particle needed.
+/// overflow, with the count the first such particle (in index order) needed.
 #[allow(clippy::too_many_arguments)]
 pub fn build_lists<const D: usize>(
+    exec: &dyn Executor,
     grid: &Grid,
     pts: &Points<D>,
     cell_of: &[u32],
     cell_start: &[u32],
     sorted: &[u32],
     radius: f64,
-    wants_list: impl Fn(usize) -> bool,
+    wants_list: impl Fn(usize) -> bool + Sync,
     lists: &mut NeighbourLists<'_>,
 ) -> Result<(), Error> {
-    let r2max = radius * radius;
-    let r2near = lists.near_radius * lists.near_radius;
+    let n = cell_of.len();
     let width = lists.width;
-    for (i, &c) in cell_of.iter().enumerate() {
-        let mut count = 0usize;
-        let mut near = 0usize;
-        if c != NO_CELL && wants_list(i) {
-            // One pass: near neighbours fill the row from the front, far ones from the
-            // back; the far ones are then moved behind the near ones in visiting order.
-            let row = &mut lists.index[i * width..(i + 1) * width];
-            let mut far = 0usize;
-            grid.for_each_cell_around(c as usize, |cell| {
-                let range = cell_start[cell] as usize..cell_start[cell + 1] as usize;
-                for &j in &sorted[range] {
-                    if j as usize == i {
-                        continue;
-                    }
-                    let d = pts.offset(i, j as usize);
-                    let r2 = dot::<D>(&d, &d);
-                    if r2 >= r2max {
-                        continue;
-                    }
-                    let is_near = r2 < r2near;
-                    if near + far < width {
-                        let slot = if is_near { near } else { width - 1 - far };
-                        row[slot] = j;
-                    }
-                    if is_near {
-                        near += 1;
-                    } else {
-                        far += 1;
-                    }
-                }
-            });
-            count = near + far;
-            if count <= width {
-                row[width - far..].reverse();
-                row.copy_within(width - far.., near);
-            }
-        }
-        if count > width {
-            return Err(Error::Capacity {
-                what: Resource::NeighboursPerParticle,
-                need: count,
-                capacity: width,
-            });
-        }
-        lists.count[i] = count as u32;
-        lists.near[i] = near as u32;
+    let src = Sources {
+        grid,
+        pts,
+        cell_of,
+        cell_start,
+        sorted,
+        r2max: radius * radius,
+        r2near: lists.near_radius * lists.near_radius,
+        wants_list,
+    };
+    let rows = Rows {
+        first: 0,
+        index: &mut lists.index[..n * width],
+        count: &mut lists.count[..n],
+        near: &mut lists.near[..n],
+    };
+    match fill_rows(exec, rows, width, &src) {
+        Some((_, need)) => Err(Error::Capacity {
+            what: Resource::NeighboursPerParticle,
+            need,
+            capacity: width,
+        }),
+        None => Ok(()),
     }
-    Ok(())
 }

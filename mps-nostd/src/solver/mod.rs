@@ -235,7 +235,7 @@ impl<'a, const D: usize> Solver<'a, D> {
             return Err(Error::State(StateError::PreparedTwice));
         }
         self.prepared = true;
-        self.ensure_lists()?;
+        self.ensure_lists(&crate::parallel::Sequential)?;
         self.update_walls(0.0, self.params.dt);
         self.update_number_density(&crate::parallel::Sequential);
         Ok(())

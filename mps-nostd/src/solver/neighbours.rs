@@ -4,14 +4,16 @@
 use super::{points, Solver};
 use crate::error::Error;
 use crate::neighbours::{lists, NO_CELL};
+use crate::parallel::Executor;
 use crate::particles::{DUMMY, FLUID, RETIRED};
 
 impl<const D: usize> Solver<'_, D> {
     /// Rebuilds the neighbour lists when they are stale: not yet built, or some pair may
     /// have closed in by more than the skin. Retires particles outside the domain
     /// (fluid ones are counted as retired, wall and dummy ones as removed walls).
-    /// Returns the number of rebuilds (0 or 1).
-    pub(super) fn ensure_lists(&mut self) -> Result<usize, Error> {
+    /// Returns the number of rebuilds (0 or 1). The lists are filled in blocks on
+    /// `exec` ([`lists::build_lists`]).
+    pub(super) fn ensure_lists(&mut self, exec: &dyn Executor) -> Result<usize, Error> {
         let skin = self.params.skin_ratio * self.params.l0;
         if self.lists_valid && 2.0 * self.moved <= skin {
             return Ok(0);
@@ -23,6 +25,7 @@ impl<const D: usize> Solver<'_, D> {
         let kind = &*f.kind;
         let pts = points!(f, n);
         lists::build_lists(
+            exec,
             &self.grid,
             &pts,
             &s.cell_of[..n],
