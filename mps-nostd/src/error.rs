@@ -114,6 +114,8 @@ named! {
         Gamma => "gamma",
         /// [`crate::Collision::distance_ratio`].
         CollisionDistance => "collision_distance",
+        /// [`crate::Collision::wall_distance_ratio`].
+        WallCollisionDistance => "wall_collision_distance",
         /// [`crate::Collision::restitution`].
         Restitution => "restitution",
         /// [`crate::params::Damping::until`].

@@ -134,6 +134,7 @@ impl Params {
             wall: WallCondition::NoSlip,
             collision: Some(Collision {
                 distance_ratio: 0.5,
+                wall_distance_ratio: 0.5,
                 restitution: 0.2,
             }),
             domain_min,
@@ -234,6 +235,12 @@ impl Params {
         }
         if let Some(c) = self.collision {
             range(Param::CollisionDistance, c.distance_ratio, 0.0, 1.0)?;
+            range(
+                Param::WallCollisionDistance,
+                c.wall_distance_ratio,
+                0.0,
+                1.0,
+            )?;
             range(Param::Restitution, c.restitution, 0.0, 1.0)?;
         }
         if let Some(d) = self.damping {

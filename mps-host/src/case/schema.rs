@@ -204,8 +204,13 @@ pub struct ModelSpec {
     pub wall: Wall,
     /// Collision model on/off.
     pub collision: bool,
-    /// Collision distance in l0.
+    /// Collision distance between fluid particles in l0.
     pub collision_distance: f64,
+    /// Collision distance of fluid from wall and dummy particles in l0; unset, it is
+    /// `collision_distance` in 2D and at least [`WALL_COLLISION_3D`] in 3D
+    /// ([`Case::wall_collision_distance`](super::Case::wall_collision_distance)).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub wall_collision_distance: Option<f64>,
     /// Restitution coefficient.
     pub restitution: f64,
     /// Factor on the PPE source term.
@@ -242,6 +247,7 @@ impl Default for ModelSpec {
             wall: p.wall.into(),
             collision: p.collision.is_some(),
             collision_distance: collision.distance_ratio,
+            wall_collision_distance: None,
             restitution: collision.restitution,
             source_relaxation: p.source_relaxation,
             source: Source::Mixed,
@@ -255,6 +261,14 @@ impl Default for ModelSpec {
         }
     }
 }
+
+/// The least collision distance from wall particles in 3D, in l0. A face of the wall
+/// lattice has gaps of radius `l0 / sqrt 2` between its particles. A free-surface
+/// particle fired at a face (P = 0, so only the collision and the wall's own pressure
+/// stop it) goes through the whole wall at 0.5-0.7 l0 when it aims at a gap, stops
+/// between the first two wall rows at 0.75-0.8 l0, and stays in front of the face from
+/// every aim at 0.85 l0 (`tests/tests/integration/three_d.rs`).
+pub const WALL_COLLISION_3D: f64 = 0.85;
 
 /// `model.gradient`.
 #[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]

@@ -1,6 +1,8 @@
 //! The translation of a case into the core's parameters: [`Case::params`].
 
-use super::{Case, GateAfter, Gradient, Precond, Source, Wall, WallPressureSpec};
+use super::{
+    Case, GateAfter, Gradient, Precond, Source, Wall, WallPressureSpec, WALL_COLLISION_3D,
+};
 use mps_nostd::geometry::TankLayers;
 use mps_nostd::{
     AfterMotion, Collision, Damping, GradientVariant, Motion, Params, Plane, PpeSource,
@@ -53,6 +55,18 @@ impl From<GateAfter> for AfterMotion {
 }
 
 impl Case {
+    /// The collision distance of fluid from wall and dummy particles in l0:
+    /// `model.wall_collision_distance`, else `model.collision_distance` in 2D and at
+    /// least [`WALL_COLLISION_3D`] in 3D.
+    pub fn wall_collision_distance(&self) -> f64 {
+        let m = &self.model;
+        m.wall_collision_distance.unwrap_or(if self.is_3d() {
+            m.collision_distance.max(WALL_COLLISION_3D)
+        } else {
+            m.collision_distance
+        })
+    }
+
     /// Wall and dummy layers: `geometry.wall_layers` of wall particles, then dummies out
     /// to the largest kernel radius.
     pub fn layers(&self) -> TankLayers {
@@ -115,6 +129,7 @@ impl Case {
         p.wall = m.wall.into();
         p.collision = m.collision.then_some(Collision {
             distance_ratio: m.collision_distance,
+            wall_distance_ratio: self.wall_collision_distance(),
             restitution: m.restitution,
         });
         p.motions[0] = self.gate_motion();

@@ -88,6 +88,9 @@ impl Case {
         within("model.beta", m.beta, 1e-6, 1.0 - 1e-9)?;
         within("model.surface_count", m.surface_count, 0.0, 1.0)?;
         within("model.collision_distance", m.collision_distance, 0.0, 1.0)?;
+        if let Some(d) = m.wall_collision_distance {
+            within("model.wall_collision_distance", d, 0.0, 1.0)?;
+        }
         within("model.restitution", m.restitution, 0.0, 1.0)?;
         positive("model.source_relaxation", m.source_relaxation, 1.0)?;
         within("model.gamma", m.gamma, 0.0, 1.0)?;

@@ -39,28 +39,40 @@ pub fn census<const D: usize>(s: &Solver<D>, width: f64, depth: f64) -> FluidCen
     c
 }
 
-/// A fluid particle that went through a wall of the tank of `case`: below the rim and
-/// more than one spacing beyond the inner face (the centre line of the first wall row
-/// is half a spacing beyond it). Leaving over the rim is not this: such particles fly
-/// on and are retired (counted) when they leave the grid domain. Returns a message
-/// naming the particle, the quantity (position) and the wall.
+/// A fluid particle that went through a wall of the tank of `case`: inside one of its
+/// walls, that is below the rim, more than one spacing beyond an inner face (the centre
+/// line of the first wall row is half a spacing beyond it) and within the walls' outer
+/// faces. Leaving over the rim is not this: such particles fly on, may fall past the
+/// outside of a wall, and are retired (counted) when they leave the grid domain. A
+/// particle that goes through moves at most a fraction of a spacing a step (the
+/// Courant limit), so it is found inside the wall, which is several spacings thick.
+/// Returns a message naming the particle, the quantity (position) and the wall.
 pub fn escaped<const D: usize>(s: &Solver<D>, case: &Case) -> Option<String> {
     let l0 = s.params().l0;
     let (w, h) = (case.geometry.tank_width, case.geometry.tank_height);
+    let depth = case.tank_depth_on_lattice();
+    let outer = case.layers().total() as f64 * l0;
     for i in 0..s.len() {
         if s.kind(i) != Kind::Fluid {
             continue;
         }
         let (x, y) = (s.x()[i], s.y()[i]);
         let z = if D == 3 { s.z()[i] } else { 0.0 };
-        let side = D == 3 && (z < -l0 || z > case.tank_depth_on_lattice() + l0);
+        let in_walls = y > -outer
+            && y < h
+            && x > -outer
+            && x < w + outer
+            && (D == 2 || (z > -outer && z < depth + outer));
+        if !in_walls {
+            continue;
+        }
         let wall = if y < -l0 {
             "floor"
-        } else if y < h && x < -l0 {
+        } else if x < -l0 {
             "back wall (x = 0)"
-        } else if y < h && x > w + l0 {
+        } else if x > w + l0 {
             "far wall"
-        } else if y < h && side {
+        } else if D == 3 && (z < -l0 || z > depth + l0) {
             "side wall (z = 0 or z = tank_depth)"
         } else {
             continue;

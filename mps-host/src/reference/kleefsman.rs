@@ -32,7 +32,8 @@ pub struct GaugeComparison {
     /// The run's arrival (s), `None` if it never comes (or the gauge starts wet).
     pub arrival_run: Option<f64>,
     /// Per window of [`WINDOWS_S`]: `(end used, mean |error| (m), highest measured (m))`;
-    /// the end is cut to the run's last sample.
+    /// the end is cut to the run's last sample, and a window cut to the end of the one
+    /// before it is left out.
     pub errors: Vec<(f64, f64, f64)>,
 }
 
@@ -61,7 +62,7 @@ pub fn compare(samples: &Samples) -> Result<Vec<GaugeComparison>> {
                 .column(&format!("h_{name}"))
                 .with_context(|| format!("probes.csv has no gauge {name} (column `h_{name}_m`)"))?;
             let (mt, mh): (Vec<f64>, Vec<f64>) = kleefsman_heights(name).into_iter().unzip();
-            let errors = WINDOWS_S
+            let mut errors: Vec<(f64, f64, f64)> = WINDOWS_S
                 .iter()
                 .map(|&w| {
                     let to = w.min(end);
@@ -76,6 +77,9 @@ pub fn compare(samples: &Samples) -> Result<Vec<GaugeComparison>> {
                     (to, if n > 0 { sum / n as f64 } else { f64::NAN }, peak)
                 })
                 .collect();
+            // A run that ends before a window's end cuts it to the same window as the
+            // one before: that one is reported once.
+            errors.dedup_by(|later, earlier| later.0 == earlier.0);
             Ok(GaugeComparison {
                 name,
                 arrival_measured: arrival(&mt, &mh),
@@ -119,23 +123,39 @@ pub fn report(gauges: &[GaugeComparison]) -> String {
 mod tests {
     use super::*;
 
-    /// The measurement compared with itself: no error, the same arrivals.
-    #[test]
-    fn the_measurement_against_itself_is_exact() {
+    /// The measurement as a run's samples, up to `end` s.
+    fn measured_as_run(end: f64) -> Samples {
         let columns = ["t_s", "h_H1_m", "h_H2_m", "h_H3_m", "h_H4_m"];
         let series: Vec<Vec<(f64, f64)>> = GAUGES.iter().map(|g| kleefsman_heights(g)).collect();
         let rows = (0..series[0].len())
+            .filter(|&k| series[0][k].0 <= end)
             .map(|k| {
                 let mut r = vec![series[0][k].0];
                 r.extend(series.iter().map(|s| s[k].1));
                 r
             })
             .collect();
-        let s = Samples {
+        Samples {
             columns: columns.iter().map(|c| c.to_string()).collect(),
             rows,
-        };
-        let c = compare(&s).unwrap();
+        }
+    }
+
+    /// A run that ends before 2 s has one window per gauge, cut to its end.
+    #[test]
+    fn a_short_run_reports_one_window() {
+        let c = compare(&measured_as_run(1.5)).unwrap();
+        for g in &c {
+            assert_eq!(g.errors.len(), 1, "{}", g.name);
+            assert!((g.errors[0].0 - 1.5).abs() < 0.011, "{:?}", g.errors);
+        }
+        assert_eq!(compare(&measured_as_run(7.0)).unwrap()[0].errors.len(), 2);
+    }
+
+    /// The measurement compared with itself: no error, the same arrivals.
+    #[test]
+    fn the_measurement_against_itself_is_exact() {
+        let c = compare(&measured_as_run(f64::INFINITY)).unwrap();
         for g in &c {
             assert_eq!(g.arrival_run, g.arrival_measured, "{}", g.name);
             for &(_, err, peak) in &g.errors {

@@ -45,7 +45,8 @@ impl<const D: usize> Solver<'_, D> {
     /// by `dt` times the velocity change.
     pub(super) fn collide(&mut self, c: Collision, dt: f64, exec: &dyn Executor) {
         let n = self.n;
-        let distance = c.distance_ratio * self.params.l0;
+        let l0 = self.params.l0;
+        let distances = [c.distance_ratio * l0, c.wall_distance_ratio * l0];
         let f = &mut self.f;
         update_masks(&self.walls, f.x, f.y, &f.kind[..n], f.flags);
         let view = view!(self.f, n);
@@ -53,8 +54,9 @@ impl<const D: usize> Solver<'_, D> {
         let out = [&mut v.z[..n], &mut v.d[..n], &mut v.b[..n]];
         let (walls, lists) = (&self.walls, &self.lists);
         each_vector::<D>(exec, out, |i| {
-            (view.kind[i] == FLUID)
-                .then(|| collision::velocity_after(i, distance, c.restitution, walls, &view, lists))
+            (view.kind[i] == FLUID).then(|| {
+                collision::velocity_after(i, distances, c.restitution, walls, &view, lists)
+            })
         });
         let after = [&*self.vec.z, &*self.vec.d, &*self.vec.b];
         let moved2 = change_velocity::<D>(&mut self.f, n, dt, after);

@@ -1,7 +1,8 @@
 //! The solver in three dimensions (`Solver<3>`): the cubic lattice's constants by hand,
 //! the 27-cell grid search against brute force, number density and gradient on exact
 //! fields, still water in a box, the same bits on any number of threads and through a
-//! checkpoint, and the 2D-only models refused by name. Flows in 3D are in
+//! checkpoint, the 2D-only models refused by name, and the collision distance that
+//! keeps a spray particle out of a 3D wall. Flows in 3D are in
 //! [`super::three_d_flows`].
 
 use mps_host::run::threads::Threads;
@@ -78,6 +79,8 @@ fn cube_params(m: usize, l0: f64) -> Params {
     let side = m as f64 * l0;
     let mut p = params_3d(l0, 1e-4, [-side; 3], [2.0 * side; 3]);
     p.gravity = [0.0, 0.0];
+    p.source = mps_nostd::PpeSource::Mixed { gamma: 0.01 };
+    p.gradient_correction = true;
     p
 }
 
@@ -281,4 +284,69 @@ fn two_dimensional_models_are_refused_in_3d() {
     );
     let text = Error::NotIn3d { name: Param::Plane }.to_string();
     assert!(text.contains("mirror walls"), "{text}");
+}
+
+/// Where a lone fluid particle fired at 3 m/s along x at the face of a wall plate in
+/// `D` dimensions, aiming at `at` (in spacings across the face), ends up after 80 steps
+/// at Courant number 0.2 (16 spacings of travel if nothing stopped it): its x in
+/// spacings, the first wall row at 0 and the plate 4 rows thick, 10 spacings across
+/// (10 x 10 in 3D). The bundled scheme (mixed source, gradient correction), no gravity.
+fn fired_at_a_wall<const D: usize>(wall_distance: f64, at: [f64; 2]) -> f64 {
+    let (l0, speed) = (0.01, 3.0);
+    let mut p = params_3d(l0, 0.2 * l0 / speed, [-0.05; 3], [0.06, 0.15, 0.15]);
+    if D == 2 {
+        p.depth = None;
+    }
+    p.gravity = [0.0, 0.0];
+    p.source = mps_nostd::PpeSource::Mixed { gamma: 0.01 };
+    p.gradient_correction = true;
+    p.collision.as_mut().unwrap().wall_distance_ratio = wall_distance;
+    let across = if D == 3 { 10 } else { 1 };
+    let cap = Capacity::for_particles(1 + 40 * across, &p);
+    let (mut fa, mut ua) = arenas(&cap);
+    let mut s = Solver::<D>::new(p, cap, &mut fa, &mut ua).unwrap();
+    let start = [-0.8 * l0, at[0] * l0, at[1] * l0];
+    s.add_at(Kind::Fluid, start, [speed, 0.0, 0.0]).unwrap();
+    let rows = [Kind::Wall, Kind::Wall, Kind::Dummy, Kind::Dummy];
+    for (row, kind) in rows.into_iter().enumerate() {
+        for j in 0..10 {
+            for k in 0..across {
+                let r = [row as f64 * l0, j as f64 * l0, k as f64 * l0];
+                s.add_at(kind, r, [0.0; 3]).unwrap();
+            }
+        }
+    }
+    s.prepare().unwrap();
+    for _ in 0..80 {
+        s.step().unwrap();
+    }
+    s.x()[0] / l0
+}
+
+/// A face of a 3D wall lattice has gaps of radius `l0 / sqrt 2` (a 2D wall's are
+/// `l0 / 2`). A free-surface particle (P = 0) fired at the centre of one goes through
+/// the whole 3D wall at the fluid's collision distance 0.5 l0, and at the 3D wall
+/// distance stays in front of the face from every aim over a quarter of the gap (by
+/// symmetry, all of them). A 2D wall turns it back at 0.5 l0 from every aim.
+#[test]
+fn the_wall_collision_distance_closes_the_gaps_of_a_3d_wall() {
+    let through = fired_at_a_wall::<3>(0.5, [4.5, 4.5]);
+    assert!(
+        through > 4.0,
+        "through the wall at 0.5 l0: x = {through} l0"
+    );
+    let wall = mps_host::case::WALL_COLLISION_3D;
+    for a in 0..6 {
+        let across = 4.0 + 0.1 * a as f64;
+        let x = fired_at_a_wall::<2>(0.5, [across, 0.0]);
+        assert!(x < 0.0, "2D, in front at 0.5 l0 from {across}: x = {x} l0");
+        for b in 0..=a {
+            let at = [across, 4.0 + 0.1 * b as f64];
+            let x = fired_at_a_wall::<3>(wall, at);
+            assert!(
+                x < 0.0,
+                "in front of the face at {wall} l0 from {at:?}: x = {x} l0"
+            );
+        }
+    }
 }

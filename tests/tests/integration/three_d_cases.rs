@@ -423,3 +423,39 @@ fn an_stl_surface_becomes_the_particles_of_the_same_box_and_bad_files_are_refuse
     assert!(e.contains("`geometry.surfaces` is a 3D key"), "{e}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// What the escape check says of one fluid particle at `at` in the 3D case `case`.
+fn escape_of(case: &Case, at: [f64; 3]) -> Option<String> {
+    let p = case.params();
+    let cap = mps_nostd::Capacity::for_particles(1, &p);
+    let (mut fa, mut ua) = (vec![0.0; cap.f64_words()], vec![0; cap.u32_words()]);
+    let mut s = mps_nostd::Solver::<3>::new(p, cap, &mut fa, &mut ua).unwrap();
+    s.add_at(Kind::Fluid, at, [0.0; 3]).unwrap();
+    mps_host::measure::census::escaped(&s, case)
+}
+
+/// A fluid particle inside a wall (below the rim, more than a spacing past the inner
+/// face) went through it; one outside the walls' outer faces came over the rim and is
+/// left to fly on.
+#[test]
+fn a_particle_inside_a_wall_escaped_one_past_its_outer_face_came_over_the_rim() {
+    let case = resting_water_3d(0.0, 0.01);
+    let l0 = case.geometry.l0;
+    let outer = case.layers().total() as f64 * l0;
+    let (w, d) = (case.geometry.tank_width, case.tank_depth_on_lattice());
+    let named = |at: [f64; 3]| escape_of(&case, at).unwrap_or_default();
+    assert!(named([w + 1.5 * l0, 0.1, 0.05]).contains("far wall"));
+    assert!(named([0.1, 0.1, -1.5 * l0]).contains("side wall"));
+    assert!(named([0.1, 0.1, d + 1.5 * l0]).contains("side wall"));
+    assert!(named([0.1, -1.5 * l0, 0.05]).contains("floor"));
+    assert!(named([-1.5 * l0, 0.1, 0.05]).contains("back wall"));
+    for outside in [
+        [w + outer + 0.5 * l0, 0.1, 0.05],
+        [0.1, 0.1, -outer - 0.5 * l0],
+        [0.1, 0.1, d + outer + 0.5 * l0],
+        [-outer - 0.5 * l0, 0.1, 0.05],
+        [0.1, 0.1, 0.5 * l0],
+    ] {
+        assert_eq!(escape_of(&case, outside), None, "at {outside:?}");
+    }
+}

@@ -94,6 +94,12 @@ impl Params {
             WallCondition::FreeSlip => 1,
         });
         option(&mut h, collision.map(|c| [c.distance_ratio, c.restitution]));
+        // A wall distance equal to the fluid one hashes nothing, so such fingerprints
+        // are those of a single collision distance.
+        if let Some(c) = collision.filter(|c| c.wall_distance_ratio != c.distance_ratio) {
+            h.word(4);
+            h.float(c.wall_distance_ratio);
+        }
         option(&mut h, damping.map(|d| [d.until, d.time_constant]));
         for x in [domain_min[0], domain_min[1], domain_max[0], domain_max[1]] {
             h.float(x);
