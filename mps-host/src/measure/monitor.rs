@@ -1,7 +1,7 @@
 //! The monitor of a run's probes, wall loads and gauges: sampled after every step,
 //! kept as [`Samples`] and written to `probes.csv`, one whole row per step.
 
-use super::probes::{gauge_depth, probe_mean, wall_force, Particles};
+use super::probes::{gauge_depths, probe_mean, wall_force, Particles};
 use crate::case::{Case, GaugeSpec, ProbeSpec, WallLoadSpec};
 use crate::output::csv::Table;
 use crate::output::files::RowFile;
@@ -56,7 +56,7 @@ fn unit_of(name: &str) -> &'static str {
         Some("p") => "Pa",
         Some("F") => "N_per_m",
         Some("I") => "N_s_per_m",
-        Some("h") => "m",
+        Some("h") | Some("hbed") => "m",
         _ => "",
     }
 }
@@ -106,6 +106,7 @@ impl Monitor {
             columns.push(format!("I_{}", w.name));
         }
         columns.extend(case.gauges.iter().map(|h| format!("h_{}", h.name)));
+        columns.extend(case.gauges.iter().map(|h| format!("hbed_{}", h.name)));
         let columns: Vec<String> = columns.iter().map(|c| with_unit(c)).collect();
         let file = match out {
             Some(dir) => Some(RowFile::create(
@@ -214,9 +215,11 @@ impl Monitor {
             row.push(f);
             row.push(*imp);
         }
-        for h in &self.gauges {
-            row.push(gauge_depth(ps, h.x, h.z.unwrap_or(0.0)));
-        }
+        let depths: Vec<[f64; 2]> = (self.gauges.iter())
+            .map(|h| gauge_depths(ps, h.x, h.z.unwrap_or(0.0)))
+            .collect();
+        row.extend(depths.iter().map(|d| d[0]));
+        row.extend(depths.iter().map(|d| d[1]));
         if let Some(f) = &mut self.file {
             if let Some(k) = row.iter().position(|v| !v.is_finite()) {
                 anyhow::bail!(

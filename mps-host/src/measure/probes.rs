@@ -28,7 +28,11 @@
 //! - **Gauge** (`[[gauge]]`: `name`, `x`): water depth as the fluid volume in the
 //!   vertical strip `|x_i - x| < 2 l0` divided by the strip's width:
 //!   `h = count * l0^2 / (4 l0)`. On the initial lattice this is exactly the column's
-//!   height; droplets above the surface add their volume, air pockets do not.
+//!   height; droplets above the surface add their volume, air pockets do not. Beside
+//!   it, `h_bed` counts only the fluid that stands on the bed: in layers `l0` thick, a
+//!   chain of layers holding fluid that starts on the floor or on a solid in the strip
+//!   (an obstacle's top). Spray or a jet crossing above a dry bed is in `h`, not in
+//!   `h_bed`.
 //!
 //! In 3D (the particles have a z) each set gains the third axis: a probe's disc is a
 //! ball of `radius` about `(x, y, z)`; a wall probe's disc lies in the face, the
@@ -140,20 +144,50 @@ pub fn wall_force(ps: Particles, w: &WallLoadSpec) -> (f64, usize) {
     (f, n)
 }
 
-/// Water depth (m) at `x`: fluid particles in the strip `|x_i - x| < 2 l0`, times
-/// `l0^2`, over the strip width `4 l0`; in 3D at `(x, z)`, the particles in the square
-/// column `|x_i - x|, |z_i - z| < 2 l0` times `l0^3` over its section `(4 l0)^2`.
-pub fn gauge_depth(ps: Particles, x: f64, z: f64) -> f64 {
+/// Water depths (m) at `x`: `[h, h_bed]`. `h` is the fluid particles in the strip
+/// `|x_i - x| < 2 l0` times `l0^2` over the strip width `4 l0`; in 3D at `(x, z)`, those
+/// in the square column `|x_i - x|, |z_i - z| < 2 l0` times `l0^3` over its section
+/// `(4 l0)^2`. `h_bed` counts only the fluid that stands on the bed.
+///
+/// Standing on the bed: the column is cut into layers `l0` thick (`floor(y / l0)`); a
+/// layer is ground when a wall or dummy particle of the column is in it, or below the
+/// tank floor (`y < 0`); a layer with fluid counts when it or the layer under it is
+/// ground or counts. Water connected to the floor or to a solid's top counts; spray or
+/// a jet crossing the column above a dry bed, with an empty layer under it, does not.
+pub fn gauge_depths(ps: Particles, x: f64, z: f64) -> [f64; 2] {
     let half = 2.0 * ps.l0;
     let deep = !ps.z.is_empty();
-    let count = (0..ps.x.len())
-        .filter(|&i| {
-            let near = (ps.x[i] - x).abs() < half && (!deep || (ps.z[i] - z).abs() < half);
-            ps.kind[i] == Kind::Fluid && near
-        })
-        .count();
+    let near = |i: usize| (ps.x[i] - x).abs() < half && (!deep || (ps.z[i] - z).abs() < half);
+    let layer = |i: usize| ((ps.y[i] / ps.l0).floor().max(-1.0) + 1.0) as usize;
+    // Per layer (index 0: below the floor): fluid particles, and whether it is ground.
+    let (mut fluid, mut ground) = (Vec::<usize>::new(), vec![true]);
+    for i in (0..ps.x.len()).filter(|&i| near(i)) {
+        let solid = matches!(ps.kind[i], Kind::Wall | Kind::Dummy);
+        if ps.kind[i] != Kind::Fluid && !solid {
+            continue;
+        }
+        let k = layer(i);
+        if k >= fluid.len() {
+            fluid.resize(k + 1, 0);
+            ground.resize(k + 1, false);
+        }
+        if solid {
+            ground[k] = true;
+        } else {
+            fluid[k] += 1;
+        }
+    }
+    let (mut all, mut bed, mut below) = (0, 0, true);
+    for (k, &n) in fluid.iter().enumerate() {
+        let counts = n > 0 && (below || ground[k]);
+        all += n;
+        if counts {
+            bed += n;
+        }
+        below = counts || ground[k];
+    }
     let per = if deep { ps.l0 / (2.0 * half) } else { 1.0 };
-    count as f64 * ps.l0 * ps.l0 / (2.0 * half) * per
+    [all, bed].map(|c| c as f64 * ps.l0 * ps.l0 / (2.0 * half) * per)
 }
 
 #[cfg(test)]
@@ -426,7 +460,9 @@ mod tests {
         assert_eq!(n, 30 * 4);
         assert!((f - exact / 4.0).abs() < 1e-9 * exact, "{f}");
         // The gauge's square column holds 4 x 4 columns of particles: the height.
-        assert!((gauge_depth(ps, 0.04, 0.05) - h).abs() < 1e-12);
+        for d in gauge_depths(ps, 0.04, 0.05) {
+            assert!((d - h).abs() < 1e-12);
+        }
         // A wall probe on the face: rows and layers symmetric about its centre.
         let at = (0.0, 0.3, 0.05);
         let got = probe_mean(ps, at, 0.025, ProbeOn::Wall, false, Some((0.0, 1.0)));
@@ -444,15 +480,58 @@ mod tests {
         assert_eq!(got, s / m as f64);
     }
 
+    /// A 2D strip at x = 0.05 (l0 = 0.01): for each `(kind, rows)`, rows of 4
+    /// particles of that kind at the heights `(j + 1/2) l0` for `j` in `rows`.
+    fn strip(parts: &[(Kind, std::ops::Range<usize>)]) -> (Vec<f64>, Vec<f64>, Vec<Kind>) {
+        let (mut x, mut y, mut k) = (vec![], vec![], vec![]);
+        for (kind, rows) in parts {
+            for j in rows.clone() {
+                for c in 0..4 {
+                    x.push(0.035 + 0.01 * c as f64);
+                    y.push((j as f64 + 0.5) * 0.01);
+                    k.push(*kind);
+                }
+            }
+        }
+        (x, y, k)
+    }
+
+    /// Spray above a dry bed is not depth; water on the floor or on an obstacle's top
+    /// is, and a blob above an empty layer over it is not.
+    #[test]
+    fn gauge_counts_the_water_that_stands_on_the_bed() {
+        let depth = |parts: &[(Kind, std::ops::Range<usize>)]| {
+            let (x, y, kind) = strip(parts);
+            let p = vec![0.0; x.len()];
+            let [all, bed] = gauge_depths(view(&x, &y, &p, &kind, 0.01, &[]), 0.05, 0.0);
+            assert!(bed <= all);
+            bed
+        };
+        let close = |a: f64, b: f64| (a - b).abs() < 1e-12;
+        assert!(close(depth(&[(Kind::Fluid, 0..5)]), 0.05));
+        assert!(
+            close(depth(&[(Kind::Fluid, 10..14)]), 0.0),
+            "spray over a dry floor"
+        );
+        let film_and_spray = [(Kind::Fluid, 0..2), (Kind::Fluid, 6..9)];
+        assert!(close(depth(&film_and_spray), 0.02), "the film only");
+        let on_a_box = [(Kind::Wall, 0..5), (Kind::Fluid, 5..8)];
+        assert!(close(depth(&on_a_box), 0.03), "water on the box top");
+        let over_a_box = [(Kind::Wall, 0..5), (Kind::Fluid, 7..8)];
+        assert!(close(depth(&over_a_box), 0.0), "a jet over the box");
+    }
+
     #[test]
     fn gauge_reads_the_lattice_column_height() {
         let (l0, h) = (0.01, 0.6);
         let (x, y, p, kind) = lattice(h, l0, 2);
         let ps = view(&x, &y, &p, &kind, l0, &[]);
         // Strip centred on a lattice line between fluid columns: 4 columns inside.
-        let d = gauge_depth(ps, 0.04, 0.0);
-        assert!((d - h).abs() < 1e-12, "{d}");
+        let [d, bed] = gauge_depths(ps, 0.04, 0.0);
+        assert!((d - h).abs() < 1e-12 && d == bed, "{d} {bed}");
         // At the wall face only the two fluid columns on one side count: half.
-        assert!((gauge_depth(ps, 0.0, 0.0) - h / 2.0).abs() < 1e-12);
+        for d in gauge_depths(ps, 0.0, 0.0) {
+            assert!((d - h / 2.0).abs() < 1e-12);
+        }
     }
 }

@@ -3,7 +3,8 @@
 //!
 //! Per gauge: the arrival of the surge, the first time the depth reaches
 //! [`ARRIVAL_DEPTH_M`] (measured and run alike; a gauge that starts wet, H4 in the
-//! reservoir, has none), and the mean absolute height error `mean |h_run - h_measured|`
+//! reservoir, has none), beside it the run's arrival of water standing on the bed
+//! (`hbed_<gauge>`, without the spray that crosses the gauge above a dry bed), and the mean absolute height error `mean |h_run - h_measured|`
 //! at the measurement's samples (100 Hz) over the first 2 s and over 6 s (or the run's
 //! end, if sooner), also as a share of the gauge's highest measured height over the same
 //! window.
@@ -31,6 +32,9 @@ pub struct GaugeComparison {
     pub arrival_measured: Option<f64>,
     /// The run's arrival (s), `None` if it never comes (or the gauge starts wet).
     pub arrival_run: Option<f64>,
+    /// The run's arrival of water standing on the bed (`hbed_<gauge>`, s): `None` as
+    /// `arrival_run`, or when the run has no such column.
+    pub arrival_bed: Option<f64>,
     /// Per window of [`WINDOWS_S`]: `(end used, mean |error| (m), highest measured (m))`;
     /// the end is cut to the run's last sample, and a window cut to the end of the one
     /// before it is left out.
@@ -84,6 +88,8 @@ pub fn compare(samples: &Samples) -> Result<Vec<GaugeComparison>> {
                 name,
                 arrival_measured: arrival(&mt, &mh),
                 arrival_run: arrival(&t, &h),
+                arrival_bed: (samples.column(&format!("hbed_{name}")))
+                    .and_then(|hb| arrival(&t, &hb)),
                 errors,
             })
         })
@@ -97,16 +103,21 @@ pub fn report(gauges: &[GaugeComparison]) -> String {
         "SPHERIC Test 2 heights (Kleefsman et al. 2005); arrival: depth >= {ARRIVAL_DEPTH_M} m\n"
     );
     for g in gauges {
-        let lag = match (g.arrival_run, g.arrival_measured) {
+        let lag = |run: Option<f64>| match (run, g.arrival_measured) {
             (Some(r), Some(m)) => format!(" ({:+.3} s)", r - m),
             _ => String::new(),
         };
         out.push_str(&format!(
-            "{}: arrival {} (measured {}){lag}",
+            "{}: arrival {} (measured {}){}",
             g.name,
             fmt(g.arrival_run),
-            fmt(g.arrival_measured)
+            fmt(g.arrival_measured),
+            lag(g.arrival_run)
         ));
+        if let Some(b) = g.arrival_bed.filter(|_| g.arrival_run.is_some()) {
+            let bed = format!(", of water standing on the bed {b:.3} s{}", lag(Some(b)));
+            out.push_str(&bed);
+        }
         for &(to, err, peak) in &g.errors {
             out.push_str(&format!(
                 "; mean |h - h_measured| on [0, {to:.2}] s: {:.4} m = {:.1} % of its peak {peak:.3} m",
@@ -150,6 +161,25 @@ mod tests {
             assert!((g.errors[0].0 - 1.5).abs() < 0.011, "{:?}", g.errors);
         }
         assert_eq!(compare(&measured_as_run(7.0)).unwrap()[0].errors.len(), 2);
+    }
+
+    /// With `hbed_` columns the bed arrival is read from them (here the measurement's
+    /// H2 delayed by 0.1 s), and reported beside the arrival.
+    #[test]
+    fn the_bed_arrival_comes_from_the_bed_columns() {
+        let mut s = measured_as_run(f64::INFINITY);
+        assert!(compare(&s).unwrap().iter().all(|g| g.arrival_bed.is_none()));
+        s.columns.push("hbed_H2_m".into());
+        let h2: Vec<f64> = s.rows.iter().map(|r| r[2]).collect();
+        let t: Vec<f64> = s.rows.iter().map(|r| r[0]).collect();
+        for r in s.rows.iter_mut() {
+            r.push(interpolate(&t, &h2, r[0] - 0.1).unwrap_or(0.0));
+        }
+        let c = compare(&s).unwrap();
+        let h2 = c.iter().find(|g| g.name == "H2").unwrap();
+        let delay = h2.arrival_bed.unwrap() - h2.arrival_run.unwrap();
+        assert!((delay - 0.1).abs() < 0.011, "{delay}");
+        assert!(report(&c).contains("of water standing on the bed"));
     }
 
     /// The measurement compared with itself: no error, the same arrivals.

@@ -469,7 +469,9 @@ fn zhou_run_writes_probes_csv_and_compare_zhou_refuses_a_short_run() {
             "F_downstream_N_per_m",
             "I_downstream_N_s_per_m",
             "h_H1_m",
-            "h_H2_m"
+            "h_H2_m",
+            "hbed_H1_m",
+            "hbed_H2_m"
         ]
     );
     assert_eq!(s.column("p_P2"), s.column("p_P2_Pa"));

@@ -23,7 +23,9 @@ fn zhou_p2_arrival_peak_and_plateau_at_coarse_resolution() {
             "F_downstream_N_per_m",
             "I_downstream_N_s_per_m",
             "h_H1_m",
-            "h_H2_m"
+            "h_H2_m",
+            "hbed_H1_m",
+            "hbed_H2_m"
         ]
     );
     assert_eq!(series.rows.len() as u64, out.summary.steps + 1);
