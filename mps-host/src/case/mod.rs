@@ -262,27 +262,69 @@ impl Case {
     /// and floor `y = 0`, an obstacle's side, a polygon's edge) is within `l0 / 2` of the
     /// point, or when two are (a corner).
     pub fn wall_face(&self, x: f64, y: f64) -> Option<(f64, f64)> {
-        self.wall_face_at(x, y, None)
+        match self.wall_face_at(x, y, None) {
+            Some(WallFace::Line(tx, ty)) => Some((tx, ty)),
+            _ => None,
+        }
     }
 
     /// [`Case::wall_face`] in 3D at `z`: an obstacle's sides count where its z range
-    /// holds `z` (to within `l0 / 2`).
-    pub fn wall_face_at(&self, x: f64, y: f64, z: Option<f64>) -> Option<(f64, f64)> {
+    /// holds `z` (to within `l0 / 2`), and the faces across z count too: the side walls
+    /// `z = 0` and `z = tank_depth` (on the lattice) over the tank's section, and an
+    /// obstacle's faces at the ends of its z range that stand free of the side walls,
+    /// over its outline.
+    pub fn wall_face_at(&self, x: f64, y: f64, z: Option<f64>) -> Option<WallFace> {
         let g = &self.geometry;
         let tol = 0.5 * g.l0;
         let (w, h) = (g.tank_width, g.tank_height);
         let mut faces = vec![[0.0, 0.0, 0.0, h], [w, 0.0, w, h], [0.0, 0.0, w, 0.0]];
         faces.extend(self.solid_faces_at(z));
-        let mut near = faces.iter().filter(|f| segment_distance(f, x, y) <= tol);
-        match (near.next(), near.next()) {
-            (Some(f), None) => {
-                let (tx, ty) = (f[2] - f[0], f[3] - f[1]);
-                let len = tx.hypot(ty);
-                Some((tx / len, ty / len))
-            }
+        let lines = faces.iter().filter(|f| segment_distance(f, x, y) <= tol);
+        let mut near = lines.map(|f| {
+            let (tx, ty) = (f[2] - f[0], f[3] - f[1]);
+            let len = tx.hypot(ty);
+            WallFace::Line(tx / len, ty / len)
+        });
+        let across = z.map_or(0, |z| self.faces_across_z(x, y, z));
+        match (near.next(), near.next(), across) {
+            (Some(f), None, 0) => Some(f),
+            (None, None, 1) => Some(WallFace::AcrossZ),
             _ => None,
         }
     }
+
+    /// How many faces across z (normal to z) lie within `l0 / 2` of `(x, y, z)`.
+    fn faces_across_z(&self, x: f64, y: f64, z: f64) -> usize {
+        let g = &self.geometry;
+        let tol = 0.5 * g.l0;
+        let depth = self.tank_depth_on_lattice();
+        let inside = |x0: f64, x1: f64, y0: f64, y1: f64| x >= x0 && x <= x1 && y >= y0 && y <= y1;
+        let near = |zf: f64| (z - zf).abs() <= tol;
+        let free = |zf: f64| zf > tol && zf < depth - tol;
+        // Per side wall (z = 0, z = depth): whether an obstacle against it covers (x, y).
+        let mut covered = [false; 2];
+        let mut n = 0;
+        for o in &g.obstacles {
+            let [z0, z1] = self.z_range(o.z, o.depth);
+            let over = inside(o.x, o.x + o.width, o.y, o.y + o.height);
+            n += usize::from(over && ((near(z0) && free(z0)) || (near(z1) && free(z1))));
+            covered[0] |= over && !free(z0) && z0 <= tol;
+            covered[1] |= over && !free(z1) && z1 >= depth - tol;
+        }
+        let tank = inside(0.0, g.tank_width, 0.0, g.tank_height);
+        let side = (near(0.0) && !covered[0]) || (near(depth) && !covered[1]);
+        n + usize::from(tank && side)
+    }
+}
+
+/// A wall face a wall probe reads: a face line in the x-y plane with its unit tangent
+/// `(tx, ty)` (extruded across z in 3D), or in 3D a face across z (its normal along z).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum WallFace {
+    /// The face line through the point, by its unit tangent.
+    Line(f64, f64),
+    /// A face normal to z.
+    AcrossZ,
 }
 
 /// The distance from `(x, y)` to the segment `[x0, y0, x1, y1]`.

@@ -317,8 +317,8 @@ impl Case {
         Ok(())
     }
 
-    /// Probes and gauges give a z inside the tank, a wall probe away from the side walls;
-    /// a wall load's strip `z0 < z1` lies in the tank.
+    /// Probes and gauges give a z inside the tank (a wall probe to within `l0 / 2` of a
+    /// side wall's face); a wall load's strip `z0 < z1` lies in the tank.
     fn validate_sensors_3d(&self) -> Result<()> {
         let (l0, d) = (self.geometry.l0, self.tank_depth());
         for (k, p) in self.probes.iter().enumerate() {
@@ -326,7 +326,7 @@ impl Case {
                 bail!("`probe[{k}].z` is missing: a 3D case's probe needs its position across the tank");
             };
             let (lo, hi) = match p.on {
-                super::ProbeOn::Wall | super::ProbeOn::Wall2 => (0.5 * l0, d - 0.5 * l0),
+                super::ProbeOn::Wall | super::ProbeOn::Wall2 => (-0.5 * l0, d + 0.5 * l0),
                 _ => (-l0, d + l0),
             };
             within(&format!("probe[{k}].z"), z, lo, hi)?;

@@ -226,7 +226,7 @@ impl Case {
             let on_wall = matches!(p.on, ProbeOn::Wall | ProbeOn::Wall2);
             if on_wall && self.wall_face_at(p.x, p.y, p.z).is_none() {
                 bail!(
-                    "`{}` = \"wall\" needs the centre ({}, {}) within l0/2 of exactly one wall face (the tank's x = 0, x = {}, y = 0, or a side of a solid in `geometry.obstacles` / `geometry.polygons`)",
+                    "`{}` = \"wall\" needs the centre ({}, {}) within l0/2 of exactly one wall face (the tank's x = 0, x = {}, y = 0, or a side of a solid in `geometry.obstacles` / `geometry.polygons`; in 3D also the side walls z = 0 and z = tank_depth and an obstacle's faces across z; not a surface of `geometry.surfaces`)",
                     key("on"),
                     p.x,
                     p.y,

@@ -2,7 +2,7 @@
 //! kept as [`Samples`] and written to `probes.csv`, one whole row per step.
 
 use super::probes::{gauge_depths, probe_mean, wall_force, Particles};
-use crate::case::{Case, GaugeSpec, ProbeSpec, WallLoadSpec};
+use crate::case::{Case, GaugeSpec, ProbeSpec, WallFace, WallLoadSpec};
 use crate::output::csv::Table;
 use crate::output::files::RowFile;
 use anyhow::{bail, Result};
@@ -82,7 +82,7 @@ pub fn without_unit(column: &str) -> &str {
 /// writes `probes.csv` (one whole row per write, flushed).
 pub struct Monitor {
     probes: Vec<ProbeSpec>,
-    faces: Vec<Option<(f64, f64)>>,
+    faces: Vec<Option<WallFace>>,
     loads: Vec<WallLoadSpec>,
     gauges: Vec<GaugeSpec>,
     impulse: Vec<f64>,

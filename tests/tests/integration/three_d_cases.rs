@@ -62,6 +62,20 @@ y = 0.05
 z = 0.05
 radius = 0.015
 on = "wall"
+[[probe]]
+name = "side"
+x = 0.16
+y = 0.05
+z = 0.0
+radius = 0.015
+on = "wall"
+[[probe]]
+name = "end"
+x = 0.09
+y = 0.025
+z = 0.03
+radius = 0.015
+on = "wall"
 [[gauge]]
 name = "over"
 x = 0.09
@@ -126,6 +140,16 @@ fn still_water_in_3d_rests_hydrostatic_and_the_3d_sensors_read_it() {
     assert!(
         (back / back_exact - 1.0).abs() < 0.05,
         "back {back} vs {back_exact}"
+    );
+    // Faces across z: the side wall z = 0, and the box's end at z = 0.03.
+    let side = tail_mean(&p, "p_side", from);
+    let end = tail_mean(&p, "p_end", from);
+    eprintln!("side wall {side:.1} Pa, box end {end:.1} Pa");
+    assert!((side / back_exact - 1.0).abs() < 0.05, "side {side}");
+    let end_exact = rho_g * (h - 0.025);
+    assert!(
+        (end / end_exact - 1.0).abs() < 0.05,
+        "box end {end} vs {end_exact}"
     );
     // rho g h^2 / 2 per metre across the tank.
     let far_exact = rho_g * h * h / 2.0;
