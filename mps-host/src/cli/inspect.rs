@@ -103,6 +103,12 @@ pub(super) fn check(a: CheckArgs) -> Result<()> {
         3 => crate::run::start::<3>(&c, &mut arenas).map(|_| ())?,
         _ => crate::run::start::<2>(&c, &mut arenas).map(|_| ())?,
     }
+    if let Some(k) = p.collision {
+        println!(
+            "collision: {} l0 between fluid particles, {} l0 from wall and dummy particles, restitution {}",
+            k.distance_ratio, k.wall_distance_ratio, k.restitution
+        );
+    }
     let courant = courant_estimate(&c);
     println!(
         "dt = {:e} s, {} steps to t = {} s; Courant estimate at {:.2} m/s ({}): {:.3} (limit {}); diffusion number nu dt/l0^2 = {:.2e}",

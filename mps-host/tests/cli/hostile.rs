@@ -286,6 +286,38 @@ fn messages_print_readable_numbers_and_name_what_they_are_about() {
     );
 }
 
+/// `mps check` states both collision distances: the fluid's in 2D, 0.85 l0 from walls
+/// in 3D unless the case sets it; a wall distance out of range is refused by key.
+#[test]
+fn check_states_the_collision_distances() {
+    let line = |args: &[&str]| {
+        let o = run(args);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let out = stdout(&o);
+        out.lines()
+            .find(|l| l.starts_with("collision:"))
+            .unwrap()
+            .to_string()
+    };
+    let from_walls = |l: &str| l.split(", ").nth(1).unwrap().to_string();
+    let two = line(&["check", "dam_break_dry"]);
+    assert_eq!(
+        from_walls(&two),
+        "0.5 l0 from wall and dummy particles",
+        "{two}"
+    );
+    let three = line(&["check", "dam_break_dry_3d"]);
+    assert_eq!(from_walls(&three), "0.85 l0 from wall and dummy particles");
+    let set = "model.wall_collision_distance=0.6";
+    let chosen = line(&["check", "dam_break_dry_3d", "--set", set]);
+    assert_eq!(from_walls(&chosen), "0.6 l0 from wall and dummy particles");
+    let bad = "model.wall_collision_distance=1.5";
+    refused(
+        &run(&["check", "dam_break_dry", "--set", bad]),
+        &["model.wall_collision_distance"],
+    );
+}
+
 #[test]
 fn check_refuses_what_run_refuses_and_warns_on_the_courant_estimate() {
     let (dir, case) = scratch("check-run", str::to_string);
