@@ -335,7 +335,8 @@ fn span_of(t: &[f64]) -> (f64, f64) {
 }
 
 /// SPHERIC Test 2: each gauge of the run against the measurement of Kleefsman et al.
-/// (2005), one chart per gauge.
+/// (2005), one chart per gauge; beside the run's depth, lighter, the depth of its water
+/// standing on the bed (`hbed_`) when the run has it.
 fn kleefsman_gauges(s: &Samples, tag: &str) -> Vec<(&'static str, Chart)> {
     const STEMS: [&str; 4] = ["gauge_H1", "gauge_H2", "gauge_H3", "gauge_H4"];
     let Some(t) = s.column("t") else {
@@ -348,7 +349,7 @@ fn kleefsman_gauges(s: &Samples, tag: &str) -> Vec<(&'static str, Chart)> {
         .filter_map(|(&name, stem)| {
             let h = s.column(&format!("h_{name}"))?;
             let run = t.iter().copied().zip(h).collect();
-            let lines = vec![
+            let mut lines = vec![
                 Line::new(format!("{name}, this run"), run, RUN, Style::Line),
                 Line::new(
                     format!("{name}, Kleefsman et al. (2005)"),
@@ -357,6 +358,11 @@ fn kleefsman_gauges(s: &Samples, tag: &str) -> Vec<(&'static str, Chart)> {
                     Style::Markers,
                 ),
             ];
+            if let Some(bed) = s.column(&format!("hbed_{name}")) {
+                let bed = t.iter().copied().zip(bed).collect();
+                let label = format!("{name}, this run, water on the bed");
+                lines.insert(0, Line::new(label, bed, lighter(RUN), Style::Thin));
+            }
             let title = format!("Water height at {name}: {tag}");
             Some((stem, time_chart(title, "h (m)", lines, span)))
         })
