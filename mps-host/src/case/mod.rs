@@ -308,8 +308,8 @@ impl Case {
             let [z0, z1] = self.z_range(o.z, o.depth);
             let over = inside(o.x, o.x + o.width, o.y, o.y + o.height);
             n += usize::from(over && ((near(z0) && free(z0)) || (near(z1) && free(z1))));
-            covered[0] |= over && !free(z0) && z0 <= tol;
-            covered[1] |= over && !free(z1) && z1 >= depth - tol;
+            covered[0] |= over && z0 <= tol;
+            covered[1] |= over && z1 >= depth - tol;
         }
         let tank = inside(0.0, g.tank_width, 0.0, g.tank_height);
         let side = (near(0.0) && !covered[0]) || (near(depth) && !covered[1]);

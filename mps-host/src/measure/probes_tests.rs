@@ -297,44 +297,29 @@ output_interval = 0.01
 snapshot_interval = 0.01
 "#;
     let case = crate::case::Case::from_toml(text).unwrap();
-    let at = |x, y, z| case.wall_face_at(x, y, Some(z));
-    assert_eq!(
-        at(0.1, 0.1, 0.0),
-        Some(WallFace::AcrossZ),
-        "side wall z = 0"
-    );
-    assert_eq!(
-        at(0.1, 0.1, 0.1),
-        Some(WallFace::AcrossZ),
-        "side wall z = depth"
-    );
-    assert_eq!(
-        at(0.17, 0.01, 0.03),
-        Some(WallFace::AcrossZ),
-        "the box's end"
-    );
-    assert_eq!(
-        at(0.17, 0.01, 0.07),
-        Some(WallFace::AcrossZ),
-        "its other end"
-    );
-    assert_eq!(
-        at(0.17, 0.03, 0.05),
-        Some(WallFace::Line(-1.0, 0.0)),
-        "its top"
-    );
-    assert_eq!(
-        at(0.24, 0.01, 0.0),
-        None,
-        "an end against the side wall is no face"
-    );
-    assert_eq!(
-        at(0.24, 0.01, 0.05),
-        Some(WallFace::AcrossZ),
-        "its free end"
-    );
-    assert_eq!(at(0.0, 0.1, 0.0), None, "an edge: back wall and side wall");
-    assert_eq!(at(0.1, 0.1, 0.05), None, "in the water");
+    let across = Some(WallFace::AcrossZ);
+    let expected = [
+        ([0.1, 0.1, 0.0], across, "side wall z = 0"),
+        ([0.1, 0.1, 0.1], across, "side wall z = depth"),
+        ([0.17, 0.01, 0.03], across, "the box's end"),
+        ([0.17, 0.01, 0.07], across, "its other end"),
+        (
+            [0.17, 0.03, 0.05],
+            Some(WallFace::Line(-1.0, 0.0)),
+            "its top",
+        ),
+        (
+            [0.24, 0.01, 0.0],
+            None,
+            "an end against the side wall is no face",
+        ),
+        ([0.24, 0.01, 0.05], across, "its free end"),
+        ([0.0, 0.1, 0.0], None, "an edge: back wall and side wall"),
+        ([0.1, 0.1, 0.05], None, "in the water"),
+    ];
+    for ([x, y, z], face, what) in expected {
+        assert_eq!(case.wall_face_at(x, y, Some(z)), face, "{what}");
+    }
 }
 
 #[test]
