@@ -31,6 +31,11 @@ pub struct BenchRow {
     pub phase_ms: [f64; Phase::ALL.len()],
     /// Mean CG iterations per step.
     pub cg_iterations: f64,
+    /// Mean neighbour-list builds per step.
+    pub list_builds: f64,
+    /// Share of the wall rows those builds kept as they were
+    /// ([`mps_nostd::StepStats::rows_kept`]).
+    pub rows_kept: f64,
 }
 
 /// Runs `steps` steps of `case` refined to `l0` and times them.
@@ -63,7 +68,10 @@ fn timed<const D: usize>(
     exec: &Threads,
 ) -> Result<BenchRow> {
     let mut phase_s = [0.0f64; Phase::ALL.len()];
-    let mut cg = 0usize;
+    let (mut cg, mut builds, mut kept) = (0usize, 0usize, 0usize);
+    let walls = (0..s.len())
+        .filter(|&i| s.kind(i) == mps_nostd::Kind::Wall)
+        .count();
     let started = Instant::now();
     for _ in 0..steps {
         let mut last: Option<(usize, Instant)> = None;
@@ -76,6 +84,7 @@ fn timed<const D: usize>(
         };
         let st = exec.install(|| s.step_observed_on(exec, &mut observe))?;
         cg += st.cg_iterations;
+        (builds, kept) = (builds + st.list_builds, kept + st.rows_kept);
     }
     let wall = started.elapsed().as_secs_f64();
     let n = s.len();
@@ -88,6 +97,8 @@ fn timed<const D: usize>(
         ms_per_step: 1e3 * wall / steps as f64,
         phase_ms: phase_s.map(|t| 1e3 * t / steps as f64),
         cg_iterations: cg as f64 / steps as f64,
+        list_builds: builds as f64 / steps as f64,
+        rows_kept: kept as f64 / (builds * walls).max(1) as f64,
     })
 }
 
@@ -181,12 +192,12 @@ pub fn print_table(rows: &[BenchRow]) {
     for p in Phase::ALL {
         print!(" {} ms |", p.name());
     }
-    println!();
+    println!(" list builds/step | wall rows kept |");
     print!("|---|---|---|---|---|");
     for _ in Phase::ALL {
         print!("---|");
     }
-    println!();
+    println!("---|---|");
     for r in rows {
         print!(
             "| {} | {} | {:.3e} | {:.2} | {:.1} |",
@@ -195,6 +206,6 @@ pub fn print_table(rows: &[BenchRow]) {
         for t in r.phase_ms {
             print!(" {t:.2} |");
         }
-        println!();
+        println!(" {:.2} | {:.0} % |", r.list_builds, 100.0 * r.rows_kept);
     }
 }

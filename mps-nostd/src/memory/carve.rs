@@ -25,7 +25,8 @@ pub(crate) struct Fields<'a> {
 /// Particle-length vectors: the PPE's right-hand side `b`, the CG vectors and the
 /// solution `xs` (dense over the unknowns during the solve), which the other phases
 /// borrow as scratch (`u*` and the correction in `b`, `r`; collided velocities in `z`,
-/// `d`), and the inverse diagonal of the Jacobi preconditioner.
+/// `d`; the positions in cell order of the list build in `b`, `r`, `z`), and the
+/// inverse diagonal of the Jacobi preconditioner.
 pub(crate) struct Vectors<'a> {
     pub b: &'a mut [f64],
     pub r: &'a mut [f64],

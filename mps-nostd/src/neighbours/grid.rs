@@ -1,5 +1,7 @@
 //! The uniform grid of the neighbour search, in two or three dimensions.
 
+use crate::particles::Vec3;
+
 /// Marks a particle that is in no cell (retired, or a dummy not listed).
 pub const NO_CELL: u32 = u32::MAX;
 
@@ -97,5 +99,106 @@ impl Grid {
                 }
             }
         }
+    }
+
+    /// [`Grid::for_each_cell_around`] for the point `p` of cell `c`, leaving out the
+    /// cells whose nearest point lies beyond `radius` of `p` (with a margin of 1e-6 of a
+    /// cell, far above rounding): they hold no particle within `radius`, so a list
+    /// built over the rest is the same list. With cells as wide as the radius this
+    /// leaves out about a quarter of the 27 cells in 3D (a tenth of the 9 in 2D).
+    #[inline]
+    pub fn for_each_cell_within(&self, c: usize, p: Vec3, radius: f64, mut f: impl FnMut(usize)) {
+        let (nx, ny, nz) = (self.nx as isize, self.ny as isize, self.nz as isize);
+        let (cx, cy) = ((c % self.nx) as isize, (c / self.nx % self.ny) as isize);
+        let cz = (c / (self.nx * self.ny)) as isize;
+        let lo = [
+            self.origin[0] + cx as f64 * self.cell,
+            self.origin[1] + cy as f64 * self.cell,
+            self.origin_z + cz as f64 * self.cell,
+        ];
+        // The gap from p to the next cell down (index 0) and up (index 2) each axis.
+        let gaps = |a: usize| {
+            let below = p[a] - lo[a];
+            let above = lo[a] + self.cell - p[a];
+            [below * below, 0.0, above * above].map(|g| if g > 0.0 { g } else { 0.0 })
+        };
+        let (gx, gy) = (gaps(0), gaps(1));
+        let gz = if self.nz > 1 { gaps(2) } else { [0.0; 3] };
+        let reach = radius + 1e-6 * self.cell;
+        let reach2 = reach * reach;
+        for z in (cz - 1).max(0)..=(cz + 1).min(nz - 1) {
+            let dz = gz[(z - cz + 1) as usize];
+            for y in (cy - 1).max(0)..=(cy + 1).min(ny - 1) {
+                let dyz = dz + gy[(y - cy + 1) as usize];
+                for x in (cx - 1).max(0)..=(cx + 1).min(nx - 1) {
+                    if dyz + gx[(x - cx + 1) as usize] <= reach2 {
+                        f(((z * ny + y) * nx + x) as usize);
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The cells `for_each_cell_within` visits are those of `for_each_cell_around` in
+    /// the same order, less exactly the cells whose box lies beyond the radius.
+    #[test]
+    fn cells_within_are_the_cells_around_that_reach_the_radius() {
+        let grid = Grid::new([0.0, 0.0], [1.0, 1.0], 0.1).with_depth(0.0, 1.0);
+        let radius = 0.1;
+        let mut seed = 12345u64;
+        let mut next = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut skipped = 0;
+        for _ in 0..2000 {
+            let p = [
+                0.05 + 0.9 * next(),
+                0.05 + 0.9 * next(),
+                0.05 + 0.9 * next(),
+            ];
+            let c = grid.cell_of_point(p[0], p[1], p[2]).unwrap();
+            let (mut around, mut within) = (([0usize; 27], 0), ([0usize; 27], 0));
+            grid.for_each_cell_around(c, |k| {
+                around.0[around.1] = k;
+                around.1 += 1;
+            });
+            grid.for_each_cell_within(c, p, radius, |k| {
+                within.0[within.1] = k;
+                within.1 += 1;
+            });
+            let nearest2 = |k: usize| {
+                let ijk = [k % grid.nx, k / grid.nx % grid.ny, k / (grid.nx * grid.ny)];
+                let mut sum = 0.0;
+                for a in 0..3 {
+                    let lo = ijk[a] as f64 * grid.cell;
+                    let gap = (lo - p[a]).max(p[a] - lo - grid.cell).max(0.0);
+                    sum += gap * gap;
+                }
+                sum
+            };
+            let mut expected = ([0usize; 27], 0);
+            for &k in &around.0[..around.1] {
+                if nearest2(k) <= radius * radius * (1.0 + 1e-9) {
+                    expected.0[expected.1] = k;
+                    expected.1 += 1;
+                }
+            }
+            assert_eq!(
+                within.0[..within.1],
+                expected.0[..expected.1],
+                "point {p:?}"
+            );
+            skipped += 27 - within.1;
+        }
+        // About a quarter of the 27 cells (6.4 expected for uniform points).
+        assert!((5000..20000).contains(&skipped), "{skipped} of 54000");
     }
 }

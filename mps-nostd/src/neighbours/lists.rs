@@ -78,19 +78,41 @@ pub fn sort_into_cells(cell_of: &[u32], cell_start: &mut [u32], sorted: &mut [u3
     cell_start[0] = 0;
 }
 
+/// Copies the positions of the particles in cell order, `by_cell[a][k]` the coordinate
+/// `a` of particle `sorted[k]` (z only in 3D), so that a row's build reads the particles
+/// of a cell from consecutive memory. The copies are exact: the lists are the same.
+pub fn positions_by_cell<const D: usize>(
+    pts: &Points<D>,
+    sorted: &[u32],
+    by_cell: [&mut [f64]; 3],
+) {
+    let [xs, ys, zs] = by_cell;
+    for (k, &j) in sorted.iter().enumerate() {
+        let r = pts.at(j as usize);
+        (xs[k], ys[k]) = (r[0], r[1]);
+        if D == 3 {
+            zs[k] = r[2];
+        }
+    }
+}
+
 /// What the rows of the lists are built from.
-struct Sources<'s, const D: usize, W> {
+struct Sources<'s, const D: usize, W, K> {
     grid: &'s Grid,
     pts: &'s Points<'s, D>,
+    /// The positions of [`positions_by_cell`].
+    by_cell: [&'s [f64]; 3],
     cell_of: &'s [u32],
     cell_start: &'s [u32],
     sorted: &'s [u32],
     r2max: f64,
     r2near: f64,
     wants_list: W,
+    /// A row that is still current and is left as it is.
+    keeps: K,
 }
 
-impl<const D: usize, W: Fn(usize) -> bool> Sources<'_, D, W> {
+impl<const D: usize, W: Fn(usize) -> bool, K: Fn(usize) -> bool> Sources<'_, D, W, K> {
     /// Fills `row` (its `width` slots) with the neighbours of `i` if it wants a list:
     /// near ones from the front, far ones from the back, then the far ones moved behind
     /// the near ones in visiting order. Returns `(count, near)`; a count above the width
@@ -102,29 +124,36 @@ impl<const D: usize, W: Fn(usize) -> bool> Sources<'_, D, W> {
         }
         let width = row.len();
         let (mut near, mut far) = (0usize, 0usize);
-        self.grid.for_each_cell_around(c as usize, |cell| {
-            let range = self.cell_start[cell] as usize..self.cell_start[cell + 1] as usize;
-            for &j in &self.sorted[range] {
-                if j as usize == i {
-                    continue;
+        let ri = self.pts.at(i);
+        let [xs, ys, zs] = self.by_cell;
+        let radius = libm::sqrt(self.r2max);
+        self.grid
+            .for_each_cell_within(c as usize, ri, radius, |cell| {
+                let range = self.cell_start[cell] as usize..self.cell_start[cell + 1] as usize;
+                for k in range {
+                    let j = self.sorted[k];
+                    if j as usize == i {
+                        continue;
+                    }
+                    // r_j - r_i, the bits of `Points::offset`.
+                    let dz = if D == 3 { zs[k] - ri[2] } else { 0.0 };
+                    let d = [xs[k] - ri[0], ys[k] - ri[1], dz];
+                    let r2 = dot::<D>(&d, &d);
+                    if r2 >= self.r2max {
+                        continue;
+                    }
+                    let is_near = r2 < self.r2near;
+                    if near + far < width {
+                        let slot = if is_near { near } else { width - 1 - far };
+                        row[slot] = j;
+                    }
+                    if is_near {
+                        near += 1;
+                    } else {
+                        far += 1;
+                    }
                 }
-                let d = self.pts.offset(i, j as usize);
-                let r2 = dot::<D>(&d, &d);
-                if r2 >= self.r2max {
-                    continue;
-                }
-                let is_near = r2 < self.r2near;
-                if near + far < width {
-                    let slot = if is_near { near } else { width - 1 - far };
-                    row[slot] = j;
-                }
-                if is_near {
-                    near += 1;
-                } else {
-                    far += 1;
-                }
-            }
-        });
+            });
         let count = near + far;
         if count <= width {
             row[width - far..].reverse();
@@ -146,17 +175,20 @@ struct Rows<'r> {
 /// Fills `rows` block by block of [`BLOCK`] particles, halves of whole blocks handed to
 /// `exec.join`; returns the first particle (in index order) whose list overflowed, with
 /// the count it needed.
-fn fill_rows<const D: usize, W: Fn(usize) -> bool + Sync>(
+fn fill_rows<const D: usize, W: Fn(usize) -> bool + Sync, K: Fn(usize) -> bool + Sync>(
     exec: &dyn Executor,
     rows: Rows<'_>,
     width: usize,
-    src: &Sources<'_, D, W>,
+    src: &Sources<'_, D, W, K>,
 ) -> Option<(usize, usize)> {
     let n = rows.count.len();
     if n <= BLOCK {
         let mut first_overflow = None;
         for k in 0..n {
             let i = rows.first + k;
+            if (src.keeps)(i) {
+                continue;
+            }
             let (count, near) = src.fill_row(i, &mut rows.index[k * width..(k + 1) * width]);
             if count > width && first_overflow.is_none() {
                 first_overflow = Some((i, count));
@@ -202,18 +234,20 @@ fn fill_rows<const D: usize, W: Fn(usize) -> bool + Sync>(
 /// visit only those. Each particle's row is its own, so the particles are filled in
 /// blocks on `exec`'s threads with the same lists as on one.
 ///
+/// `by_cell` holds the positions in cell order ([`positions_by_cell`]). The rows with
+/// `keeps(i)` are left as they are (rows the caller knows to be current).
+///
 /// Returns [`Error::Capacity`] naming the neighbours per particle if one list would
 /// overflow, with the count the first such particle (in index order) needed.
 #[allow(clippy::too_many_arguments)]
 pub fn build_lists<const D: usize>(
     exec: &dyn Executor,
     grid: &Grid,
-    pts: &Points<D>,
-    cell_of: &[u32],
-    cell_start: &[u32],
-    sorted: &[u32],
+    (pts, by_cell): (&Points<D>, [&[f64]; 3]),
+    (cell_of, cell_start, sorted): (&[u32], &[u32], &[u32]),
     radius: f64,
     wants_list: impl Fn(usize) -> bool + Sync,
+    keeps: impl Fn(usize) -> bool + Sync,
     lists: &mut NeighbourLists<'_>,
 ) -> Result<(), Error> {
     let n = cell_of.len();
@@ -221,12 +255,14 @@ pub fn build_lists<const D: usize>(
     let src = Sources {
         grid,
         pts,
+        by_cell,
         cell_of,
         cell_start,
         sorted,
         r2max: radius * radius,
         r2near: lists.near_radius * lists.near_radius,
         wants_list,
+        keeps,
     };
     let rows = Rows {
         first: 0,

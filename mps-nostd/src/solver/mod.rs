@@ -74,6 +74,10 @@ pub struct StepStats {
     pub pinned: usize,
     /// Neighbour-list rebuilds during the step.
     pub list_builds: usize,
+    /// Rows those rebuilds kept as they were: wall particles in no motion whose rows
+    /// held no moving particle and that none has come within the list radius of, so a
+    /// full build would give the same rows.
+    pub rows_kept: usize,
     /// Coarse unknowns of the deflation (0 with Jacobi, or when it could not be built).
     pub coarse: usize,
     /// Why the deflation could not be built this step, when it could not: CG then ran
@@ -103,6 +107,10 @@ pub struct Solver<'a, const D: usize = 2> {
     steps: u64,
     prepared: bool,
     lists_valid: bool,
+    /// The rows in the lists and the cells' moving marks are from the same build
+    /// ([`crate::neighbours::lists::mark_moving_cells`]); clear before the first build,
+    /// after a restore and during a build.
+    rows_known: bool,
     /// Upper bound on how far any particle moved since the lists were built.
     moved: f64,
     retired: usize,
@@ -169,6 +177,7 @@ impl<'a, const D: usize> Solver<'a, D> {
             steps: 0,
             prepared: false,
             lists_valid: false,
+            rows_known: false,
             moved: 0.0,
             retired: 0,
             walls_removed: 0,

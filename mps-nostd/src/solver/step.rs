@@ -91,17 +91,17 @@ impl<const D: usize> Solver<'_, D> {
         self.move_walls(dt);
 
         observe(Phase::Neighbours);
-        stats.list_builds += self.ensure_lists(exec)?;
+        self.refresh_lists(exec, &mut stats)?;
         self.start_of_step(exec);
         observe(Phase::Explicit);
         self.viscosity_and_gravity(dt, exec);
         observe(Phase::Neighbours);
-        stats.list_builds += self.ensure_lists(exec)?;
+        self.refresh_lists(exec, &mut stats)?;
         if let Some(collision) = self.params.collision {
             observe(Phase::Collision);
             self.collide(collision, dt, exec);
             observe(Phase::Neighbours);
-            stats.list_builds += self.ensure_lists(exec)?;
+            self.refresh_lists(exec, &mut stats)?;
         }
 
         observe(Phase::NumberDensity);

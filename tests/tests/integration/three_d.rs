@@ -12,6 +12,7 @@ use mps_nostd::models::gradient::{self, GradientModel};
 use mps_nostd::models::kernel::KernelConstants;
 
 use mps_nostd::particles::{boxes, Vec3, View};
+use mps_nostd::{AfterMotion, Motion};
 use mps_nostd::{Capacity, Error, GradientVariant, Kind, Param, Params, Preconditioner, Solver};
 
 pub(super) type Sink<'s> = dyn FnMut(Kind, Vec3) -> Result<(), Error> + 's;
@@ -127,6 +128,57 @@ fn grid_lists_equal_brute_force_in_3d() {
             listed.sort_unstable();
             assert_eq!(listed, brute, "particle {i}");
         }
+    });
+}
+
+/// The list build keeps the rows of still wall particles that no moving particle came
+/// near, and they are the rows a full build gives: a 3D dam break in a tall tank, stepped
+/// beside the same run with an unused wall motion defined (with motions every row is
+/// built), row for row and to the same bits, while most wall rows are kept.
+#[test]
+fn kept_wall_rows_are_the_rows_a_full_build_gives() {
+    let l0 = 0.01;
+    let layers = TankLayers::filling(2, 3.1 * l0, l0);
+    let out = (layers.total() as f64 + 1.0) * l0;
+    let tank = [0.25, 0.25, 0.04];
+    let max = [tank[0] + out, tank[1] + 0.05, tank[2] + out];
+    let mut p = params_3d(l0, 1e-3, [-out; 3], max);
+    p.adaptive_dt = true;
+    let mut full = p;
+    full.motions[0] = Some(Motion {
+        start: 10.0,
+        end: 11.0,
+        velocity: [0.0, 1.0],
+        after: AfterMotion::Hold,
+    });
+    let column = [0.08, 0.12, tank[2]];
+    let build =
+        |sink: &mut Sink| boxes::dam_break(column, tank, l0, layers, &mut |k, r| sink(k, r));
+    with_solver(p, build, |a| {
+        with_solver(full, build, |b| {
+            let (mut kept, mut kept_full, mut builds) = (0, 0, 0);
+            for step in 0..120 {
+                let (sa, sb) = (a.step().unwrap(), b.step().unwrap());
+                (kept, kept_full) = (kept + sa.rows_kept, kept_full + sb.rows_kept);
+                builds += sa.list_builds;
+                assert_eq!(a.digest(), b.digest(), "step {step}");
+                let (la, lb) = (a.neighbour_lists(), b.neighbour_lists());
+                for i in 0..a.len() {
+                    assert_eq!(la.of(i), lb.of(i), "row {i} at step {step}");
+                    assert_eq!(la.near[i], lb.near[i], "row {i} at step {step}");
+                }
+            }
+            let walls = (0..a.len()).filter(|&i| a.kind(i) == Kind::Wall).count();
+            eprintln!(
+                "{builds} builds kept {kept} of {} wall rows",
+                builds * walls
+            );
+            assert_eq!(kept_full, 0);
+            assert!(
+                builds > 10 && kept > builds * walls / 2,
+                "{kept} of {builds} x {walls}"
+            );
+        })
     });
 }
 

@@ -140,6 +140,7 @@ impl<const D: usize> Solver<'_, D> {
     /// does not match. After an error the solver holds no particles and is not
     /// prepared (a `step` is then an [`Error::State`]); restore again or build anew.
     pub fn restore_state(&mut self, words: &mut impl Iterator<Item = u64>) -> Result<(), Error> {
+        self.rows_known = false;
         let result = self.restore_inner(words);
         if result.is_err() {
             self.n = 0;
@@ -234,6 +235,9 @@ impl<const D: usize> Solver<'_, D> {
         if r.words.next().is_some() {
             return Err(Error::Checkpoint(Refused::TrailingWords));
         }
+        // The saved rows are those of the saved build, so the next build may keep the
+        // still ones as the saving run would have.
+        self.rows_known = self.lists_valid;
         Ok(())
     }
 }
