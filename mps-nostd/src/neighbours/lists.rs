@@ -2,8 +2,9 @@
 //!
 //! Particles are put into cells by a counting sort (stable in particle index), and each
 //! particle's list is filled by visiting the 3 x 3 (2D) or 3 x 3 x 3 (3D) cells around
-//! its own in a fixed order (x fastest, then y, then z):
-//! the lists, and so every sum over them, are the same on every run and target.
+//! its own in a fixed order (x fastest, then y, then z; the cells beyond the radius
+//! left out): the lists, and so every sum over them, are the same on every run and
+//! target.
 
 use super::grid::{Grid, NO_CELL};
 use crate::error::{Error, Resource};
@@ -105,6 +106,7 @@ struct Sources<'s, const D: usize, W, K> {
     cell_of: &'s [u32],
     cell_start: &'s [u32],
     sorted: &'s [u32],
+    radius: f64,
     r2max: f64,
     r2near: f64,
     wants_list: W,
@@ -126,9 +128,8 @@ impl<const D: usize, W: Fn(usize) -> bool, K: Fn(usize) -> bool> Sources<'_, D, 
         let (mut near, mut far) = (0usize, 0usize);
         let ri = self.pts.at(i);
         let [xs, ys, zs] = self.by_cell;
-        let radius = libm::sqrt(self.r2max);
         self.grid
-            .for_each_cell_within(c as usize, ri, radius, |cell| {
+            .for_each_cell_within(c as usize, ri, self.radius, |cell| {
                 let range = self.cell_start[cell] as usize..self.cell_start[cell + 1] as usize;
                 for k in range {
                     let j = self.sorted[k];
@@ -259,6 +260,7 @@ pub fn build_lists<const D: usize>(
         cell_of,
         cell_start,
         sorted,
+        radius,
         r2max: radius * radius,
         r2near: lists.near_radius * lists.near_radius,
         wants_list,
