@@ -162,6 +162,11 @@ pub fn neighbour_min<const D: usize>(
         if !model.carries(view.kind[j]) {
             continue;
         }
+        // Without a wall side a neighbour's pressure is its own: the distance is
+        // needed only for a pressure below the least so far.
+        if side.is_none() && view.p[j] >= pmin {
+            continue;
+        }
         let d = pts.offset_from(&ri, j);
         let pj = model.pressure_of(view, side, i, j, (d[0], d[1]));
         if dot::<D>(&d, &d) < re2 && pj < pmin {
