@@ -84,28 +84,13 @@ impl Grid {
         }
     }
 
-    /// Calls `f(cell)` for cell `c` and each cell around it inside the grid (3 x 3 in
-    /// 2D, 3 x 3 x 3 in 3D), x fastest, then y, then z: the fixed order of every
-    /// neighbour list.
-    #[inline]
-    pub fn for_each_cell_around(&self, c: usize, mut f: impl FnMut(usize)) {
-        let (nx, ny, nz) = (self.nx as isize, self.ny as isize, self.nz as isize);
-        let (cx, cy) = ((c % self.nx) as isize, (c / self.nx % self.ny) as isize);
-        let cz = (c / (self.nx * self.ny)) as isize;
-        for z in (cz - 1).max(0)..=(cz + 1).min(nz - 1) {
-            for y in (cy - 1).max(0)..=(cy + 1).min(ny - 1) {
-                for x in (cx - 1).max(0)..=(cx + 1).min(nx - 1) {
-                    f(((z * ny + y) * nx + x) as usize);
-                }
-            }
-        }
-    }
-
-    /// [`Grid::for_each_cell_around`] for the point `p` of cell `c`, leaving out the
-    /// cells whose nearest point lies beyond `radius` of `p` (with a margin of 1e-6 of a
-    /// cell, far above rounding): they hold no particle within `radius`, so a list
-    /// built over the rest is the same list. With cells as wide as the radius this
-    /// leaves out about a quarter of the 27 cells in 3D (a tenth of the 9 in 2D).
+    /// Calls `f(cell)` for cell `c` of the point `p` and each cell around it inside the
+    /// grid (3 x 3 in 2D, 3 x 3 x 3 in 3D), x fastest, then y, then z: the fixed order
+    /// of every neighbour list. Cells whose nearest point lies beyond `radius` of `p`
+    /// (with a margin of 1e-6 of a cell, far above rounding) are left out: they hold no
+    /// particle within `radius`, so a list built over the rest is the same list. With
+    /// cells as wide as the radius this leaves out about a quarter of the 27 cells in
+    /// 3D (a tenth of the 9 in 2D).
     #[inline]
     pub fn for_each_cell_within(&self, c: usize, p: Vec3, radius: f64, mut f: impl FnMut(usize)) {
         let (nx, ny, nz) = (self.nx as isize, self.ny as isize, self.nz as isize);
@@ -144,8 +129,8 @@ impl Grid {
 mod tests {
     use super::*;
 
-    /// The cells `for_each_cell_within` visits are those of `for_each_cell_around` in
-    /// the same order, less exactly the cells whose box lies beyond the radius.
+    /// The cells `for_each_cell_within` visits are the 27 around the point's cell in
+    /// x-fastest order, less exactly the cells whose box lies beyond the radius.
     #[test]
     fn cells_within_are_the_cells_around_that_reach_the_radius() {
         let grid = Grid::new([0.0, 0.0], [1.0, 1.0], 0.1).with_depth(0.0, 1.0);
@@ -159,17 +144,21 @@ mod tests {
         };
         let mut skipped = 0;
         for _ in 0..2000 {
-            let p = [
-                0.05 + 0.9 * next(),
-                0.05 + 0.9 * next(),
-                0.05 + 0.9 * next(),
-            ];
+            // Inside the cells 1..=8 of each axis, so all 27 cells around exist.
+            let p = [0.1 + 0.8 * next(), 0.1 + 0.8 * next(), 0.1 + 0.8 * next()];
             let c = grid.cell_of_point(p[0], p[1], p[2]).unwrap();
-            let (mut around, mut within) = (([0usize; 27], 0), ([0usize; 27], 0));
-            grid.for_each_cell_around(c, |k| {
-                around.0[around.1] = k;
-                around.1 += 1;
-            });
+            let ijk = [c % grid.nx, c / grid.nx % grid.ny, c / (grid.nx * grid.ny)];
+            let mut around = ([0usize; 27], 0);
+            for k in 0..27 {
+                let [x, y, z] = [
+                    ijk[0] + k % 3 - 1,
+                    ijk[1] + k / 3 % 3 - 1,
+                    ijk[2] + k / 9 - 1,
+                ];
+                around.0[k] = (z * grid.ny + y) * grid.nx + x;
+            }
+            around.1 = 27;
+            let mut within = ([0usize; 27], 0);
             grid.for_each_cell_within(c, p, radius, |k| {
                 within.0[within.1] = k;
                 within.1 += 1;

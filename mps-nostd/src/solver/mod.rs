@@ -107,9 +107,9 @@ pub struct Solver<'a, const D: usize = 2> {
     steps: u64,
     prepared: bool,
     lists_valid: bool,
-    /// The rows in the lists and the cells' moving marks are from the same build
-    /// ([`crate::neighbours::lists::mark_moving_cells`]); clear before the first build,
-    /// after a restore and during a build.
+    /// The rows in the lists are those of a completed build (or of the build a restored
+    /// checkpoint saved), so the next build may keep the rows of still particles
+    /// (`Solver::ensure_lists`); clear before the first build and during a build.
     rows_known: bool,
     /// Upper bound on how far any particle moved since the lists were built.
     moved: f64,
