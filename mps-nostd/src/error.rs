@@ -16,6 +16,8 @@ pub enum Resource {
     F64Words,
     /// Words of the `u32` arena handed to [`crate::Solver::new`].
     U32Words,
+    /// Coarse slots per particle of the deflation ([`crate::Capacity::coarse`]).
+    CoarseSlots,
 }
 
 impl Resource {
@@ -27,6 +29,7 @@ impl Resource {
             Resource::Cells => "grid cells",
             Resource::F64Words => "f64 arena words",
             Resource::U32Words => "u32 arena words",
+            Resource::CoarseSlots => "coarse slots per particle of the deflation",
         }
     }
 }

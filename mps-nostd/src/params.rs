@@ -293,8 +293,8 @@ impl Params {
     }
 
     /// What 3D runs refuse: mirror walls (eq. 16 is built on 2D lines), extrapolated
-    /// wall pressure (its wall normal is 2D), the deflation (its coarse space is the 2D
-    /// cell grid); and a z extent that is not finite and ordered.
+    /// wall pressure (its wall normal is 2D); and a z extent that is not finite and
+    /// ordered.
     fn validate_3d(&self) -> Result<(), Error> {
         let [z0, z1] = self.depth.unwrap_or([0.0, 0.0]);
         range(Param::DomainMinZ, z0, -FAR, z1)?;
@@ -310,10 +310,6 @@ impl Params {
         refuse(
             Param::WallPressure,
             self.wall_pressure == WallPressure::Extrapolated,
-        )?;
-        refuse(
-            Param::Preconditioner,
-            self.preconditioner == Preconditioner::Deflation,
         )
     }
 

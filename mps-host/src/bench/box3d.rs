@@ -9,7 +9,7 @@ use crate::run::Arenas;
 use anyhow::{bail, Result};
 use mps_nostd::geometry::TankLayers;
 use mps_nostd::particles::{boxes, Vec3};
-use mps_nostd::{Capacity, Error, Kind, Params, Preconditioner, Solver, WallPressure};
+use mps_nostd::{Capacity, Error, Kind, Params, Solver, WallPressure};
 
 /// Where a builder puts each particle.
 type Sink<'s> = dyn FnMut(Kind, Vec3) -> Result<(), Error> + 's;
@@ -33,7 +33,7 @@ impl BoxCase {
 }
 
 /// The 3D parameters and the particles of `c` (already refined) made `depth` deep: its
-/// one column across the whole depth in its tank, Jacobi CG (the deflation is 2D).
+/// one column across the whole depth in its tank, the case's own preconditioner.
 fn box_of(c: &Case, depth: f64) -> Result<(Params, BoxCase)> {
     let g = &c.geometry;
     let plain = g.columns.len() == 1 && g.gate.is_none() && g.bed_depth == 0.0;
@@ -52,7 +52,6 @@ fn box_of(c: &Case, depth: f64) -> Result<(Params, BoxCase)> {
     }
     let margin = -p.domain_min[0];
     p.depth = Some([-margin, depth + margin]);
-    p.preconditioner = Preconditioner::Jacobi;
     let case = BoxCase {
         column: g.columns[0].clone(),
         tank: [g.tank_width, g.tank_height, depth],

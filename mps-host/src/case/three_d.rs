@@ -6,7 +6,7 @@
 
 use super::range::{num, positive, within};
 use super::surfaces::{inside_nodes, ranges_of, Solids3};
-use super::{Boundary, Case, Precond, WallPressureSpec};
+use super::{Boundary, Case, WallPressureSpec};
 use anyhow::{bail, Result};
 use mps_nostd::geometry::lattice_count;
 use mps_nostd::particles::boxes::{self, BoxSolid};
@@ -157,8 +157,8 @@ impl Case {
     }
 
     /// Every key of the other dimension is refused, naming it: in 2D the z keys; in 3D
-    /// the polygons, mirror walls, a `.prof` start, extrapolated walls and the
-    /// deflation. In 3D the z keys are checked against the tank's depth.
+    /// the polygons, mirror walls, a `.prof` start and extrapolated walls. In 3D the z
+    /// keys are checked against the tank's depth.
     pub(super) fn validate_dimension(&self) -> Result<()> {
         if !self.is_3d() {
             return match self.first_3d_key() {
@@ -185,11 +185,6 @@ impl Case {
             Some((
                 "model.wall_pressure",
                 "the extrapolation's wall normal is 2D; use \"solved\"",
-            ))
-        } else if self.solver.preconditioner == Precond::Deflation {
-            Some((
-                "solver.preconditioner",
-                "the deflation's coarse space is the 2D cell grid; set it to \"jacobi\"",
             ))
         } else {
             None

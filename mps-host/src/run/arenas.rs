@@ -104,6 +104,7 @@ mod tests {
             neighbours: 96,
             cells: 50_000_000,
             dimension: 2,
+            coarse: true,
         };
         let e = check_memory(&capacity, 8_000_000_000)
             .unwrap_err()
@@ -118,6 +119,7 @@ mod tests {
             neighbours: 96,
             cells: 10,
             dimension: 2,
+            coarse: true,
         };
         assert!(check_memory(&forged, u64::MAX).is_err());
         assert!(Arenas::allocate(forged, u64::MAX).is_err());

@@ -66,13 +66,14 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
 
 /// Solves `A x = b` (all slices of the `m` unknowns) from the given `x` (warm start) to a
 /// relative residual `tol` in at most `max_iter` iterations, with the Jacobi
-/// preconditioner, deflated by `coarse` when it is given (and was set up for `a`).
-pub fn solve(
+/// preconditioner, deflated by `coarse` (of a `D`-dimensional grid) when it is given
+/// (and was set up for `a`).
+pub fn solve<const D: usize>(
     a: &Upper,
     b: &[f64],
     x: &mut [f64],
     w: &mut Work,
-    mut coarse: Option<&mut CoarseSpace>,
+    mut coarse: Option<&mut CoarseSpace<D>>,
     tol: f64,
     max_iter: usize,
 ) -> Report {

@@ -82,12 +82,10 @@ pub(crate) fn carve<'a>(
 ) -> Buffers<'a> {
     let np = capacity.particles;
     let nk = np * capacity.neighbours;
-    // The 3D fields, and the 2D coarse space: what the other dimension leaves empty.
-    let (n3, n2, c2) = if capacity.three_d() {
-        (np, 0, 0)
-    } else {
-        (0, np, capacity.cells)
-    };
+    // The 3D fields and the coarse space: what a 2D or Jacobi solver leaves empty.
+    let n3 = if capacity.three_d() { np } else { 0 };
+    let slots = np * capacity.coarse_slots();
+    let c2 = if capacity.coarse { capacity.cells } else { 0 };
     let (mut f, mut w) = (f64s, u32s);
     let (x, y, u, v, p, nd) = (
         take(&mut f, np),
@@ -116,7 +114,7 @@ pub(crate) fn carve<'a>(
         xs,
     };
     let (az, band) = (
-        take(&mut f, 9 * n2),
+        take(&mut f, slots),
         take(&mut f, capacity.coarse_f64_words()),
     );
     let (band, g) = band.split_at_mut(band.len() - band.len().min(c2 + 1));
@@ -140,7 +138,7 @@ pub(crate) fn carve<'a>(
         sorted,
         cell_start: take(&mut w, grid.cells() + 1),
     };
-    let nb = take(&mut w, 9 * n2);
+    let nb = take(&mut w, slots);
     let ppe = PpeBuffers {
         diag,
         val,

@@ -3,30 +3,29 @@
 //! The caller hands the solver two arenas, `&mut [f64]` and `&mut [u32]` (smoltcp
 //! style: statics on a microcontroller, `Vec`s sized once on a host). The solver splits
 //! them into its fields and never asks for more. With `N` particle slots, `K` neighbour
-//! slots per particle and `C` grid cells the sizes are, in 2D,
+//! slots per particle, `C` grid cells and, with the deflation's coarse space, `S` coarse
+//! slots per particle (9 in 2D, 27 in 3D; 0 without it) the sizes are
 //!
 //! ```text
-//! f64 words = N * (F64_PER_PARTICLE + K) + C * (isqrt(C) + 2) + C + 1
-//! u32 words = N * (U32_PER_PARTICLE + K) + ceil(N K / 2) + N + 1 + 2 C + 1
+//! f64 words = N * (F + K + S) + [coarse] (B(C) + C + 1)
+//! u32 words = N * (U + K + S) + ceil(N K / 2) + N + 1 + C + 1 + [coarse] C
 //! bytes     = 8 * f64 words + 4 * u32 words
 //! ```
 //!
-//! The f64 terms are the particle fields, CG vectors and PPE slot values, then the
-//! banded coarse matrix of the deflation ([`crate::linalg::deflation`]) and its coarse
-//! vector. The u32 terms are kinds, flags, grid sort, lists and the coarse neighbours,
-//! then the columns and row starts of the compressed PPE
-//! ([`crate::pressure::assembly::assemble_upper`]), then the cell starts and the
-//! active-cell numbering. In 3D the particles carry `z` and `w` and there is no coarse
-//! space (the deflation is two-dimensional; 3D runs use Jacobi):
-//!
-//! ```text
-//! f64 words = N * (F64_PER_PARTICLE_3D + K)
-//! u32 words = N * (U32_PER_PARTICLE_3D + K) + ceil(N K / 2) + N + 1 + C + 1
-//! ```
+//! with `F` = [`F64_PER_PARTICLE`] (2D) or [`F64_PER_PARTICLE_3D`], `U` =
+//! [`U32_PER_PARTICLE`], and the band `B(C)` = `C (isqrt(C) + 2)` in 2D and `C
+//! (isqrt(C q) + q + 2)`, `q = icbrt(C)`, in 3D ([`deflation::band_words`],
+//! [`deflation::band_words_3d`]). The f64 terms are the particle fields, CG vectors and
+//! PPE slot values, the coarse values `AZ`, then the banded coarse matrix of the
+//! deflation ([`crate::linalg::deflation`]) and its coarse vector. The u32 terms are
+//! kinds, flags, grid sort, lists and the coarse neighbours, then the columns and row
+//! starts of the compressed PPE ([`crate::pressure::assembly::assemble_upper`]), then
+//! the cell starts and the active-cell numbering.
 //!
 //! `carve` (in `memory/carve.rs`) is the one place that splits the arenas.
 
 use crate::error::{Error, Resource};
+use crate::linalg::cg::Preconditioner;
 use crate::linalg::deflation;
 use crate::params::Params;
 
@@ -34,19 +33,16 @@ mod carve;
 
 pub(crate) use carve::{carve, Fields, PpeBuffers, Sort, Vectors};
 
-/// `f64` words per particle slot besides the neighbour row: x, y, u, v, p, n, the CG
-/// vectors (b, r, z, d, q, the inverse diagonal, the solution), the PPE diagonal and
-/// the 9 values of `AZ` of the deflation.
-pub const F64_PER_PARTICLE: usize = 23;
-/// `u32` words per particle slot besides the neighbour row: kind, flags, cell, sorted
-/// index, neighbour count, near-neighbour count, unknown list, two work lists of the
-/// cluster search, and the 9 coarse neighbours of the deflation.
-pub const U32_PER_PARTICLE: usize = 18;
-/// `f64` words per particle slot in 3D: those of 2D without the deflation's 9, with `z`
-/// and `w`.
-pub const F64_PER_PARTICLE_3D: usize = F64_PER_PARTICLE - 9 + 2;
-/// `u32` words per particle slot in 3D: those of 2D without the 9 coarse neighbours.
-pub const U32_PER_PARTICLE_3D: usize = U32_PER_PARTICLE - 9;
+/// `f64` words per particle slot in 2D besides the neighbour row and the coarse slots:
+/// x, y, u, v, p, n, the CG vectors (b, r, z, d, q, the inverse diagonal, the
+/// solution) and the PPE diagonal.
+pub const F64_PER_PARTICLE: usize = 14;
+/// `u32` words per particle slot besides the neighbour row and the coarse slots: kind,
+/// flags, cell, sorted index, neighbour count, near-neighbour count, unknown list and
+/// two work lists of the cluster search.
+pub const U32_PER_PARTICLE: usize = 9;
+/// `f64` words per particle slot in 3D: those of 2D with `z` and `w`.
+pub const F64_PER_PARTICLE_3D: usize = F64_PER_PARTICLE + 2;
 
 /// The bytes of [`Capacity::bytes`] by what they hold.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -55,10 +51,11 @@ pub struct MemoryTerms {
     pub particles: usize,
     /// Neighbour rows and the compressed PPE: `12 N K + 4 ceil(N K / 2)`.
     pub neighbour_lists: usize,
-    /// The banded coarse matrix of the deflation: `8 C (isqrt(C) + 2)`, which grows as
-    /// `C^1.5` with the grid.
+    /// The banded coarse matrix of the deflation: `8 B(C)`, which grows as `C^1.5` with
+    /// a 2D grid and `C^(5/3)` with a 3D one (0 without the coarse space).
     pub coarse_band: usize,
-    /// Cell starts, active-cell numbering and the coarse vector: `16 C + 8`.
+    /// Cell starts, and with the coarse space the active-cell numbering and the coarse
+    /// vector: `4 C` or `16 C + 8`.
     pub grid: usize,
 }
 
@@ -97,6 +94,9 @@ pub struct Capacity {
     pub cells: usize,
     /// Space dimensions, 2 or 3 (the `D` of the [`crate::Solver`] the arenas are for).
     pub dimension: usize,
+    /// Whether the arenas hold the deflation's coarse space (the
+    /// [`crate::Preconditioner::Deflation`] needs it; Jacobi does not).
+    pub coarse: bool,
 }
 
 impl Capacity {
@@ -105,27 +105,54 @@ impl Capacity {
         self.dimension == 3
     }
 
-    /// `f64` and `u32` words per particle slot besides the neighbour row.
+    /// `f64` and `u32` words per particle slot besides the neighbour row and the coarse
+    /// slots.
     const fn per_particle(&self) -> (usize, usize) {
         if self.three_d() {
-            (F64_PER_PARTICLE_3D, U32_PER_PARTICLE_3D)
+            (F64_PER_PARTICLE_3D, U32_PER_PARTICLE)
         } else {
             (F64_PER_PARTICLE, U32_PER_PARTICLE)
         }
     }
 
-    /// Words of the coarse space's `f64` band and vector (none in 3D).
-    pub(crate) const fn coarse_f64_words(&self) -> usize {
-        if self.three_d() {
-            0
+    /// Coarse slots per particle: [`deflation::slots`] of the dimension with the coarse
+    /// space, 0 without.
+    pub const fn coarse_slots(&self) -> usize {
+        if self.coarse {
+            deflation::slots(self.dimension)
         } else {
-            deflation::band_words(self.cells) + self.cells + 1
+            0
+        }
+    }
+
+    /// Words of the coarse space's band (saturating: [`Capacity::terms`] is the checked
+    /// count).
+    const fn band_words(&self) -> usize {
+        if !self.coarse {
+            0
+        } else if self.three_d() {
+            match deflation::band_words_3d(self.cells) {
+                Some(b) => b,
+                None => usize::MAX,
+            }
+        } else {
+            deflation::band_words(self.cells)
+        }
+    }
+
+    /// Words of the coarse space's `f64` band and vector.
+    pub(crate) const fn coarse_f64_words(&self) -> usize {
+        if self.coarse {
+            self.band_words().saturating_add(self.cells + 1)
+        } else {
+            0
         }
     }
 
     /// Words of the `f64` arena.
     pub const fn f64_words(&self) -> usize {
-        self.particles * (self.per_particle().0 + self.neighbours) + self.coarse_f64_words()
+        let per = self.per_particle().0 + self.neighbours + self.coarse_slots();
+        self.particles * per + self.coarse_f64_words()
     }
 
     /// Column slots of the compressed PPE: half of all neighbour slots, rounded up.
@@ -135,8 +162,8 @@ impl Capacity {
 
     /// Words of the `u32` arena.
     pub const fn u32_words(&self) -> usize {
-        let active = if self.three_d() { 0 } else { self.cells };
-        self.particles * (self.per_particle().1 + self.neighbours)
+        let active = if self.coarse { self.cells } else { 0 };
+        self.particles * (self.per_particle().1 + self.neighbours + self.coarse_slots())
             + self.ppe_columns()
             + self.particles
             + 1
@@ -155,18 +182,24 @@ impl Capacity {
     pub fn terms(&self) -> Option<MemoryTerms> {
         let (p, k, c) = (self.particles, self.neighbours, self.cells);
         let (f, u) = self.per_particle();
+        let s = self.coarse_slots();
         let pk = p.checked_mul(k)?;
-        let per_particle = p.checked_mul(8 * f + 4 * u + 4)?.checked_add(8)?;
+        let per_particle = p
+            .checked_mul(8 * (f + s) + 4 * (u + s) + 4)?
+            .checked_add(8)?;
         let lists = pk
             .checked_mul(12)?
             .checked_add(pk.div_ceil(2).checked_mul(4)?)?;
-        let (band, grid) = if self.three_d() {
-            (0, c.checked_mul(4)?)
-        } else {
-            let band = c
-                .checked_mul(deflation::isqrt(c).checked_add(2)?)?
-                .checked_mul(8)?;
-            (band, c.checked_mul(16)?.checked_add(8)?)
+        let (band, grid) = match (self.coarse, self.three_d()) {
+            (false, _) => (0, c.checked_mul(4)?),
+            (true, three_d) => {
+                let words = if three_d {
+                    deflation::band_words_3d(c)?
+                } else {
+                    c.checked_mul(deflation::isqrt(c).checked_add(2)?)?
+                };
+                (words.checked_mul(8)?, c.checked_mul(16)?.checked_add(8)?)
+            }
         };
         let t = MemoryTerms {
             particles: per_particle,
@@ -184,7 +217,8 @@ impl Capacity {
     /// A capacity for `particles` particles under `params`: the neighbour slots are
     /// 1.5 times the lattice count inside the list radius (the disc's area or the
     /// sphere's volume in `l0` units) plus 8 (room for compression and splashes), the
-    /// cells cover the grid domain, the dimension is the parameters'.
+    /// cells cover the grid domain, the dimension is the parameters', and the coarse
+    /// space is there for the deflation.
     pub fn for_particles(particles: usize, params: &Params) -> Self {
         let r = params.list_radius() / params.l0;
         let dimension = params.dimension();
@@ -200,6 +234,7 @@ impl Capacity {
             neighbours,
             cells,
             dimension,
+            coarse: params.preconditioner == Preconditioner::Deflation,
         }
     }
 
@@ -234,6 +269,7 @@ mod tests {
             neighbours: 96,
             cells: 744,
             dimension: 2,
+            coarse: true,
         };
         assert_eq!(c.terms().unwrap().total(), c.bytes());
         let absurd = Capacity {
@@ -241,6 +277,7 @@ mod tests {
             neighbours: 96,
             cells: 744,
             dimension: 2,
+            coarse: true,
         };
         assert!(absurd.terms().is_none());
         let huge_grid = Capacity {
@@ -248,6 +285,7 @@ mod tests {
             neighbours: 10,
             cells: 100_000_000,
             dimension: 2,
+            coarse: true,
         };
         let t = huge_grid.terms().unwrap();
         assert_eq!(t.largest().0, "coarse band of the deflation");

@@ -218,7 +218,7 @@ impl<const D: usize> Solver<'_, D> {
         }
         let (cell_of, unknowns) = (&*self.sort.cell_of, &*self.ppe.unknowns);
         let cell = |k: usize| cell_of[unknowns[k] as usize] as usize;
-        match deflation::setup(&self.grid, cell, &self.ppe.matrix(m), &mut self.coarse) {
+        match deflation::setup::<D>(&self.grid, cell, &self.ppe.matrix(m), &mut self.coarse) {
             Ok(shape) => {
                 stats.coarse = shape.mc;
                 self.coarse_shape = Some(shape);
@@ -234,7 +234,7 @@ impl<const D: usize> Solver<'_, D> {
         let matrix = self.ppe.matrix(m);
         let mut coarse = self
             .coarse_shape
-            .map(|s| CoarseSpace::open(s, &mut self.coarse));
+            .map(|s| CoarseSpace::<D>::open(s, &mut self.coarse));
         let v = &mut self.vec;
         let mut work = Work {
             r: &mut *v.r,

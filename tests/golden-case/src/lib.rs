@@ -38,6 +38,7 @@ pub const CAPACITY: Capacity = Capacity {
     neighbours: 96,
     cells: 48,
     dimension: 2,
+    coarse: true,
 };
 /// Words of the `f64` arena the case needs, as a constant so that firmware can reserve
 /// it in a `static`.

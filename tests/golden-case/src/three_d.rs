@@ -31,6 +31,7 @@ pub const CAPACITY: Capacity = Capacity {
     neighbours: 95,
     cells: 280,
     dimension: 3,
+    coarse: false,
 };
 /// Words of the `f64` arena.
 pub const F64_WORDS: usize = CAPACITY.f64_words();

@@ -105,7 +105,6 @@ const EXPECTED: &[(&str, &str)] = &[
     ),
     ("three_d_key_in_2d", "`gauge[0].z` is a 3D key"),
     ("polygon_in_3d", "`geometry.polygons` is 2D only"),
-    ("deflation_in_3d", "`solver.preconditioner` is 2D only"),
     ("gauge_without_z_in_3d", "`gauge[0].z` is missing"),
     (
         "boxes_overlap_in_3d",

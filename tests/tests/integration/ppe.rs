@@ -1,6 +1,7 @@
 //! The pressure Poisson equation and its solvers: the solver's pairwise assembly against
-//! a row-by-row reference, CG on a problem with a known solution, and CG with and
-//! without deflation against faer's sparse direct solve of a dam-break PPE.
+//! a row-by-row reference, CG on a problem with a known solution, CG with and without
+//! deflation against faer's sparse direct solve of a dam-break PPE, and the 3D
+//! deflation on a 3D dam break's PPE.
 
 use faer::prelude::*;
 use faer::sparse::{SparseColMat, Triplet};
@@ -13,9 +14,10 @@ use mps_nostd::neighbours::{Grid, NeighbourLists};
 use mps_nostd::particles::flags::UNKNOWN;
 use mps_nostd::particles::{Points, DUMMY, RETIRED};
 use mps_nostd::pressure::{assembly, surface};
-use mps_nostd::{Capacity, Params, Solver};
+use mps_nostd::{Capacity, Params, Preconditioner, Solver};
 
 use super::surface::with_densities;
+use super::three_d::{small_dam_break, with_solver};
 
 #[test]
 fn cg_solves_a_1d_poisson_problem() {
@@ -47,7 +49,7 @@ fn cg_solves_a_1d_poisson_problem() {
         q,
         inv_diag: inv,
     };
-    let rep = cg::solve(&a, &b, &mut x, &mut w, None, 1e-12, 1000);
+    let rep = cg::solve::<2>(&a, &b, &mut x, &mut w, None, 1e-12, 1000);
     assert!(rep.converged, "{rep:?}");
     // CG in exact arithmetic needs at most n/2 iterations on this symmetric problem.
     assert!(rep.iterations <= n / 2 + 5, "{rep:?}");
@@ -301,10 +303,27 @@ fn cg_agrees_with_a_sparse_direct_solve_on_a_dam_break_ppe() {
 
 /// Solves the system by CG to 1e-10, deflated or not: the solution and the iterations.
 fn solve_cg(ppe: &DamBreakPpe, deflate: bool) -> (Vec<f64>, usize) {
-    let (m, grid, a) = (ppe.unknowns.len(), &ppe.grid, ppe.upper());
+    solve_on_cells::<2>(&ppe.upper(), &ppe.b, (&ppe.grid, &ppe.cells), deflate)
+}
+
+/// Solves `a x = b` by CG to 1e-10 from 0, deflated on the grid cells of the unknowns
+/// (`cells`) or not: the solution and the iterations.
+fn solve_on_cells<const D: usize>(
+    a: &Upper,
+    b: &[f64],
+    (grid, cells): (&Grid, &[usize]),
+    deflate: bool,
+) -> (Vec<f64>, usize) {
+    let m = a.len();
     let (mut active, mut g) = (vec![0u32; grid.cells()], vec![0.0; grid.cells() + 1]);
-    let (mut nb, mut az) = (vec![0u32; 9 * m], vec![0.0; 9 * m]);
-    let mut band = vec![0.0; deflation::band_words(grid.cells())];
+    let slots = deflation::slots(D);
+    let (mut nb, mut az) = (vec![0u32; slots * m], vec![0.0; slots * m]);
+    let band_words = if D == 3 {
+        deflation::band_words_3d(grid.cells()).unwrap()
+    } else {
+        deflation::band_words(grid.cells())
+    };
+    let mut band = vec![0.0; band_words];
     let mut buffers = CoarseBuffers {
         active: &mut active,
         nb: &mut nb,
@@ -313,8 +332,8 @@ fn solve_cg(ppe: &DamBreakPpe, deflate: bool) -> (Vec<f64>, usize) {
         g: &mut g,
     };
     let shape =
-        deflate.then(|| deflation::setup(grid, |k| ppe.cells[k], &a, &mut buffers).unwrap());
-    let mut coarse = shape.map(|shape| CoarseSpace::open(shape, &mut buffers));
+        deflate.then(|| deflation::setup::<D>(grid, |k| cells[k], a, &mut buffers).unwrap());
+    let mut coarse = shape.map(|shape| CoarseSpace::<D>::open(shape, &mut buffers));
     let mut x = vec![0.0; m];
     let mut v: Vec<Vec<f64>> = (0..5).map(|_| vec![0.0; m]).collect();
     let [r, z, d, q, inv] = &mut v[..] else {
@@ -327,7 +346,63 @@ fn solve_cg(ppe: &DamBreakPpe, deflate: bool) -> (Vec<f64>, usize) {
         q,
         inv_diag: inv,
     };
-    let rep = cg::solve(&a, &ppe.b, &mut x, &mut w, coarse.as_mut(), 1e-10, 5000);
+    let rep = cg::solve(a, b, &mut x, &mut w, coarse.as_mut(), 1e-10, 5000);
     assert!(rep.converged, "deflation {deflate}: {rep:?}");
     (x, rep.iterations)
+}
+
+/// The 3D coarse space (the 27 cells around each unknown's own): on the PPE of a 3D dam
+/// break 15 steps after release, CG reaches a known solution with and without the
+/// deflation, the deflated solve in fewer iterations (17 against 28 on these 770
+/// unknowns; the gap grows with the column, docs/performance.md).
+#[test]
+fn deflated_cg_solves_a_3d_dam_break_ppe() {
+    let (mut p, build) = small_dam_break();
+    p.preconditioner = Preconditioner::Deflation;
+    with_solver(p, &build, |s| {
+        let mut st = s.step().unwrap();
+        for _ in 0..14 {
+            st = s.step().unwrap();
+        }
+        assert_eq!((st.pinned, st.coarse_fallback), (0, None), "{st:?}");
+        assert!(st.coarse > 10, "{} coarse cells", st.coarse);
+        let (m, view, grid) = (st.unknowns, s.view(), s.params().grid());
+        let unknowns: Vec<usize> = (0..s.len())
+            .filter(|&i| view.flags[i] & UNKNOWN != 0)
+            .collect();
+        assert_eq!(unknowns.len(), m);
+        assert!(m > 500, "{m} unknowns");
+        let cells: Vec<usize> = unknowns
+            .iter()
+            .map(|&i| grid.cell_of_point(view.x[i], view.y[i], view.z[i]).unwrap())
+            .collect();
+        let a = s.last_matrix(m).unwrap();
+        // A smooth pressure with a rough part on top, in Pa.
+        let exact: Vec<f64> = unknowns
+            .iter()
+            .enumerate()
+            .map(|(k, &i)| 1e4 * (0.1 - view.y[i]) + 50.0 * ((k * 7919 % 13) as f64))
+            .collect();
+        let mut b = vec![0.0; m];
+        a.apply(&exact, &mut b);
+        let mut iterations = [0usize; 2];
+        for (run, deflate) in [false, true].into_iter().enumerate() {
+            let (x, its) = solve_on_cells::<3>(&a, &b, (&grid, &cells), deflate);
+            iterations[run] = its;
+            let err = x
+                .iter()
+                .zip(&exact)
+                .map(|(x, e)| (x - e).powi(2))
+                .sum::<f64>();
+            let norm = exact.iter().map(|e| e * e).sum::<f64>();
+            let rel = (err / norm).sqrt();
+            assert!(rel < 1e-7, "deflation {deflate}: relative error {rel:e}");
+        }
+        assert!(
+            3 * iterations[1] < 2 * iterations[0],
+            "iterations Jacobi {} deflation {}",
+            iterations[0],
+            iterations[1]
+        );
+    });
 }

@@ -18,7 +18,7 @@ use mps_nostd::{Capacity, Error, GradientVariant, Kind, Param, Params, Precondit
 pub(super) type Sink<'s> = dyn FnMut(Kind, Vec3) -> Result<(), Error> + 's;
 
 /// 3D parameters over the box `[min, max]`: the paper's water, the PPE radius of 3D
-/// codes (3.1 l0) and Jacobi CG (the deflation is 2D).
+/// codes (3.1 l0) and Jacobi CG.
 pub(super) fn params_3d(l0: f64, dt: f64, min: Vec3, max: Vec3) -> Params {
     let mut p = Params::water(l0, dt, [min[0], min[1]], [max[0], max[1]]);
     p.depth = Some([min[2], max[2]]);
@@ -268,7 +268,7 @@ fn sps_strain_rate_of_a_linear_velocity_is_exact_in_3d() {
 
 /// A small 3D dam break: a column 0.04 x 0.08 x 0.04 m at `l0` = 0.01 m in a tank
 /// 0.12 x 0.10 x 0.04 m, `dt` = 1 ms.
-fn small_dam_break() -> (Params, impl Fn(&mut Sink) -> Result<(), Error>) {
+pub(super) fn small_dam_break() -> (Params, impl Fn(&mut Sink) -> Result<(), Error>) {
     let l0 = 0.01;
     let layers = TankLayers::filling(2, 3.1 * l0, l0);
     let out = (layers.total() as f64 + 1.0) * l0;
@@ -323,8 +323,8 @@ fn a_3d_run_is_the_same_bits_on_any_threads_and_through_a_checkpoint() {
     assert_eq!(straight, digests[0]);
 }
 
-/// Mirror walls, extrapolated walls and the deflation are 2D models: a 3D run refuses
-/// each by name, and a solver refuses parameters of the other dimension.
+/// Mirror walls and extrapolated walls are 2D models: a 3D run refuses each by name,
+/// and a solver refuses parameters of the other dimension.
 #[test]
 fn two_dimensional_models_are_refused_in_3d() {
     let (p, _) = small_dam_break();
@@ -333,16 +333,6 @@ fn two_dimensional_models_are_refused_in_3d() {
         let (mut fa, mut ua) = arenas(&cap);
         Solver::<3>::new(q, cap, &mut fa, &mut ua).err()
     };
-    let deflation = Params {
-        preconditioner: Preconditioner::Deflation,
-        ..p
-    };
-    assert_eq!(
-        refused(deflation),
-        Some(Error::NotIn3d {
-            name: Param::Preconditioner
-        })
-    );
     let extrapolated = Params {
         wall_pressure: mps_nostd::WallPressure::Extrapolated,
         ..p

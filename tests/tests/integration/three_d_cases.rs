@@ -250,14 +250,6 @@ fn keys_of_one_dimension_are_refused_in_the_other_naming_the_key() {
     let flat = text.replace("tank_depth = 0.1\n", "");
     let e = format!("{:#}", Case::from_toml(&flat).unwrap_err());
     assert!(e.contains("`geometry.obstacles[0].z` is a 3D key"), "{e}");
-    let e = refusal(
-        "dam_break_dry",
-        &[
-            "geometry.tank_depth=0.05",
-            "solver.preconditioner=deflation",
-        ],
-    );
-    assert!(e.contains("`solver.preconditioner` is 2D only"), "{e}");
     for (set, key) in [
         ("model.boundary=mirror", "model.boundary"),
         ("model.wall_pressure=extrapolated", "model.wall_pressure"),

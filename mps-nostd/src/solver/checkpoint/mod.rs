@@ -19,7 +19,8 @@
 //! Stream layout (all `u64`; `u32` values are packed two to a word, low half first):
 //!
 //! ```text
-//! MAGIC, VERSION, params hash, capacity (particles, neighbours, cells, dimension), n,
+//! MAGIC, VERSION, params hash, capacity (particles, neighbours, cells, dimension,
+//! coarse space 0 or 1), n,
 //! time bits, steps, moved bits, retired, walls removed, put back, state bits
 //! (1 prepared, 2 lists_valid),
 //! the f64 arrays (n words each; z and w in 3D only), the u32 arrays (n values each),
@@ -42,7 +43,7 @@ mod words;
 /// First word of a checkpoint stream: `"MPSCKPT\0"` read as little-endian.
 pub const MAGIC: u64 = u64::from_le_bytes(*b"MPSCKPT\0");
 /// Format version; raised whenever the stream layout or the saved fields change.
-pub const VERSION: u64 = 6;
+pub const VERSION: u64 = 7;
 
 /// Calls `$f64!(slice)` for each `f64` array and then `$u32!(slice)` for each `u32`
 /// array that carries state from one step to the next, in stream order. This is the
@@ -70,12 +71,19 @@ macro_rules! carried_arrays {
 /// of this version.
 pub fn stream_capacity(words: &[u64]) -> Option<Capacity> {
     match *words {
-        [MAGIC, VERSION, _, particles, neighbours, cells, dimension, ..] => Some(Capacity {
-            particles: usize::try_from(particles).ok()?,
-            neighbours: usize::try_from(neighbours).ok()?,
-            cells: usize::try_from(cells).ok()?,
-            dimension: usize::try_from(dimension).ok()?,
-        }),
+        [MAGIC, VERSION, _, particles, neighbours, cells, dimension, coarse, ..] => {
+            Some(Capacity {
+                particles: usize::try_from(particles).ok()?,
+                neighbours: usize::try_from(neighbours).ok()?,
+                cells: usize::try_from(cells).ok()?,
+                dimension: usize::try_from(dimension).ok()?,
+                coarse: match coarse {
+                    0 => false,
+                    1 => true,
+                    _ => return None,
+                },
+            })
+        }
         _ => None,
     }
 }
@@ -99,6 +107,7 @@ impl<const D: usize> Solver<'_, D> {
         w.word(self.capacity.neighbours as u64);
         w.word(self.capacity.cells as u64);
         w.word(self.capacity.dimension as u64);
+        w.word(u64::from(self.capacity.coarse));
         w.word(n as u64);
         w.word(self.time.to_bits());
         w.word(self.steps);
@@ -170,6 +179,7 @@ impl<const D: usize> Solver<'_, D> {
             self.capacity.neighbours,
             self.capacity.cells,
             self.capacity.dimension,
+            usize::from(self.capacity.coarse),
         ];
         for c in cap {
             if r.word()? != c as u64 {

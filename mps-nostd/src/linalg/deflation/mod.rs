@@ -1,14 +1,19 @@
 //! The coarse space of the deflated CG ([`super::cg`]): one piecewise-constant function
-//! per neighbour-grid cell that holds PPE unknowns.
+//! per neighbour-grid cell that holds PPE unknowns, in 2D and in 3D.
 //!
 //! With `Z` the `m x mc` matrix whose column `C` is 1 on the unknowns of cell `C`, the
-//! deflated CG needs `AZ` (each unknown couples only to the 3 x 3 cells around its own,
+//! deflated CG needs `AZ` (each unknown couples only to the `3^D` cells around its own,
 //! because every coupling lies inside the neighbour-list radius, which is the cell size:
-//! 9 values per unknown) and the coarse matrix `E = Z^T A Z`, a 9-point stencil on the
-//! active cells. The active cells are numbered along the shorter grid direction, so `E`
-//! is banded with half-bandwidth at most `min(nx, ny) + 1`, and is factorised by a
-//! banded Cholesky once per step (`mc * bw^2 / 2` multiply-adds: about 3e6 for 20k
-//! particles). All storage is fixed: see [`crate::memory`].
+//! 9 values per unknown in 2D, 27 in 3D; [`cells`]) and the coarse matrix `E = Z^T A Z`,
+//! a 9- or 27-point stencil on the active cells. The active cells are numbered with the
+//! shortest grid direction fastest, so `E` is banded (half-bandwidth at most
+//! `min(nx, ny) + 1` in 2D, `a b + a + 1` in 3D for the two shortest sides `a <= b`), and
+//! is factorised by a banded Cholesky once per step (`mc * bw^2 / 2` multiply-adds:
+//! about 3e6 for 20k particles in 2D). All storage is fixed: see [`crate::memory`].
+
+mod cells;
+
+pub use cells::slots;
 
 use super::upper::Upper;
 use crate::neighbours::Grid;
@@ -42,11 +47,10 @@ pub struct CoarseShape {
 pub struct CoarseBuffers<'a> {
     /// Work list, one slot per grid cell.
     pub active: &'a mut [u32],
-    /// For unknown `k` and offset slot `s = 3 (oy + 1) + (ox + 1)`: the coarse index of
-    /// the cell at that offset from `k`'s cell (`mc` when it has no unknowns); 9 slots
-    /// per unknown.
+    /// For unknown `k` and offset slot `s` ([`cells`]): the coarse index of the cell at
+    /// that offset from `k`'s cell (`mc` when it has no unknowns); [`slots`] per unknown.
     pub nb: &'a mut [u32],
-    /// `(AZ)_{k, nb[9k + s]}`, 9 slots per unknown.
+    /// `(AZ)_{k, nb[slots k + s]}`, [`slots`] per unknown.
     pub az: &'a mut [f64],
     /// Lower band of the Cholesky factor of `E`, row `C` at `C (bw + 1)`, column
     /// `C - bw + t` in slot `t`; [`band_words`] of the grid.
@@ -55,8 +59,9 @@ pub struct CoarseBuffers<'a> {
     pub g: &'a mut [f64],
 }
 
-/// A factorised coarse space opened on its buffers: what CG applies.
-pub struct CoarseSpace<'a> {
+/// A factorised coarse space of a `D`-dimensional grid opened on its buffers: what CG
+/// applies.
+pub struct CoarseSpace<'a, const D: usize> {
     /// Coarse unknowns (active cells); index `mc` is a sink slot that stays 0.
     pub mc: usize,
     /// Half-bandwidth of `E` in the active numbering.
@@ -87,15 +92,36 @@ pub const fn isqrt(n: usize) -> usize {
     lo
 }
 
-/// `f64` words of the band for a grid of `cells` cells: `cells * (isqrt(cells) + 2)`,
-/// since `min(nx, ny) <= isqrt(nx ny)`.
+/// Integer cube root (largest `s` with `s^3 <= n`), usable in constants.
+pub const fn icbrt(n: usize) -> usize {
+    let mut s = 0usize;
+    // (s + 1)^3 <= n without overflow: s + 1 <= n / (s + 1)^2.
+    while s < n && (s + 1) * (s + 1) <= n / (s + 1) {
+        s += 1;
+    }
+    s
+}
+
+/// `f64` words of the band for a 2D grid of `cells` cells: `cells * (isqrt(cells) +
+/// 2)`, since `min(nx, ny) <= isqrt(nx ny)`.
 pub const fn band_words(cells: usize) -> usize {
     cells * (isqrt(cells) + 2)
 }
 
+/// `f64` words of the band for a 3D grid of `cells = a b c` cells (`a <= b <= c`):
+/// `cells * (isqrt(cells q) + q + 2)` with `q = icbrt(cells)`, since `a <= q` and
+/// `(a b)^2 <= a b c a`, or `None` when it does not fit a `usize`.
+pub const fn band_words_3d(cells: usize) -> Option<usize> {
+    let q = icbrt(cells);
+    let Some(cq) = cells.checked_mul(q) else {
+        return None;
+    };
+    cells.checked_mul(isqrt(cq) + q + 2)
+}
+
 /// Builds the coarse space for the unknowns whose grid cells are `cell(k)` and the
-/// matrix `a`, and factorises `E`, in the buffers `buf`.
-pub fn setup(
+/// matrix `a`, and factorises `E`, in the buffers `buf` ([`slots`]`(D)` per unknown).
+pub fn setup<const D: usize>(
     grid: &Grid,
     cell: impl Fn(usize) -> usize,
     a: &Upper,
@@ -103,144 +129,36 @@ pub fn setup(
 ) -> Result<CoarseShape, CoarseFailure> {
     let m = a.len();
     let active = &mut buf.active[..grid.cells()];
-    let mc = number_active_cells(grid, &cell, m, active);
-    let bw = neighbour_cells(grid, &cell, m, mc, active, buf.nb, buf.az);
-    add_az(grid, &cell, a, buf.az)?;
+    let mc = cells::number_active_cells::<D>(grid, &cell, m, active);
+    let bw = cells::neighbour_cells::<D>(grid, &cell, (m, mc), active, buf.nb, buf.az);
+    cells::add_az::<D>(grid, &cell, a, buf.az)?;
     let shape = CoarseShape { mc, bw };
     if mc * (bw + 1) > buf.band.len() || mc + 1 > buf.g.len() {
         return Err(CoarseFailure::Band);
     }
     let band = &mut buf.band[..mc * (bw + 1)];
-    coarse_matrix(m, shape, buf.nb, buf.az, band);
+    coarse_matrix::<D>(m, shape, buf.nb, buf.az, band);
     cholesky(shape, band)?;
     Ok(shape)
 }
 
-/// Numbers the cells that hold unknowns along the shorter grid direction (so `E` is
-/// banded); the others get [`NONE`]. Returns how many are active.
-fn number_active_cells(
-    grid: &Grid,
-    cell: &impl Fn(usize) -> usize,
-    m: usize,
-    active: &mut [u32],
-) -> usize {
-    active.fill(NONE);
-    for k in 0..m {
-        active[cell(k)] = 0;
-    }
-    let mut mc = 0u32;
-    if grid.nx <= grid.ny {
-        for slot in active.iter_mut() {
-            if *slot != NONE {
-                *slot = mc;
-                mc += 1;
-            }
-        }
-    } else {
-        for cx in 0..grid.nx {
-            for cy in 0..grid.ny {
-                let c = cy * grid.nx + cx;
-                if active[c] != NONE {
-                    active[c] = mc;
-                    mc += 1;
-                }
-            }
-        }
-    }
-    mc as usize
-}
-
-/// Fills the coarse indices of the 3 x 3 cells around each unknown's cell (`mc` for
-/// cells without unknowns) and zeroes `AZ`; returns the half-bandwidth of `E`.
-fn neighbour_cells(
-    grid: &Grid,
-    cell: &impl Fn(usize) -> usize,
-    m: usize,
-    mc: usize,
-    active: &[u32],
-    nb: &mut [u32],
-    az: &mut [f64],
-) -> usize {
-    let mut bw = 0usize;
-    for k in 0..m {
-        let c = cell(k);
-        let (cx, cy) = ((c % grid.nx) as isize, (c / grid.nx) as isize);
-        let own = active[c] as usize;
-        for oy in -1..=1isize {
-            for ox in -1..=1isize {
-                let s = k * 9 + (3 * (oy + 1) + (ox + 1)) as usize;
-                let (x, y) = (cx + ox, cy + oy);
-                let mut idx = mc as u32;
-                if x >= 0 && y >= 0 && (x as usize) < grid.nx && (y as usize) < grid.ny {
-                    let t = active[y as usize * grid.nx + x as usize];
-                    if t != NONE {
-                        idx = t;
-                        let gap = own.abs_diff(t as usize);
-                        if gap > bw {
-                            bw = gap;
-                        }
-                    }
-                }
-                nb[s] = idx;
-                az[s] = 0.0;
-            }
-        }
-    }
-    bw
-}
-
-/// `AZ`: every stored coupling `(k, j)` adds to row `k` at `j`'s cell and to row `j` at
-/// `k`'s. The offset slot follows from the difference of the cell indices (no
-/// division): with `nx >= 3` the nine neighbour offsets give nine distinct differences.
-fn add_az(
-    grid: &Grid,
-    cell: &impl Fn(usize) -> usize,
-    a: &Upper,
-    az: &mut [f64],
-) -> Result<(), CoarseFailure> {
-    let nx = grid.nx as isize;
-    for k in 0..a.len() {
-        az[k * 9 + 4] += a.diag[k];
-        let ck = cell(k) as isize;
-        for e in a.start[k] as usize..a.start[k + 1] as usize {
-            let j = a.col[e] as usize;
-            let diff = cell(j) as isize - ck;
-            let (ox, oy) = if nx >= 3 {
-                if (-1..=1).contains(&diff) {
-                    (diff, 0)
-                } else if (nx - 1..=nx + 1).contains(&diff) {
-                    (diff - nx, 1)
-                } else if (-nx - 1..=-nx + 1).contains(&diff) {
-                    (diff + nx, -1)
-                } else {
-                    return Err(CoarseFailure::NotNeighbours);
-                }
-            } else {
-                let cj = ck + diff;
-                ((cj % nx) - (ck % nx), (cj / nx) - (ck / nx))
-            };
-            if !(-1..=1).contains(&ox) || !(-1..=1).contains(&oy) {
-                return Err(CoarseFailure::NotNeighbours);
-            }
-            let s = (3 * (oy + 1) + (ox + 1)) as usize;
-            az[k * 9 + s] += a.val[e];
-            az[j * 9 + (8 - s)] += a.val[e];
-        }
-    }
-    Ok(())
-}
-
 /// `E = Z^T (AZ)`, its lower band.
-fn coarse_matrix(m: usize, shape: CoarseShape, nb: &[u32], az: &[f64], band: &mut [f64]) {
-    let (mc, bw) = (shape.mc, shape.bw);
+fn coarse_matrix<const D: usize>(
+    m: usize,
+    shape: CoarseShape,
+    nb: &[u32],
+    az: &[f64],
+    band: &mut [f64],
+) {
+    let (mc, bw, slots) = (shape.mc, shape.bw, slots(D));
     let width = bw + 1;
     band.fill(0.0);
     for k in 0..m {
-        let own = nb[k * 9 + 4] as usize;
-        for s in 0..9 {
-            let t = nb[k * 9 + s] as usize;
+        let own = nb[k * slots + slots / 2] as usize;
+        for s in 0..slots {
+            let t = nb[k * slots + s] as usize;
             if t < mc && t <= own {
-                band[own * width + (t + bw - own)] += az[k * 9 + s];
+                band[own * width + (t + bw - own)] += az[k * slots + s];
             }
         }
     }
@@ -271,7 +189,7 @@ fn cholesky(shape: CoarseShape, band: &mut [f64]) -> Result<(), CoarseFailure> {
     Ok(())
 }
 
-impl<'a> CoarseSpace<'a> {
+impl<'a, const D: usize> CoarseSpace<'a, D> {
     /// The coarse space of `shape` factorised in `buf` by [`setup`] (for the same
     /// matrix and unknowns).
     pub fn open(shape: CoarseShape, buf: &'a mut CoarseBuffers) -> Self {
@@ -288,17 +206,19 @@ impl<'a> CoarseSpace<'a> {
     /// `g = Z^T v`.
     pub fn restrict(&mut self, v: &[f64]) {
         self.g[..=self.mc].fill(0.0);
+        let slots = slots(D);
         for (k, &vk) in v.iter().enumerate() {
-            self.g[self.nb[k * 9 + 4] as usize] += vk;
+            self.g[self.nb[k * slots + slots / 2] as usize] += vk;
         }
     }
 
     /// `g = (AZ)^T v`.
     pub fn restrict_az(&mut self, v: &[f64]) {
         self.g[..=self.mc].fill(0.0);
+        let slots = slots(D);
         for (k, &vk) in v.iter().enumerate() {
-            for s in 0..9 {
-                self.g[self.nb[k * 9 + s] as usize] += self.az[k * 9 + s] * vk;
+            for s in 0..slots {
+                self.g[self.nb[k * slots + s] as usize] += self.az[k * slots + s] * vk;
             }
         }
         self.g[self.mc] = 0.0;
@@ -328,17 +248,19 @@ impl<'a> CoarseSpace<'a> {
 
     /// `x += c Z g`.
     pub fn prolong_add(&self, c: f64, x: &mut [f64]) {
+        let slots = slots(D);
         for (k, xk) in x.iter_mut().enumerate() {
-            *xk += c * self.g[self.nb[k * 9 + 4] as usize];
+            *xk += c * self.g[self.nb[k * slots + slots / 2] as usize];
         }
     }
 
     /// `r -= (AZ) g`.
     pub fn subtract_az(&self, r: &mut [f64]) {
+        let slots = slots(D);
         for (k, rk) in r.iter_mut().enumerate() {
             let mut s = 0.0;
-            for t in 0..9 {
-                s += self.az[k * 9 + t] * self.g[self.nb[k * 9 + t] as usize];
+            for t in 0..slots {
+                s += self.az[k * slots + t] * self.g[self.nb[k * slots + t] as usize];
             }
             *rk -= s;
         }
@@ -363,5 +285,24 @@ mod tests {
             assert!(s * s <= n && (s + 1) * (s + 1) > n, "{n}");
         }
         assert_eq!(isqrt(usize::MAX), (1usize << (usize::BITS / 2)) - 1);
+    }
+
+    #[test]
+    fn integer_cube_root_and_the_3d_band_bound() {
+        for n in 0..5000usize {
+            let s = icbrt(n);
+            assert!(s * s * s <= n && (s + 1) * (s + 1) * (s + 1) > n, "{n}");
+        }
+        assert!(icbrt(usize::MAX) > 0);
+        // The numbering's half-bandwidth a b + a + 1 fits every shape of grid.
+        for a in 1..12usize {
+            for b in a..12 {
+                for c in b..12 {
+                    let cells = a * b * c;
+                    assert!(cells * (a * b + a + 2) <= band_words_3d(cells).unwrap());
+                }
+            }
+        }
+        assert_eq!(band_words_3d(usize::MAX), None);
     }
 }
