@@ -214,14 +214,19 @@ impl<'a, const D: usize> CoarseSpace<'a, D> {
 
     /// `g = (AZ)^T v`.
     pub fn restrict_az(&mut self, v: &[f64]) {
-        self.g[..=self.mc].fill(0.0);
+        let (g, mc) = (&mut self.g[..=self.mc], self.mc);
+        g.fill(0.0);
         let slots = slots(D);
-        for (k, &vk) in v.iter().enumerate() {
-            for s in 0..slots {
-                self.g[self.nb[k * slots + s] as usize] += self.az[k * slots + s] * vk;
+        let rows = self.nb.chunks_exact(slots).zip(self.az.chunks_exact(slots));
+        for ((nb, az), &vk) in rows.zip(v) {
+            for (&t, &a) in nb.iter().zip(az) {
+                // The sink stays 0: skipping it also spares a chain of updates to one
+                // address (cells outside the grid or without unknowns).
+                if (t as usize) < mc {
+                    g[t as usize] += a * vk;
+                }
             }
         }
-        self.g[self.mc] = 0.0;
     }
 
     /// `g = E^{-1} g` by the two banded triangular solves.
@@ -256,11 +261,12 @@ impl<'a, const D: usize> CoarseSpace<'a, D> {
 
     /// `r -= (AZ) g`.
     pub fn subtract_az(&self, r: &mut [f64]) {
-        let slots = slots(D);
-        for (k, rk) in r.iter_mut().enumerate() {
+        let (g, slots) = (&self.g[..=self.mc], slots(D));
+        let rows = self.nb.chunks_exact(slots).zip(self.az.chunks_exact(slots));
+        for ((nb, az), rk) in rows.zip(r) {
             let mut s = 0.0;
-            for t in 0..slots {
-                s += self.az[k * slots + t] * self.g[self.nb[k * slots + t] as usize];
+            for (&t, &a) in nb.iter().zip(az) {
+                s += a * g[t as usize];
             }
             *rk -= s;
         }
