@@ -4,8 +4,8 @@
 //! With `Z` the `m x mc` matrix whose column `C` is 1 on the unknowns of cell `C`, the
 //! deflated CG needs `AZ` (each unknown couples only to the `3^D` cells around its own,
 //! because every coupling lies inside the neighbour-list radius, which is the cell size:
-//! 9 values per unknown in 2D, 27 in 3D; [`cells`]) and the coarse matrix `E = Z^T A Z`,
-//! a 9- or 27-point stencil on the active cells. The active cells are numbered with the
+//! 9 values per unknown in 2D, 27 in 3D; `deflation/cells.rs`) and the coarse matrix
+//! `E = Z^T A Z`, a 9- or 27-point stencil on the active cells. The active cells are numbered with the
 //! shortest grid direction fastest, so `E` is banded (half-bandwidth at most
 //! `min(nx, ny) + 1` in 2D, `a b + a + 1` in 3D for the two shortest sides `a <= b`), and
 //! is factorised by a banded Cholesky once per step (`mc * bw^2 / 2` multiply-adds:
@@ -47,8 +47,8 @@ pub struct CoarseShape {
 pub struct CoarseBuffers<'a> {
     /// Work list, one slot per grid cell.
     pub active: &'a mut [u32],
-    /// For unknown `k` and offset slot `s` ([`cells`]): the coarse index of the cell at
-    /// that offset from `k`'s cell (`mc` when it has no unknowns); [`slots`] per unknown.
+    /// For unknown `k` and offset slot `s`: the coarse index of the cell at that offset
+    /// from `k`'s cell (`mc` when it has no unknowns); [`slots`] per unknown.
     pub nb: &'a mut [u32],
     /// `(AZ)_{k, nb[slots k + s]}`, [`slots`] per unknown.
     pub az: &'a mut [f64],
