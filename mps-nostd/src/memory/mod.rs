@@ -47,7 +47,8 @@ pub const F64_PER_PARTICLE_3D: usize = F64_PER_PARTICLE + 2;
 /// The bytes of [`Capacity::bytes`] by what they hold.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct MemoryTerms {
-    /// Particle fields, CG vectors and per-particle lists: `N (8 F + 4 U + 4) + 8`.
+    /// Particle fields, CG vectors, coarse slots and per-particle lists:
+    /// `N (8 (F + S) + 4 (U + S) + 4) + 8`.
     pub particles: usize,
     /// Neighbour rows and the compressed PPE: `12 N K + 4 ceil(N K / 2)`.
     pub neighbour_lists: usize,
@@ -289,5 +290,36 @@ mod tests {
         };
         let t = huge_grid.terms().unwrap();
         assert_eq!(t.largest().0, "coarse band of the deflation");
+    }
+
+    /// In 3D the coarse space adds 27 words of each kind per particle and the band; a
+    /// Jacobi capacity holds none, in either dimension.
+    #[test]
+    fn the_coarse_space_is_counted_only_where_it_is_held() {
+        for dimension in [2, 3] {
+            let with = Capacity {
+                particles: 5000,
+                neighbours: 255,
+                cells: 5148,
+                dimension,
+                coarse: true,
+            };
+            let without = Capacity {
+                coarse: false,
+                ..with
+            };
+            for c in [with, without] {
+                assert_eq!(c.terms().unwrap().total(), c.bytes(), "{c:?}");
+            }
+            let s = deflation::slots(dimension);
+            let band = if dimension == 3 {
+                deflation::band_words_3d(5148).unwrap()
+            } else {
+                deflation::band_words(5148)
+            };
+            let extra = 5000 * 12 * s + 8 * (band + 5148 + 1) + 4 * 5148;
+            assert_eq!(with.bytes() - without.bytes(), extra, "{dimension}D");
+            assert_eq!(without.terms().unwrap().coarse_band, 0);
+        }
     }
 }

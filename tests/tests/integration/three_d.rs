@@ -324,7 +324,8 @@ fn a_3d_run_is_the_same_bits_on_any_threads_and_through_a_checkpoint() {
 }
 
 /// Mirror walls and extrapolated walls are 2D models: a 3D run refuses each by name,
-/// and a solver refuses parameters of the other dimension.
+/// and a solver refuses parameters of the other dimension. The deflation runs in 3D,
+/// in arenas that hold its coarse space.
 #[test]
 fn two_dimensional_models_are_refused_in_3d() {
     let (p, _) = small_dam_break();
@@ -333,6 +334,22 @@ fn two_dimensional_models_are_refused_in_3d() {
         let (mut fa, mut ua) = arenas(&cap);
         Solver::<3>::new(q, cap, &mut fa, &mut ua).err()
     };
+    let deflated = Params {
+        preconditioner: Preconditioner::Deflation,
+        ..p
+    };
+    let cap = Capacity::for_particles(10, &p);
+    assert!(!cap.coarse, "a Jacobi capacity holds no coarse space");
+    let (mut fa, mut ua) = arenas(&cap);
+    assert_eq!(
+        Solver::<3>::new(deflated, cap, &mut fa, &mut ua).err(),
+        Some(Error::Capacity {
+            what: mps_nostd::Resource::CoarseSlots,
+            need: 27,
+            capacity: 0
+        })
+    );
+    assert!(refused(deflated).is_none(), "the deflation runs in 3D");
     let extrapolated = Params {
         wall_pressure: mps_nostd::WallPressure::Extrapolated,
         ..p
