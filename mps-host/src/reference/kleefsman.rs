@@ -4,7 +4,9 @@
 //! Per gauge: the arrival of the surge, the first time the depth reaches
 //! [`ARRIVAL_DEPTH_M`] (measured and run alike; a gauge that starts wet, H4 in the
 //! reservoir, has none), beside it the run's arrival of water standing on the bed
-//! (`hbed_<gauge>`, without the spray that crosses the gauge above a dry bed), and the mean absolute height error `mean |h_run - h_measured|`
+//! (`hbed_<gauge>`, without the spray that crosses the gauge above a dry bed) and the
+//! arrival of the surge's body, the first time the depth reaches [`SURGE_DEPTH_M`]
+//! (measured and run alike), and the mean absolute height error `mean |h_run - h_measured|`
 //! at the measurement's samples (100 Hz) over the first 2 s and over 6 s (or the run's
 //! end, if sooner), also as a share of the gauge's highest measured height over the same
 //! window.
@@ -16,6 +18,12 @@ use anyhow::{Context, Result};
 /// The depth (m) whose first crossing is the surge's arrival at a gauge: above the dry
 /// gauges' offset (0.1-0.5 mm) and above a few droplets at the spacings run.
 pub const ARRIVAL_DEPTH_M: f64 = 0.01;
+
+/// The depth (m) whose first crossing is the arrival of the surge's body: a layer more
+/// than a spacing deep at every spacing run (l0 <= 0.046 m), which a few spray particles
+/// crossing the gauge's column above a dry bed do not make. The measured depth rises
+/// through it 0.02-0.05 s after [`ARRIVAL_DEPTH_M`].
+pub const SURGE_DEPTH_M: f64 = 0.05;
 
 /// The gauges, as named in the data file and in the bundled cases.
 pub const GAUGES: [&str; 4] = ["H1", "H2", "H3", "H4"];
@@ -32,6 +40,11 @@ pub struct GaugeComparison {
     pub arrival_measured: Option<f64>,
     /// The run's arrival (s), `None` if it never comes (or the gauge starts wet).
     pub arrival_run: Option<f64>,
+    /// Measured arrival of the surge's body ([`SURGE_DEPTH_M`], s), `None` as
+    /// `arrival_measured`.
+    pub surge_measured: Option<f64>,
+    /// The run's arrival of the surge's body (s), `None` as `arrival_run`.
+    pub surge_run: Option<f64>,
     /// The run's arrival of water standing on the bed (`hbed_<gauge>`, s): `None` as
     /// `arrival_run`, or when the run has no such column.
     pub arrival_bed: Option<f64>,
@@ -41,16 +54,21 @@ pub struct GaugeComparison {
     pub errors: Vec<(f64, f64, f64)>,
 }
 
-/// The first time of `(ts, hs)` at which the depth reaches the arrival level, if the
-/// series starts below it.
-fn arrival(ts: &[f64], hs: &[f64]) -> Option<f64> {
+/// The first time of `(ts, hs)` at which the depth reaches `level`, if the series starts
+/// below [`ARRIVAL_DEPTH_M`] (a dry gauge).
+fn arrival_at(level: f64, ts: &[f64], hs: &[f64]) -> Option<f64> {
     if hs.first().is_none_or(|&h| h >= ARRIVAL_DEPTH_M) {
         return None;
     }
     ts.iter()
         .zip(hs)
-        .find(|(_, &h)| h >= ARRIVAL_DEPTH_M)
+        .find(|(_, &h)| h >= level)
         .map(|(&t, _)| t)
+}
+
+/// [`arrival_at`] the arrival level, [`ARRIVAL_DEPTH_M`].
+fn arrival(ts: &[f64], hs: &[f64]) -> Option<f64> {
+    arrival_at(ARRIVAL_DEPTH_M, ts, hs)
 }
 
 /// Compares the gauges `h_H1` .. `h_H4` of a run's samples with the measurement.
@@ -88,6 +106,8 @@ pub fn compare(samples: &Samples) -> Result<Vec<GaugeComparison>> {
                 name,
                 arrival_measured: arrival(&mt, &mh),
                 arrival_run: arrival(&t, &h),
+                surge_measured: arrival_at(SURGE_DEPTH_M, &mt, &mh),
+                surge_run: arrival_at(SURGE_DEPTH_M, &t, &h),
                 arrival_bed: (samples.column(&format!("hbed_{name}")))
                     .and_then(|hb| arrival(&t, &hb)),
                 errors,
@@ -100,7 +120,7 @@ pub fn compare(samples: &Samples) -> Result<Vec<GaugeComparison>> {
 pub fn report(gauges: &[GaugeComparison]) -> String {
     let fmt = |a: Option<f64>| a.map_or("-".to_string(), |t| format!("{t:.3} s"));
     let mut out = format!(
-        "SPHERIC Test 2 heights (Kleefsman et al. 2005); arrival: depth >= {ARRIVAL_DEPTH_M} m\n"
+        "SPHERIC Test 2 heights (Kleefsman et al. 2005); arrival: depth >= {ARRIVAL_DEPTH_M} m; surge: depth >= {SURGE_DEPTH_M} m\n"
     );
     for g in gauges {
         let lag = |run: Option<f64>| match (run, g.arrival_measured) {
@@ -114,6 +134,17 @@ pub fn report(gauges: &[GaugeComparison]) -> String {
             fmt(g.arrival_measured),
             lag(g.arrival_run)
         ));
+        if let Some(s) = g.surge_run {
+            let surge = format!(
+                ", surge {s:.3} s (measured {}){}",
+                fmt(g.surge_measured),
+                match g.surge_measured {
+                    Some(m) => format!(" ({:+.3} s)", s - m),
+                    None => String::new(),
+                }
+            );
+            out.push_str(&surge);
+        }
         if let Some(b) = g.arrival_bed.filter(|_| g.arrival_run.is_some()) {
             let bed = format!(", of water standing on the bed {b:.3} s{}", lag(Some(b)));
             out.push_str(&bed);
@@ -188,6 +219,7 @@ mod tests {
         let c = compare(&measured_as_run(f64::INFINITY)).unwrap();
         for g in &c {
             assert_eq!(g.arrival_run, g.arrival_measured, "{}", g.name);
+            assert_eq!(g.surge_run, g.surge_measured, "{}", g.name);
             for &(_, err, peak) in &g.errors {
                 assert!(err.abs() < 1e-12 && peak > 0.05, "{}: {err} {peak}", g.name);
             }
@@ -195,6 +227,11 @@ mod tests {
         // The wetting order of the data file's header: H3 first, H1 last; H4 starts wet.
         let at = |n: &str| c.iter().find(|g| g.name == n).unwrap().arrival_measured;
         assert!(at("H4").is_none());
+        // The measured depth rises through 5 cm 0.02-0.05 s after 1 cm.
+        for g in c.iter().filter(|g| g.name != "H4") {
+            let lag = g.surge_measured.unwrap() - g.arrival_measured.unwrap();
+            assert!((0.015..=0.055).contains(&lag), "{}: {lag}", g.name);
+        }
         assert!(at("H3").unwrap() < at("H2").unwrap() && at("H2").unwrap() < at("H1").unwrap());
         assert!(report(&c).contains("H2: arrival"));
     }
