@@ -43,7 +43,7 @@ pub use boundary::motion::{AfterMotion, Motion};
 pub use error::{CheckpointError, Error, Param, Quantity, Resource, StateError};
 pub use linalg::cg::Preconditioner;
 pub use memory::Capacity;
-pub use models::collision::Collision;
+pub use models::collision::{Collision, WallContact};
 pub use models::gradient::GradientVariant;
 pub use models::laplacian::WallCondition;
 pub use parallel::{Executor, Sequential};

@@ -5,7 +5,7 @@ use crate::boundary::mirror::{Plane, MAX_PLANES};
 use crate::boundary::motion::{Motion, MAX_MOTIONS};
 use crate::error::{Error, Param};
 use crate::linalg::cg::Preconditioner;
-use crate::models::collision::Collision;
+use crate::models::collision::{Collision, WallContact};
 use crate::models::gradient::GradientVariant;
 use crate::models::laplacian::WallCondition;
 use crate::neighbours::Grid;
@@ -158,6 +158,7 @@ impl Params {
             collision: Some(Collision {
                 distance_ratio: 0.5,
                 wall_distance_ratio: 0.5,
+                wall_contact: WallContact::Pairs,
                 restitution: 0.2,
             }),
             domain_min,

@@ -223,6 +223,10 @@ pub struct ModelSpec {
     /// ([`Case::wall_collision_distance`](super::Case::wall_collision_distance)).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub wall_collision_distance: Option<f64>,
+    /// How contact with wall and dummy particles acts; unset, pair by pair
+    /// ([`Case::wall_contact`](super::Case::wall_contact)).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub wall_contact: Option<WallContactSpec>,
     /// Restitution coefficient.
     pub restitution: f64,
     /// Factor on the PPE source term.
@@ -267,6 +271,7 @@ impl Default for ModelSpec {
             collision: p.collision.is_some(),
             collision_distance: collision.distance_ratio,
             wall_collision_distance: None,
+            wall_contact: None,
             restitution: collision.restitution,
             source_relaxation: p.source_relaxation,
             source: Source::Mixed,
@@ -298,6 +303,19 @@ pub enum Gradient {
     KoshizukaOka,
     /// `"plain"`: eq. (4) as printed.
     Plain,
+}
+
+/// `model.wall_contact` ([`mps_nostd::WallContact`]).
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]
+#[serde(rename_all = "kebab-case")]
+pub enum WallContactSpec {
+    /// `"pairs"`: each wall particle in reach as a particle, along the line of centres
+    /// (Koshizuka et al. 1998; the default).
+    Pairs,
+    /// `"normal"`: one contact along the wall normal, nothing along the wall
+    /// (`docs/validation.md`: no friction along flat walls, but no hold at a wall's
+    /// convex edge).
+    Normal,
 }
 
 /// `model.wall`.

@@ -1,12 +1,13 @@
 //! The translation of a case into the core's parameters: [`Case::params`].
 
 use super::{
-    Case, GateAfter, Gradient, Precond, Source, Wall, WallPressureSpec, WALL_COLLISION_3D,
+    Case, GateAfter, Gradient, Precond, Source, Wall, WallContactSpec, WallPressureSpec,
+    WALL_COLLISION_3D,
 };
 use mps_nostd::geometry::TankLayers;
 use mps_nostd::{
     AfterMotion, Collision, Damping, GradientVariant, Motion, Params, Plane, PpeSource,
-    Preconditioner, WallCondition, WallPressure,
+    Preconditioner, WallCondition, WallContact, WallPressure,
 };
 
 impl From<Gradient> for GradientVariant {
@@ -65,6 +66,14 @@ impl Case {
         } else {
             m.collision_distance
         })
+    }
+
+    /// `model.wall_contact`, else pair by pair.
+    pub fn wall_contact(&self) -> WallContact {
+        match self.model.wall_contact {
+            Some(WallContactSpec::Normal) => WallContact::Normal,
+            Some(WallContactSpec::Pairs) | None => WallContact::Pairs,
+        }
     }
 
     /// Wall and dummy layers: `geometry.wall_layers` of wall particles, then dummies out
@@ -133,6 +142,7 @@ impl Case {
         p.collision = m.collision.then_some(Collision {
             distance_ratio: m.collision_distance,
             wall_distance_ratio: self.wall_collision_distance(),
+            wall_contact: self.wall_contact(),
             restitution: m.restitution,
         });
         p.motions[0] = self.gate_motion();

@@ -113,8 +113,14 @@ pub(super) fn check(a: CheckArgs) -> Result<()> {
     println!("scheme: {}{weight}", c.scheme());
     if let Some(k) = p.collision {
         println!(
-            "collision: {} l0 between fluid particles, {} l0 from wall and dummy particles, restitution {}",
-            k.distance_ratio, k.wall_distance_ratio, k.restitution
+            "collision: {} l0 between fluid particles, {} l0 from wall and dummy particles ({}), restitution {}",
+            k.distance_ratio,
+            k.wall_distance_ratio,
+            match k.wall_contact {
+                mps_nostd::WallContact::Pairs => "pair by pair",
+                mps_nostd::WallContact::Normal => "along the wall normal",
+            },
+            k.restitution
         );
     }
     let courant = courant_estimate(&c);

@@ -318,8 +318,9 @@ fn messages_print_readable_numbers_and_name_what_they_are_about() {
     );
 }
 
-/// `mps check` states both collision distances: the fluid's in 2D, 0.85 l0 from walls
-/// in 3D unless the case sets it; a wall distance out of range is refused by key.
+/// `mps check` states both collision distances and the wall contact: the fluid's
+/// distance in 2D, 0.85 l0 in 3D, pair by pair, unless the case sets them; a wall
+/// distance out of range and an unknown contact are refused by key.
 #[test]
 fn check_states_the_collision_distances() {
     let line = |args: &[&str]| {
@@ -335,18 +336,45 @@ fn check_states_the_collision_distances() {
     let two = line(&["check", "dam_break_dry"]);
     assert_eq!(
         from_walls(&two),
-        "0.5 l0 from wall and dummy particles",
+        "0.5 l0 from wall and dummy particles (pair by pair)",
         "{two}"
     );
     let three = line(&["check", "dam_break_dry_3d"]);
-    assert_eq!(from_walls(&three), "0.85 l0 from wall and dummy particles");
-    let set = "model.wall_collision_distance=0.6";
-    let chosen = line(&["check", "dam_break_dry_3d", "--set", set]);
-    assert_eq!(from_walls(&chosen), "0.6 l0 from wall and dummy particles");
+    assert_eq!(
+        from_walls(&three),
+        "0.85 l0 from wall and dummy particles (pair by pair)"
+    );
+    let set = [
+        "model.wall_collision_distance=0.6",
+        "model.wall_contact=normal",
+    ];
+    let chosen = line(&[
+        "check",
+        "dam_break_dry_3d",
+        "--set",
+        set[0],
+        "--set",
+        set[1],
+    ]);
+    assert_eq!(
+        from_walls(&chosen),
+        "0.6 l0 from wall and dummy particles (along the wall normal)"
+    );
+    let normal = line(&[
+        "check",
+        "dam_break_dry",
+        "--set",
+        "model.wall_contact=normal",
+    ]);
+    assert!(normal.contains("(along the wall normal)"), "{normal}");
     let bad = "model.wall_collision_distance=1.5";
     refused(
         &run(&["check", "dam_break_dry", "--set", bad]),
         &["model.wall_collision_distance"],
+    );
+    refused(
+        &run(&["check", "dam_break_dry", "--set", "model.wall_contact=glue"]),
+        &["model.wall_contact"],
     );
 }
 

@@ -8,8 +8,19 @@
 //! has gaps of radius `l0 sqrt(D - 1) / 2` between its particles (0.5 l0 in 2D, 0.71 l0
 //! in 3D), and a free-surface particle (P = 0, so no pressure pushes it back) that
 //! reaches a gap at a distance below that passes the wall row.
+//!
+//! A wall or dummy particle in contact acts either as a particle ([`WallContact::Pairs`],
+//! the model as published) or as a piece of the wall's surface
+//! ([`WallContact::Normal`]). Pair by pair, a particle sliding along a 3D wall within
+//! the contact distance meets the wall particles beside it along oblique lines of
+//! centres, and each takes off part of its velocity along the wall: a friction the
+//! fluid does not have. Along the wall normal the contact stops the approach to the
+//! wall and leaves the motion along it alone; but one normal cannot hold a particle at
+//! a convex edge (a tank's rim, where the normal tilts out of both faces), so closer
+//! than [`pair_reach`] the contact stays pair by pair.
 
 use crate::boundary::mirror::Walls;
+use crate::models::kernel::weight;
 use crate::neighbours::NeighbourLists;
 use crate::particles::{dot, Vec3, View, FLUID, RETIRED};
 
@@ -23,55 +34,174 @@ pub struct Collision {
     /// of `l0`. In 2D the wall's pressure turns a spray particle back at 0.5; in 3D a
     /// spray particle aimed at a gap passes the wall below 0.85, the host's 3D default.
     pub wall_distance_ratio: f64,
+    /// How contact with wall and dummy particles acts.
+    pub wall_contact: WallContact,
     /// Coefficient of restitution (textbook value 0.2).
     pub restitution: f64,
 }
 
+/// How a fluid particle collides with wall and dummy particles (see the module notes).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum WallContact {
+    /// Each wall or dummy particle within the wall distance that `i` approaches takes
+    /// `(1 + e)/2` of the approach speed off `i` along their line of centres, as a fluid
+    /// particle does (Koshizuka et al. 1998).
+    Pairs,
+    /// Pair by pair with the wall and dummy particles closer than [`pair_reach`]; when
+    /// there are none, one contact along the wall normal `n` at `i` ([`wall_normal`]
+    /// over the PPE's radius, which tilts it by less than 2 degrees over a flat wall
+    /// lattice) if a wall or dummy particle lies within the wall distance: if `i`
+    /// approaches the wall, relative to the nearest of them, `(1 + e)` of the approach
+    /// speed along `n` is taken off (a rigid wall's bounce with restitution `e`), and
+    /// the velocity along the wall is left alone.
+    Normal,
+}
+
+/// The distance (a multiple of `l0`, at most `wall_distance_ratio`) within which
+/// [`WallContact::Normal`] collides pair by pair: 0.05 beyond the radius of the gaps of
+/// a wall lattice's face, `sqrt(D - 1) / 2` (0.5 in 2D, 0.71 in 3D), so that a particle
+/// crossing a face, at a gap or at an edge the normal does not hold, meets a wall
+/// particle there, while fluid sliding along a flat wall (0.8-1 l0 from its first row)
+/// keeps clear of it.
+pub fn pair_reach<const D: usize>(wall_distance_ratio: f64) -> f64 {
+    let gap = if D == 3 {
+        core::f64::consts::FRAC_1_SQRT_2
+    } else {
+        0.5
+    };
+    (gap + 0.05).min(wall_distance_ratio)
+}
+
 /// The velocity of fluid particle `i` after its collisions: starting from
 /// `(u_i, v_i)`, every ghost and then every real neighbour that approaches, closer than
-/// `distances[0]` (fluid, ghosts) or `distances[1]` (wall and dummy particles), takes
-/// `(1 + e)/2` of the approach speed off `i` along the line of centres. The
+/// `distances[0]` (fluid, ghosts) or `distances[1]` (wall and dummy particles; with
+/// [`WallContact::Normal`] only those closer than `distances[2]`, [`pair_reach`]), takes
+/// `(1 + e)/2` of the approach speed off `i` along the line of centres; with
+/// [`WallContact::Normal`] and no such wall particle the wall's one contact follows,
+/// its normal from the wall and dummy particles within `normal_radius`. The
 /// neighbours' velocities are those before any collision of this step.
 #[inline]
 pub fn velocity_after<const D: usize>(
     i: usize,
-    distances: [f64; 2],
+    (distances, contact, normal_radius): ([f64; 3], WallContact, f64),
     restitution: f64,
     walls: &Walls,
     view: &View<D>,
     lists: &NeighbourLists,
 ) -> Vec3 {
-    let [fluid, wall] = distances;
-    let (d2, wall_d2) = (fluid * fluid, wall * wall);
+    let [fluid, wall, inner] = distances;
+    let (d2, wall_d2, inner2) = (fluid * fluid, wall * wall, inner * inner);
     let vel = view.velocity(i);
     let (ui, vi) = ghosts(i, d2, restitution, walls, view, lists, (vel[0], vel[1]));
     let mut out = [ui, vi, vel[2]];
+    let pairs_with_walls = contact == WallContact::Pairs;
+    let mut nearest_wall: Option<(f64, usize)> = None;
+    let mut paired_with_wall = false;
     for &j in lists.within(i, fluid.max(wall)) {
         let j = j as usize;
-        if view.kind[j] == RETIRED {
+        let kj = view.kind[j];
+        if kj == RETIRED {
             continue;
         }
         let d = view.offset(i, j);
         let r2 = dot::<D>(&d, &d);
-        let reach2 = if view.kind[j] == FLUID { d2 } else { wall_d2 };
+        let reach2 = if kj == FLUID { d2 } else { wall_d2 };
         if r2 >= reach2 || r2 == 0.0 {
             continue;
         }
-        let r = libm::sqrt(r2);
-        let vj = view.velocity(j);
-        let closing = [vel[0] - vj[0], vel[1] - vj[1], vel[2] - vj[2]];
-        let approach = dot::<D>(&closing, &d) / r;
-        if approach > 0.0 {
-            // Equal masses: the impulse per unit mass is (1+e)/2 of the approach.
-            let dv = 0.5 * (1.0 + restitution) * approach;
-            out[0] -= dv * d[0] / r;
-            out[1] -= dv * d[1] / r;
-            if D == 3 {
-                out[2] -= dv * d[2] / r;
+        if kj != FLUID && !pairs_with_walls && r2 >= inner2 {
+            if nearest_wall.is_none_or(|(q, _)| r2 < q) {
+                nearest_wall = Some((r2, j));
             }
+            continue;
+        }
+        paired_with_wall |= kj != FLUID;
+        bounce_off::<D>(&mut out, vel, view.velocity(j), (d, r2), restitution);
+    }
+    let Some((_, nearest)) = nearest_wall.filter(|_| !paired_with_wall) else {
+        return out;
+    };
+    let Some(n) = wall_normal(i, normal_radius, view, lists) else {
+        // Walls all around evenly: no normal, so the contact is pair by pair.
+        for &j in lists.within(i, wall) {
+            let j = j as usize;
+            let d = view.offset(i, j);
+            let r2 = dot::<D>(&d, &d);
+            if view.kind[j] != FLUID && view.kind[j] != RETIRED && r2 < wall_d2 && r2 > 0.0 {
+                bounce_off::<D>(&mut out, vel, view.velocity(j), (d, r2), restitution);
+            }
+        }
+        return out;
+    };
+    let vj = view.velocity(nearest);
+    let closing = [vel[0] - vj[0], vel[1] - vj[1], vel[2] - vj[2]];
+    // n points out of the wall: approaching means moving against it.
+    let approach = -dot::<D>(&closing, &n);
+    if approach > 0.0 {
+        let dv = (1.0 + restitution) * approach;
+        out[0] += dv * n[0];
+        out[1] += dv * n[1];
+        if D == 3 {
+            out[2] += dv * n[2];
         }
     }
     out
+}
+
+/// The pair collision of Koshizuka et al. (1998) on `out`: a particle moving at `vel`
+/// that approaches one at offset `d` (`r2` away) moving at `vj` loses `(1 + e)/2` of
+/// the approach speed along the line of centres (equal masses).
+#[inline]
+fn bounce_off<const D: usize>(
+    out: &mut Vec3,
+    vel: Vec3,
+    vj: Vec3,
+    (d, r2): (Vec3, f64),
+    restitution: f64,
+) {
+    let r = libm::sqrt(r2);
+    let closing = [vel[0] - vj[0], vel[1] - vj[1], vel[2] - vj[2]];
+    let approach = dot::<D>(&closing, &d) / r;
+    if approach > 0.0 {
+        let dv = 0.5 * (1.0 + restitution) * approach;
+        out[0] -= dv * d[0] / r;
+        out[1] -= dv * d[1] / r;
+        if D == 3 {
+            out[2] -= dv * d[2] / r;
+        }
+    }
+}
+
+/// The unit normal of the wall at fluid particle `i`, pointing into the fluid: the
+/// mean direction from the wall and dummy particles within `radius` to `i`, weighted
+/// by the kernel `w(r)` of that radius (eq. 3); `None` when they surround `i` evenly.
+pub fn wall_normal<const D: usize>(
+    i: usize,
+    radius: f64,
+    view: &View<D>,
+    lists: &NeighbourLists,
+) -> Option<Vec3> {
+    let r2max = radius * radius;
+    let mut n = [0.0; 3];
+    for &j in lists.within(i, radius) {
+        let j = j as usize;
+        let kj = view.kind[j];
+        if kj == FLUID || kj == RETIRED {
+            continue;
+        }
+        let d = view.offset(i, j);
+        let r2 = dot::<D>(&d, &d);
+        if r2 >= r2max || r2 == 0.0 {
+            continue;
+        }
+        let r = libm::sqrt(r2);
+        let w = weight(r, radius) / r;
+        for (nk, dk) in n.iter_mut().zip(d).take(D) {
+            *nk -= w * dk;
+        }
+    }
+    let len = libm::sqrt(dot::<D>(&n, &n));
+    (len > 1e-9).then(|| n.map(|c| c / len))
 }
 
 /// The mirror ghosts' part: each ghost closer than `sqrt(d2)` that approaches with its

@@ -54,7 +54,9 @@ impl<const D: usize> Solver<'_, D> {
     pub(super) fn collide(&mut self, c: Collision, dt: f64, exec: &dyn Executor) {
         let n = self.n;
         let l0 = self.params.l0;
-        let distances = [c.distance_ratio * l0, c.wall_distance_ratio * l0];
+        let inner = collision::pair_reach::<D>(c.wall_distance_ratio) * l0;
+        let distances = [c.distance_ratio * l0, c.wall_distance_ratio * l0, inner];
+        let normal_radius = self.large.re;
         let f = &mut self.f;
         update_masks(&self.walls, f.x, f.y, &f.kind[..n], f.flags);
         let view = view!(self.f, n);
@@ -63,7 +65,14 @@ impl<const D: usize> Solver<'_, D> {
         let (walls, lists) = (&self.walls, &self.lists);
         each_vector::<D>(exec, out, |i| {
             (view.kind[i] == FLUID).then(|| {
-                collision::velocity_after(i, distances, c.restitution, walls, &view, lists)
+                collision::velocity_after(
+                    i,
+                    (distances, c.wall_contact, normal_radius),
+                    c.restitution,
+                    walls,
+                    &view,
+                    lists,
+                )
             })
         });
         let after = [&*self.vec.z, &*self.vec.d, &*self.vec.b];

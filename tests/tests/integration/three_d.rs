@@ -13,7 +13,9 @@ use mps_nostd::models::kernel::KernelConstants;
 
 use mps_nostd::particles::{boxes, Vec3, View};
 use mps_nostd::{AfterMotion, Motion};
-use mps_nostd::{Capacity, Error, GradientVariant, Kind, Param, Params, Preconditioner, Solver};
+use mps_nostd::{
+    Capacity, Error, GradientVariant, Kind, Param, Params, Preconditioner, Solver, WallContact,
+};
 
 pub(super) type Sink<'s> = dyn FnMut(Kind, Vec3) -> Result<(), Error> + 's;
 
@@ -382,27 +384,33 @@ fn two_dimensional_models_are_refused_in_3d() {
     assert!(text.contains("mirror walls"), "{text}");
 }
 
-/// Where a lone fluid particle fired at 3 m/s along x at the face of a wall plate in
-/// `D` dimensions, aiming at `at` (in spacings across the face), ends up after 80 steps
-/// at Courant number 0.2 (16 spacings of travel if nothing stopped it): its x in
-/// spacings, the first wall row at 0 and the plate 4 rows thick, 10 spacings across
-/// (10 x 10 in 3D). The bundled scheme (mixed source, gradient correction), no gravity.
-fn fired_at_a_wall<const D: usize>(wall_distance: f64, at: [f64; 2]) -> f64 {
-    let (l0, speed) = (0.01, 3.0);
-    let mut p = params_3d(l0, 0.2 * l0 / speed, [-0.05; 3], [0.06, 0.15, 0.15]);
+/// A wall plate 4 rows thick (two wall, two dummy rows), its first row at x = 0, 10
+/// spacings across (10 x 10 in 3D), and one fluid particle at `start` (in spacings)
+/// moving at `velocity`, run `steps` steps at Courant number 0.2 for 3 m/s; the bundled
+/// scheme (mixed source, gradient correction), no gravity, the wall contact `contact`
+/// at `wall_distance` l0. Returns the particle's position (in spacings) and velocity.
+fn lone_particle_at_a_wall<const D: usize>(
+    (wall_distance, contact): (f64, WallContact),
+    start: [f64; 3],
+    velocity: [f64; 3],
+    steps: usize,
+) -> ([f64; 3], [f64; 3]) {
+    let l0 = 0.01;
+    let mut p = params_3d(l0, 0.2 * l0 / 3.0, [-0.05; 3], [0.06, 0.15, 0.15]);
     if D == 2 {
         p.depth = None;
     }
     p.gravity = [0.0, 0.0];
     p.source = mps_nostd::PpeSource::Mixed { gamma: 0.01 };
     p.gradient_correction = true;
-    p.collision.as_mut().unwrap().wall_distance_ratio = wall_distance;
+    let c = p.collision.as_mut().unwrap();
+    (c.wall_distance_ratio, c.wall_contact) = (wall_distance, contact);
     let across = if D == 3 { 10 } else { 1 };
     let cap = Capacity::for_particles(1 + 40 * across, &p);
     let (mut fa, mut ua) = arenas(&cap);
     let mut s = Solver::<D>::new(p, cap, &mut fa, &mut ua).unwrap();
-    let start = [-0.8 * l0, at[0] * l0, at[1] * l0];
-    s.add_at(Kind::Fluid, start, [speed, 0.0, 0.0]).unwrap();
+    s.add_at(Kind::Fluid, start.map(|c| c * l0), velocity)
+        .unwrap();
     let rows = [Kind::Wall, Kind::Wall, Kind::Dummy, Kind::Dummy];
     for (row, kind) in rows.into_iter().enumerate() {
         for j in 0..10 {
@@ -413,20 +421,31 @@ fn fired_at_a_wall<const D: usize>(wall_distance: f64, at: [f64; 2]) -> f64 {
         }
     }
     s.prepare().unwrap();
-    for _ in 0..80 {
+    for _ in 0..steps {
         s.step().unwrap();
     }
-    s.x()[0] / l0
+    let at = [s.x()[0], s.y()[0], if D == 3 { s.z()[0] } else { 0.0 }];
+    let vel = [s.u()[0], s.v()[0], if D == 3 { s.w()[0] } else { 0.0 }];
+    (at.map(|c| c / l0), vel)
+}
+
+/// Where a lone fluid particle fired at 3 m/s along x at the face of a wall plate in
+/// `D` dimensions, aiming at `at` (in spacings across the face), ends up after 80 steps
+/// (16 spacings of travel if nothing stopped it): its x in spacings.
+fn fired_at_a_wall<const D: usize>(wall: (f64, WallContact), at: [f64; 2]) -> f64 {
+    let start = [-0.8, at[0], at[1]];
+    lone_particle_at_a_wall::<D>(wall, start, [3.0, 0.0, 0.0], 80).0[0]
 }
 
 /// A face of a 3D wall lattice has gaps of radius `l0 / sqrt 2` (a 2D wall's are
 /// `l0 / 2`). A free-surface particle (P = 0) fired at the centre of one goes through
 /// the whole 3D wall at the fluid's collision distance 0.5 l0, and at the 3D wall
 /// distance stays in front of the face from every aim over a quarter of the gap (by
-/// symmetry, all of them). A 2D wall turns it back at 0.5 l0 from every aim.
+/// symmetry, all of them), pair by pair and along the wall normal alike. A 2D wall
+/// turns it back at 0.5 l0 from every aim.
 #[test]
 fn the_wall_collision_distance_closes_the_gaps_of_a_3d_wall() {
-    let through = fired_at_a_wall::<3>(0.5, [4.5, 4.5]);
+    let through = fired_at_a_wall::<3>((0.5, WallContact::Pairs), [4.5, 4.5]);
     assert!(
         through > 4.0,
         "through the wall at 0.5 l0: x = {through} l0"
@@ -434,15 +453,46 @@ fn the_wall_collision_distance_closes_the_gaps_of_a_3d_wall() {
     let wall = mps_host::case::WALL_COLLISION_3D;
     for a in 0..6 {
         let across = 4.0 + 0.1 * a as f64;
-        let x = fired_at_a_wall::<2>(0.5, [across, 0.0]);
+        let x = fired_at_a_wall::<2>((0.5, WallContact::Pairs), [across, 0.0]);
         assert!(x < 0.0, "2D, in front at 0.5 l0 from {across}: x = {x} l0");
         for b in 0..=a {
             let at = [across, 4.0 + 0.1 * b as f64];
-            let x = fired_at_a_wall::<3>(wall, at);
-            assert!(
-                x < 0.0,
-                "in front of the face at {wall} l0 from {at:?}: x = {x} l0"
-            );
+            for contact in [WallContact::Pairs, WallContact::Normal] {
+                let x = fired_at_a_wall::<3>((wall, contact), at);
+                assert!(
+                    x < 0.0,
+                    "in front of the face at {wall} l0 ({contact:?}) from {at:?}: x = {x} l0"
+                );
+            }
         }
     }
+}
+
+/// A particle sliding along a 3D wall within the contact distance, drifting towards
+/// it: pair by pair the wall particles beside it push along oblique lines of centres
+/// and take speed off it along the wall; along the wall normal the contact stops the
+/// drift and leaves the sliding alone.
+#[test]
+fn the_normal_wall_contact_lets_fluid_slide_along_a_3d_wall() {
+    let wall = mps_host::case::WALL_COLLISION_3D;
+    let (start, velocity) = ([-0.8, 2.3, 4.6], [0.3, 1.0, 0.0]);
+    let slide = |contact| lone_particle_at_a_wall::<3>((wall, contact), start, velocity, 30);
+    let (pairs_at, pairs) = slide(WallContact::Pairs);
+    let (normal_at, normal) = slide(WallContact::Normal);
+    eprintln!(
+        "pairs: at {pairs_at:?} moving {pairs:?}; normal: at {normal_at:?} moving {normal:?}"
+    );
+    for (at, contact) in [(pairs_at, "pairs"), (normal_at, "normal")] {
+        assert!(
+            at[0] < 0.0,
+            "{contact}: in front of the face, x = {} l0",
+            at[0]
+        );
+    }
+    let along = |v: [f64; 3]| (v[1] * v[1] + v[2] * v[2]).sqrt();
+    assert!(along(normal) > 0.99, "along the wall normal: {normal:?}");
+    assert!(
+        along(pairs) < along(normal) - 0.05,
+        "pair by pair {pairs:?} against {normal:?}"
+    );
 }

@@ -319,7 +319,7 @@ fn the_bundled_3d_dam_break_follows_koshizuka_oka_and_the_2d_run() {
     assert_eq!(out.summary.fluid_at_end.in_tank, out.summary.counts.fluid);
 }
 
-/// The largest gap between the bundled 3D front and the 2D one (L), measured 0.073.
+/// The largest gap between the bundled 3D front and the 2D one (L), measured 0.070.
 const MAX_3D_VS_2D: f64 = 0.08;
 
 #[test]

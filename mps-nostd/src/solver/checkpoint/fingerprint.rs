@@ -5,6 +5,7 @@ use crate::boundary::mirror::{Plane, MAX_PLANES};
 use crate::boundary::motion::{AfterMotion, Motion, MAX_MOTIONS};
 use crate::digest::Fnv1a;
 use crate::linalg::cg::Preconditioner;
+use crate::models::collision::WallContact;
 use crate::models::gradient::GradientVariant;
 use crate::models::laplacian::WallCondition;
 use crate::params::Params;
@@ -102,6 +103,10 @@ impl Params {
         if let Some(c) = collision.filter(|c| c.wall_distance_ratio != c.distance_ratio) {
             h.word(4);
             h.float(c.wall_distance_ratio);
+        }
+        // Contact pair by pair, the published model, hashes no word.
+        if collision.is_some_and(|c| c.wall_contact == WallContact::Normal) {
+            h.word(8);
         }
         option(&mut h, damping.map(|d| [d.until, d.time_constant]));
         // Laminar runs hash no eddy-viscosity word, so their fingerprints are unchanged.
