@@ -312,9 +312,9 @@ pub enum WallContactSpec {
     /// `"pairs"`: each wall particle in reach as a particle, along the line of centres
     /// (Koshizuka et al. 1998; the default).
     Pairs,
-    /// `"normal"`: one contact along the wall normal, nothing along the wall
-    /// (`docs/validation.md`: no friction along flat walls, but no hold at a wall's
-    /// convex edge).
+    /// `"normal"`: one contact along the wall normal, nothing along the wall, pair by
+    /// pair only very close to a wall particle ([`mps_nostd::models::collision::pair_reach`];
+    /// `docs/validation.md`).
     Normal,
 }
 
