@@ -20,9 +20,9 @@
 //! than [`pair_reach`] the contact stays pair by pair.
 
 use crate::boundary::mirror::Walls;
-use crate::models::kernel::weight;
 use crate::neighbours::NeighbourLists;
 use crate::particles::{dot, Vec3, View, FLUID, RETIRED};
+use crate::pressure::walls::wall_normal;
 
 /// The collision model's parameters.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -121,7 +121,7 @@ pub fn velocity_after<const D: usize>(
     let Some((_, nearest)) = nearest_wall.filter(|_| !paired_with_wall) else {
         return out;
     };
-    let Some(n) = wall_normal(i, normal_radius, view, lists) else {
+    let Some(n) = wall_normal(i, normal_radius, &view.points(), lists) else {
         // Walls all around evenly: no normal, so the contact is pair by pair.
         for &j in lists.within(i, wall) {
             let j = j as usize;
@@ -170,38 +170,6 @@ fn bounce_off<const D: usize>(
             out[2] -= dv * d[2] / r;
         }
     }
-}
-
-/// The unit normal of the wall at fluid particle `i`, pointing into the fluid: the
-/// mean direction from the wall and dummy particles within `radius` to `i`, weighted
-/// by the kernel `w(r)` of that radius (eq. 3); `None` when they surround `i` evenly.
-pub fn wall_normal<const D: usize>(
-    i: usize,
-    radius: f64,
-    view: &View<D>,
-    lists: &NeighbourLists,
-) -> Option<Vec3> {
-    let r2max = radius * radius;
-    let mut n = [0.0; 3];
-    for &j in lists.within(i, radius) {
-        let j = j as usize;
-        let kj = view.kind[j];
-        if kj == FLUID || kj == RETIRED {
-            continue;
-        }
-        let d = view.offset(i, j);
-        let r2 = dot::<D>(&d, &d);
-        if r2 >= r2max || r2 == 0.0 {
-            continue;
-        }
-        let r = libm::sqrt(r2);
-        let w = weight(r, radius) / r;
-        for (nk, dk) in n.iter_mut().zip(d).take(D) {
-            *nk -= w * dk;
-        }
-    }
-    let len = libm::sqrt(dot::<D>(&n, &n));
-    (len > 1e-9).then(|| n.map(|c| c / len))
 }
 
 /// The mirror ghosts' part: each ghost closer than `sqrt(d2)` that approaches with its

@@ -24,7 +24,7 @@
 
 use crate::models::kernel::weight;
 use crate::neighbours::NeighbourLists;
-use crate::particles::{Points, View, DUMMY, FLUID, WALL};
+use crate::particles::{dot, Points, Vec3, View, DUMMY, FLUID, WALL};
 
 /// Where the pressure of wall and dummy particles comes from.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -57,10 +57,42 @@ pub struct WallSide {
     pub rho_g: [f64; 2],
 }
 
+/// The unit normal of the walls at particle `i`, pointing away from them: the mean
+/// direction from its wall and dummy neighbours within `re` to `i`, weighted by the
+/// kernel `w(r)` of eq. (3) at that radius; `None` when it has none, or when they
+/// surround it evenly.
+pub fn wall_normal<const D: usize>(
+    i: usize,
+    re: f64,
+    pts: &Points<D>,
+    lists: &NeighbourLists,
+) -> Option<Vec3> {
+    let re2 = re * re;
+    let mut n = [0.0; 3];
+    for &j in lists.within(i, re) {
+        let j = j as usize;
+        if pts.kind[j] != WALL && pts.kind[j] != DUMMY {
+            continue;
+        }
+        let d = pts.offset(i, j);
+        let r2 = dot::<D>(&d, &d);
+        if r2 < re2 && r2 > 0.0 {
+            let r = libm::sqrt(r2);
+            let w = weight(r, re) / r;
+            for (nk, dk) in n.iter_mut().zip(d).take(D) {
+                *nk -= w * dk;
+            }
+        }
+    }
+    let len = libm::sqrt(dot::<D>(&n, &n));
+    (len > 1e-9).then(|| n.map(|c| c / len))
+}
+
 impl WallSide {
-    /// The wall side of particle `i` from its wall and dummy neighbours within `re`
-    /// (`None` when it has none, or when they surround it evenly).
-    /// Two-dimensional: [`crate::Params::validate`] refuses extrapolated walls in 3D.
+    /// The wall side of particle `i`: the [`wall_normal`] of its wall and dummy
+    /// neighbours within `re` (`None` when it has none, or when they surround it
+    /// evenly). Two-dimensional: [`crate::Params::validate`] refuses extrapolated walls
+    /// in 3D.
     pub fn of<const D: usize>(
         i: usize,
         re: f64,
@@ -69,26 +101,8 @@ impl WallSide {
         pts: &Points<D>,
         lists: &NeighbourLists,
     ) -> Option<Self> {
-        let Points { x, y, kind, .. } = *pts;
-        let re2 = re * re;
-        let (mut nx, mut ny) = (0.0, 0.0);
-        for &j in lists.within(i, re) {
-            let j = j as usize;
-            if kind[j] != WALL && kind[j] != DUMMY {
-                continue;
-            }
-            let (dx, dy) = (x[i] - x[j], y[i] - y[j]);
-            let r2 = dx * dx + dy * dy;
-            if r2 < re2 && r2 > 0.0 {
-                let r = libm::sqrt(r2);
-                let w = weight(r, re) / r;
-                nx += w * dx;
-                ny += w * dy;
-            }
-        }
-        let len = libm::sqrt(nx * nx + ny * ny);
-        (len > 1e-9).then(|| WallSide {
-            normal: [nx / len, ny / len],
+        wall_normal(i, re, pts, lists).map(|n| WallSide {
+            normal: [n[0], n[1]],
             rho_dt,
             rho_g,
         })
