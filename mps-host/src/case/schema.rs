@@ -223,10 +223,8 @@ pub struct ModelSpec {
     /// ([`Case::wall_collision_distance`](super::Case::wall_collision_distance)).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub wall_collision_distance: Option<f64>,
-    /// How contact with wall and dummy particles acts; unset, pair by pair
-    /// ([`Case::wall_contact`](super::Case::wall_contact)).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub wall_contact: Option<WallContactSpec>,
+    /// How contact with wall and dummy particles acts.
+    pub wall_contact: WallContactSpec,
     /// Restitution coefficient.
     pub restitution: f64,
     /// Factor on the PPE source term.
@@ -271,7 +269,7 @@ impl Default for ModelSpec {
             collision: p.collision.is_some(),
             collision_distance: collision.distance_ratio,
             wall_collision_distance: None,
-            wall_contact: None,
+            wall_contact: collision.wall_contact.into(),
             restitution: collision.restitution,
             source_relaxation: p.source_relaxation,
             source: Source::Mixed,
@@ -386,6 +384,15 @@ impl From<GradientVariant> for Gradient {
         match g {
             GradientVariant::KoshizukaOka => Gradient::KoshizukaOka,
             GradientVariant::Plain => Gradient::Plain,
+        }
+    }
+}
+
+impl From<mps_nostd::WallContact> for WallContactSpec {
+    fn from(c: mps_nostd::WallContact) -> Self {
+        match c {
+            mps_nostd::WallContact::Pairs => WallContactSpec::Pairs,
+            mps_nostd::WallContact::Normal => WallContactSpec::Normal,
         }
     }
 }

@@ -19,6 +19,15 @@ impl From<Gradient> for GradientVariant {
     }
 }
 
+impl From<WallContactSpec> for WallContact {
+    fn from(c: WallContactSpec) -> Self {
+        match c {
+            WallContactSpec::Pairs => WallContact::Pairs,
+            WallContactSpec::Normal => WallContact::Normal,
+        }
+    }
+}
+
 impl From<Wall> for WallCondition {
     fn from(w: Wall) -> Self {
         match w {
@@ -66,14 +75,6 @@ impl Case {
         } else {
             m.collision_distance
         })
-    }
-
-    /// `model.wall_contact`, else pair by pair.
-    pub fn wall_contact(&self) -> WallContact {
-        match self.model.wall_contact {
-            Some(WallContactSpec::Normal) => WallContact::Normal,
-            Some(WallContactSpec::Pairs) | None => WallContact::Pairs,
-        }
     }
 
     /// Wall and dummy layers: `geometry.wall_layers` of wall particles, then dummies out
@@ -142,7 +143,7 @@ impl Case {
         p.collision = m.collision.then_some(Collision {
             distance_ratio: m.collision_distance,
             wall_distance_ratio: self.wall_collision_distance(),
-            wall_contact: self.wall_contact(),
+            wall_contact: m.wall_contact.into(),
             restitution: m.restitution,
         });
         p.motions[0] = self.gate_motion();

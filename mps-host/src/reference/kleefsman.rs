@@ -123,10 +123,11 @@ pub fn report(gauges: &[GaugeComparison]) -> String {
         "SPHERIC Test 2 heights (Kleefsman et al. 2005); arrival: depth >= {ARRIVAL_DEPTH_M} m; surge: depth >= {SURGE_DEPTH_M} m\n"
     );
     for g in gauges {
-        let lag = |run: Option<f64>| match (run, g.arrival_measured) {
+        let lag_from = |run: Option<f64>, measured: Option<f64>| match (run, measured) {
             (Some(r), Some(m)) => format!(" ({:+.3} s)", r - m),
             _ => String::new(),
         };
+        let lag = |run: Option<f64>| lag_from(run, g.arrival_measured);
         out.push_str(&format!(
             "{}: arrival {} (measured {}){}",
             g.name,
@@ -138,10 +139,7 @@ pub fn report(gauges: &[GaugeComparison]) -> String {
             let surge = format!(
                 ", surge {s:.3} s (measured {}){}",
                 fmt(g.surge_measured),
-                match g.surge_measured {
-                    Some(m) => format!(" ({:+.3} s)", s - m),
-                    None => String::new(),
-                }
+                lag_from(Some(s), g.surge_measured)
             );
             out.push_str(&surge);
         }
