@@ -257,6 +257,19 @@ impl Capacity {
         }
         Ok(())
     }
+
+    /// Checks that a `D`-dimensional solver of `params` finds what its preconditioner
+    /// needs: the coarse space for the deflation ([`Resource::CoarseSlots`]).
+    pub fn check_preconditioner<const D: usize>(&self, params: &Params) -> Result<(), Error> {
+        if params.preconditioner == Preconditioner::Deflation && !self.coarse {
+            return Err(Error::Capacity {
+                what: Resource::CoarseSlots,
+                need: deflation::slots(D),
+                capacity: 0,
+            });
+        }
+        Ok(())
+    }
 }
 
 #[cfg(test)]

@@ -4,8 +4,7 @@
 use crate::boundary::mirror::Walls;
 use crate::digest::Fnv1a;
 use crate::error::{Error, Resource, StateError};
-use crate::linalg::cg::Preconditioner;
-use crate::linalg::deflation::{self, CoarseBuffers, CoarseFailure, CoarseShape};
+use crate::linalg::deflation::{CoarseBuffers, CoarseFailure, CoarseShape};
 use crate::memory::{self, Capacity, Fields, PpeBuffers, Sort, Vectors};
 use crate::models::kernel::KernelConstants;
 use crate::neighbours::{Grid, NeighbourLists};
@@ -152,13 +151,7 @@ impl<'a, const D: usize> Solver<'a, D> {
         }
         params.validate()?;
         capacity.check_arenas(f64s.len(), u32s.len())?;
-        if params.preconditioner == Preconditioner::Deflation && !capacity.coarse {
-            return Err(Error::Capacity {
-                what: Resource::CoarseSlots,
-                need: deflation::slots(D),
-                capacity: 0,
-            });
-        }
+        capacity.check_preconditioner::<D>(&params)?;
         let grid = params.grid();
         if grid.cells() > capacity.cells {
             return Err(Error::Capacity {
