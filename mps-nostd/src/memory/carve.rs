@@ -103,7 +103,8 @@ pub(crate) fn carve<'a>(
         take(&mut f, np),
     );
     let inv_diag = take(&mut f, np);
-    let (diag, val, xs) = (take(&mut f, np), take(&mut f, nk), take(&mut f, np));
+    let (diag, xs) = (take(&mut f, np), take(&mut f, np));
+    let val = take(&mut f, capacity.ppe_columns());
     let vectors = Vectors {
         b,
         r,

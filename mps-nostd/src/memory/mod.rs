@@ -7,7 +7,7 @@
 //! slots per particle (9 in 2D, 27 in 3D; 0 without it) the sizes are
 //!
 //! ```text
-//! f64 words = N * (F + K + S) + [coarse] (B(C) + C + 1)
+//! f64 words = N * (F + S) + ceil(N K / 2) + [coarse] (B(C) + C + 1)
 //! u32 words = N * (U + K + S) + ceil(N K / 2) + N + 1 + C + 1 + [coarse] C
 //! bytes     = 8 * f64 words + 4 * u32 words
 //! ```
@@ -16,7 +16,8 @@
 //! [`U32_PER_PARTICLE`], and the band `B(C)` = `C (isqrt(C) + 2)` in 2D and `C
 //! (isqrt(C q) + q + 2)`, `q = icbrt(C)`, in 3D ([`deflation::band_words`],
 //! [`deflation::band_words_3d`]). The f64 terms are the particle fields, CG vectors and
-//! PPE slot values, the coarse values `AZ`, then the banded coarse matrix of the
+//! the coarse values `AZ`, the values of the compressed PPE (its upper triangle holds
+//! at most half of all neighbour slots), then the banded coarse matrix of the
 //! deflation ([`crate::linalg::deflation`]) and its coarse vector. The u32 terms are
 //! kinds, flags, grid sort, lists and the coarse neighbours, then the columns and row
 //! starts of the compressed PPE ([`crate::pressure::assembly::assemble_upper`]), then
@@ -50,7 +51,8 @@ pub struct MemoryTerms {
     /// Particle fields, CG vectors, coarse slots and per-particle lists:
     /// `N (8 (F + S) + 4 (U + S) + 4) + 8`.
     pub particles: usize,
-    /// Neighbour rows and the compressed PPE: `12 N K + 4 ceil(N K / 2)`.
+    /// Neighbour rows and the compressed PPE (columns and values of the upper
+    /// triangle): `4 N K + 12 ceil(N K / 2)`.
     pub neighbour_lists: usize,
     /// The banded coarse matrix of the deflation: `8 B(C)`, which grows as `C^1.5` with
     /// a 2D grid and `C^(5/3)` with a 3D one (0 without the coarse space).
@@ -152,8 +154,8 @@ impl Capacity {
 
     /// Words of the `f64` arena.
     pub const fn f64_words(&self) -> usize {
-        let per = self.per_particle().0 + self.neighbours + self.coarse_slots();
-        self.particles * per + self.coarse_f64_words()
+        let per = self.per_particle().0 + self.coarse_slots();
+        self.particles * per + self.ppe_columns() + self.coarse_f64_words()
     }
 
     /// Column slots of the compressed PPE: half of all neighbour slots, rounded up.
@@ -189,8 +191,8 @@ impl Capacity {
             .checked_mul(8 * (f + s) + 4 * (u + s) + 4)?
             .checked_add(8)?;
         let lists = pk
-            .checked_mul(12)?
-            .checked_add(pk.div_ceil(2).checked_mul(4)?)?;
+            .checked_mul(4)?
+            .checked_add(pk.div_ceil(2).checked_mul(12)?)?;
         let (band, grid) = match (self.coarse, self.three_d()) {
             (false, _) => (0, c.checked_mul(4)?),
             (true, three_d) => {
