@@ -51,13 +51,21 @@ pub struct Assembled<'a> {
     pub b: &'a mut [f64],
 }
 
+/// `pos` of a particle that is not an unknown and carries `P = 0` (on the free surface).
+const FREE: u32 = u32::MAX - 2;
+/// `pos` of a dummy particle, or of a wall particle of a Neumann wall.
+const SOLID: u32 = u32::MAX - 1;
+/// `pos` of a retired particle.
+const GONE: u32 = u32::MAX;
+
 /// Fills `out` with the PPE of the unknowns (the Laplacian of radius `k.re`, the
 /// density source `src` of particle `i = unknowns[k]` in `b_k`), visiting each pair of
 /// unknowns once: the weight of pair `(i, j)` is computed in the row of the
 /// lower-numbered one and added to both diagonals. Unknowns that touch a `P = 0`
 /// neighbour within the radius get the [`TOUCHES`] flag (for
 /// [`super::pinning::pin_isolated_groups`]). `pos` is a work list of one slot per
-/// particle; it maps particles to unknowns afterwards. Returns the stored entries, or
+/// particle; it maps particles to unknowns afterwards (the others to `FREE`,
+/// `SOLID` or `GONE`). Returns the stored entries, or
 /// the [`Error::Capacity`] of the column storage.
 ///
 /// With `neumann = Some(..)` wall and dummy neighbours are Neumann walls
@@ -81,6 +89,16 @@ pub fn assemble_upper<const D: usize>(
     let c = k.laplacian_coefficient();
     let beyond = k.re * k.re * (1.0 + 1e-9);
     let m = unknowns.len();
+    let solid = |kj: u32| kj == DUMMY || (kj == WALL && neumann.is_some());
+    // One word per neighbour in the rows' walk: its unknown, or what it is otherwise
+    // (unknowns are fluid, or wall particles without Neumann walls, never retired).
+    for (j, p) in pos[..kind.len()].iter_mut().enumerate() {
+        *p = match kind[j] {
+            RETIRED => GONE,
+            kj if solid(kj) => SOLID,
+            _ => FREE,
+        };
+    }
     for (q, &i) in unknowns.iter().enumerate() {
         pos[i as usize] = q as u32;
         out.diag[q] = 0.0;
@@ -95,18 +113,18 @@ pub fn assemble_upper<const D: usize>(
         let side = neumann.and_then(|nw| nw.side(i, k.re, pts, lists));
         for &j in lists.of(i) {
             let j = j as usize;
-            let kj = kind[j];
-            if kj == RETIRED {
+            let pj = pos[j];
+            if pj == GONE {
                 continue;
             }
-            if kj == DUMMY || (kj == WALL && neumann.is_some()) {
+            if pj == SOLID {
                 if let (Some(nw), Some(side)) = (neumann, side) {
                     wall_rhs += nw.term(c, k.re, &side, i, j, x[j] - x[i], y[j] - y[i]);
                 }
                 continue;
             }
-            let unknown = flags[j] & UNKNOWN != 0;
-            if unknown && (pos[j] as usize) < q {
+            let unknown = pj < FREE;
+            if unknown && (pj as usize) < q {
                 // This pair was done in the row of j.
                 continue;
             }
@@ -125,7 +143,7 @@ pub fn assemble_upper<const D: usize>(
                 touches = true;
                 continue;
             }
-            let pj = pos[j] as usize;
+            let pj = pj as usize;
             if pj > q {
                 if e >= out.col.len() {
                     return Err(Error::Capacity {
