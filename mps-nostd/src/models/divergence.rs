@@ -24,13 +24,18 @@ pub fn at<const D: usize>(
         if view.kind[j] == RETIRED {
             continue;
         }
+        let du = view.relative_velocity(i, j);
+        if du == [0.0; 3] {
+            // A term of +-0 (two walls at rest): the sum, never -0, keeps its bits.
+            continue;
+        }
         let d = view.offset(i, j);
         let r2 = dot::<D>(&d, &d);
         if r2 >= re2 || r2 == 0.0 {
             continue;
         }
         let w = weight(libm::sqrt(r2), k.re);
-        s += dot::<D>(&view.relative_velocity(i, j), &d) * w / r2;
+        s += dot::<D>(&du, &d) * w / r2;
     }
     k.gradient_coefficient() * s
 }
