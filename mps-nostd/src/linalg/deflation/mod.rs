@@ -11,6 +11,7 @@
 //! is factorised by a banded Cholesky once per step (`mc * bw^2 / 2` multiply-adds:
 //! about 3e6 for 20k particles in 2D). All storage is fixed: see [`crate::memory`].
 
+mod band;
 mod cells;
 
 pub use cells::slots;
@@ -138,7 +139,7 @@ pub fn setup<const D: usize>(
     }
     let band = &mut buf.band[..mc * (bw + 1)];
     coarse_matrix::<D>(m, shape, buf.nb, buf.az, band);
-    cholesky(shape, band)?;
+    band::cholesky(mc, bw, band)?;
     Ok(shape)
 }
 
@@ -162,31 +163,6 @@ fn coarse_matrix<const D: usize>(
             }
         }
     }
-}
-
-/// Banded Cholesky, `E = L L^T`, in place.
-fn cholesky(shape: CoarseShape, band: &mut [f64]) -> Result<(), CoarseFailure> {
-    let (mc, bw) = (shape.mc, shape.bw);
-    let width = bw + 1;
-    for i in 0..mc {
-        let j0 = i.saturating_sub(bw);
-        for j in j0..=i {
-            let mut s = band[i * width + (j + bw - i)];
-            // Both rows reach back to i - bw at most (j <= i).
-            for k in j0..j {
-                s -= band[i * width + (k + bw - i)] * band[j * width + (k + bw - j)];
-            }
-            if i == j {
-                if s.is_nan() || s <= 0.0 || s == f64::INFINITY {
-                    return Err(CoarseFailure::NotPositive);
-                }
-                band[i * width + bw] = libm::sqrt(s);
-            } else {
-                band[i * width + (j + bw - i)] = s / band[j * width + bw];
-            }
-        }
-    }
-    Ok(())
 }
 
 impl<'a, const D: usize> CoarseSpace<'a, D> {
@@ -232,23 +208,7 @@ impl<'a, const D: usize> CoarseSpace<'a, D> {
     /// `g = E^{-1} g` by the two banded triangular solves.
     pub fn solve(&mut self) {
         let (mc, bw) = (self.mc, self.bw);
-        let width = bw + 1;
-        let l = &self.band[..mc * width];
-        let g = &mut self.g[..mc];
-        for i in 0..mc {
-            let mut s = g[i];
-            for k in i.saturating_sub(bw)..i {
-                s -= l[i * width + (k + bw - i)] * g[k];
-            }
-            g[i] = s / l[i * width + bw];
-        }
-        for i in (0..mc).rev() {
-            let mut s = g[i];
-            for k in i + 1..(i + bw + 1).min(mc) {
-                s -= l[k * width + (i + bw - k)] * g[k];
-            }
-            g[i] = s / l[i * width + bw];
-        }
+        band::solve(mc, bw, &self.band[..mc * (bw + 1)], &mut self.g[..mc]);
     }
 
     /// `x += c Z g`.
