@@ -112,75 +112,27 @@ pub(super) fn neighbour_cells<const D: usize>(
     bw
 }
 
-/// The offset `(ox, oy)` of a 2D cell index difference `diff` between neighbour
-/// cells: without division when `nx >= 3` (the nine offsets give nine distinct
-/// differences), from the cells' coordinates otherwise.
-#[inline]
-fn offset_2d(diff: isize, ck: isize, nx: isize) -> (isize, isize) {
-    if nx >= 3 {
-        if (-1..=1).contains(&diff) {
-            (diff, 0)
-        } else if (nx - 1..=nx + 1).contains(&diff) {
-            (diff - nx, 1)
-        } else if (-nx - 1..=-nx + 1).contains(&diff) {
-            (diff + nx, -1)
-        } else {
-            (2, 2)
-        }
-    } else {
-        let cj = ck + diff;
-        ((cj % nx) - (ck % nx), (cj / nx) - (ck / nx))
-    }
-}
-
-/// The offset slot of the cell `diff` away from cell `ck`, or `None` when the two are
-/// not neighbours. In 3D with `nx, ny >= 3` the layer follows from `diff` alone (a
-/// layer's differences stay within `nx + 1` of its multiple of `nx ny`, less than half
-/// a layer); smaller grids use the cells' coordinates.
-#[inline]
-fn slot_of<const D: usize>(diff: isize, ck: isize, grid: &Grid) -> Option<usize> {
-    let (nx, ny) = (grid.nx as isize, grid.ny as isize);
-    let (oz, diff, ck) = if D != 3 {
-        (0, diff, ck)
-    } else if nx >= 3 && ny >= 3 {
-        let plane = nx * ny;
-        let oz = if diff > plane / 2 {
-            1
-        } else if diff < -(plane / 2) {
-            -1
-        } else {
-            0
-        };
-        (oz, diff - oz * plane, ck % plane)
-    } else {
-        let (plane, cj) = (nx * ny, ck + diff);
-        let oz = cj / plane - ck / plane;
-        (oz, (cj % plane) - (ck % plane), ck % plane)
-    };
-    let (ox, oy) = offset_2d(diff, ck, nx);
-    let near = |o: isize| (-1..=1).contains(&o);
-    (near(ox) && near(oy) && near(oz)).then(|| {
-        let layer = if D == 3 { 9 * (oz + 1) } else { 0 };
-        (layer + 3 * (oy + 1) + (ox + 1)) as usize
-    })
-}
-
 /// `AZ`: every stored coupling `(k, j)` adds to row `k` at `j`'s cell and to row `j` at
-/// `k`'s (the opposite slot).
+/// `k`'s (the opposite slot). `j`'s cell is the slot of `k`'s row in `nb` (from
+/// [`neighbour_cells`]) that holds the coarse index of `j`'s own cell: active cells have
+/// distinct indices, so the match is the offset, and no match means the two cells are
+/// not neighbours.
 pub(super) fn add_az<const D: usize>(
-    grid: &Grid,
-    cell: &impl Fn(usize) -> usize,
     a: &Upper,
+    nb: &[u32],
     az: &mut [f64],
 ) -> Result<(), CoarseFailure> {
     let slots = slots(D);
     for k in 0..a.len() {
         az[k * slots + slots / 2] += a.diag[k];
-        let ck = cell(k) as isize;
+        let cells = &nb[k * slots..(k + 1) * slots];
         for e in a.start[k] as usize..a.start[k + 1] as usize {
             let j = a.col[e] as usize;
-            let diff = cell(j) as isize - ck;
-            let s = slot_of::<D>(diff, ck, grid).ok_or(CoarseFailure::NotNeighbours)?;
+            let cj = nb[j * slots + slots / 2];
+            let s = cells
+                .iter()
+                .position(|&c| c == cj)
+                .ok_or(CoarseFailure::NotNeighbours)?;
             az[k * slots + s] += a.val[e];
             az[j * slots + (slots - 1 - s)] += a.val[e];
         }

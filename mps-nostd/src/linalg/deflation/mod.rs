@@ -132,7 +132,7 @@ pub fn setup<const D: usize>(
     let active = &mut buf.active[..grid.cells()];
     let mc = cells::number_active_cells::<D>(grid, &cell, m, active);
     let bw = cells::neighbour_cells::<D>(grid, &cell, (m, mc), active, buf.nb, buf.az);
-    cells::add_az::<D>(grid, &cell, a, buf.az)?;
+    cells::add_az::<D>(a, buf.nb, buf.az)?;
     let shape = CoarseShape { mc, bw };
     if mc * (bw + 1) > buf.band.len() || mc + 1 > buf.g.len() {
         return Err(CoarseFailure::Band);
