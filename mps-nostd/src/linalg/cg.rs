@@ -119,20 +119,20 @@ pub fn solve<const D: usize>(
     let mut residual = libm::sqrt(dot(r, r)) / bnorm;
     let mut iterations = 0;
     while residual > tol && iterations < max_iter {
-        a.apply(d, q);
-        let dq = dot(d, q);
+        let dq = a.apply_dot(d, q);
         if dq.is_nan() || dq <= 0.0 {
             break;
         }
         let alpha = rz / dq;
-        let mut rr = 0.0;
+        // `r . r` and `r . z` in one pass, each summed in unknown order.
+        let (mut rr, mut rz_new) = (0.0, 0.0);
         for k in 0..m {
             x[k] += alpha * d[k];
             r[k] -= alpha * q[k];
             z[k] = inv[k] * r[k];
             rr += r[k] * r[k];
+            rz_new += r[k] * z[k];
         }
-        let rz_new = dot(r, z);
         let beta = rz_new / rz;
         rz = rz_new;
         for k in 0..m {
