@@ -188,29 +188,55 @@ impl<'a, const D: usize> CoarseSpace<'a, D> {
         }
     }
 
-    /// `g = (AZ)^T v`, each `g_t` summed in unknown order. Unknowns in the same cell
-    /// have the same cells around them, so a run of them in unknown order adds into the
-    /// same `3^D` entries of `g`: those are summed in registers through the run and
-    /// stored once, the same additions in the same order without a store and a load
-    /// between each two. The sink (cells outside the grid or without unknowns) stays 0.
+    /// `g = (AZ)^T v`, each `g_t` summed in unknown order; the sink (cells outside the
+    /// grid or without unknowns) stays 0.
     pub fn restrict_az(&mut self, v: &[f64]) {
+        let mc = self.mc;
+        self.g[..=mc].fill(0.0);
+        if D == 3 {
+            self.restrict_az_each(v);
+        } else {
+            self.restrict_az_runs(v);
+        }
+    }
+
+    /// [`Self::restrict_az`] one unknown at a time.
+    fn restrict_az_each(&mut self, v: &[f64]) {
         let (g, mc) = (&mut self.g[..=self.mc], self.mc);
-        g.fill(0.0);
         let slots = slots(D);
+        let rows = self.nb.chunks_exact(slots).zip(self.az.chunks_exact(slots));
+        for ((nb, az), &vk) in rows.zip(v) {
+            for (&t, &a) in nb.iter().zip(az) {
+                // Skipping the sink also spares a chain of updates to one address.
+                if (t as usize) < mc {
+                    g[t as usize] += a * vk;
+                }
+            }
+        }
+    }
+
+    /// [`Self::restrict_az`] by runs: unknowns in the same cell have the same cells
+    /// around them, so a run of them in unknown order adds into the same 9 entries of
+    /// `g`, which are summed in registers through the run and stored once (the same
+    /// additions in the same order, without a store and a load between each two). In
+    /// 3D the 27 sums do not fit the registers, and this measured slower than
+    /// [`Self::restrict_az_each`].
+    fn restrict_az_runs(&mut self, v: &[f64]) {
+        let (g, mc) = (&mut self.g[..=self.mc], self.mc);
+        let slots = slots(D);
+        debug_assert_eq!(slots, 9, "2D only");
         let own = |k: usize| self.nb[k * slots + slots / 2];
         let m = v.len();
         let mut k = 0;
         while k < m {
             let end = (k + 1..m).find(|&e| own(e) != own(k)).unwrap_or(m);
             let cells = &self.nb[k * slots..(k + 1) * slots];
-            let mut sum = [0.0f64; 27];
+            let mut sum = [0.0f64; 9];
             for (s, &t) in sum.iter_mut().zip(cells) {
                 *s = g[t as usize];
             }
-            for (az, &vk) in self.az[k * slots..end * slots]
-                .chunks_exact(slots)
-                .zip(&v[k..end])
-            {
+            let rows = self.az[k * slots..end * slots].chunks_exact(slots);
+            for (az, &vk) in rows.zip(&v[k..end]) {
                 for (s, &a) in sum.iter_mut().zip(az) {
                     *s += a * vk;
                 }
