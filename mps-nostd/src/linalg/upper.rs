@@ -100,7 +100,10 @@ mod tests {
         };
         for (i, yi) in y.iter().enumerate() {
             let want: f64 = (0..5).map(|j| full(i, j) * x[j]).sum();
-            assert!(libm::fabs(yi - want) < 1e-14, "row {i}: {yi} against {want}");
+            assert!(
+                libm::fabs(yi - want) < 1e-14,
+                "row {i}: {yi} against {want}"
+            );
         }
     }
 }
