@@ -61,9 +61,9 @@ const GONE: u32 = u32::MAX;
 /// Fills `out` with the PPE of the unknowns (the Laplacian of radius `k.re`, the
 /// density source `src` of particle `i = unknowns[k]` in `b_k`), visiting each pair of
 /// unknowns once: the weight of pair `(i, j)` is computed in the row of the
-/// lower-numbered one and added to both diagonals. Unknowns that touch a `P = 0`
-/// neighbour within the radius get the [`TOUCHES`] flag (for
-/// [`super::pinning::pin_isolated_groups`]). `pos` is a work list of one slot per
+/// lower-numbered one and added to both diagonals. `touched[k]` is set to 1 when
+/// unknown `k` touches a `P = 0` neighbour within the radius, else 0 ([`mark_touches`]
+/// turns it into flags). `pos` is a work list of one slot per
 /// particle; it maps particles to unknowns afterwards (the others to `FREE`,
 /// `SOLID` or `GONE`). Returns the stored entries, or
 /// the [`Error::Capacity`] of the column storage.
@@ -78,7 +78,7 @@ pub fn assemble_upper<const D: usize>(
     src: &DensitySource,
     neumann: Option<Neumann>,
     pts: &Points<D>,
-    flags: &mut [u32],
+    touched: &mut [u32],
     lists: &NeighbourLists,
     unknowns: &[u32],
     pos: &mut [u32],
@@ -164,12 +164,20 @@ pub fn assemble_upper<const D: usize>(
         if neumann.is_some() {
             out.b[q] += wall_rhs;
         }
-        if touches {
-            flags[i] |= TOUCHES;
-        }
+        touched[q] = u32::from(touches);
     }
     out.start[m] = e as u32;
     Ok(e)
+}
+
+/// Gives the unknowns that [`assemble_upper`] found touching a `P = 0` neighbour the
+/// [`TOUCHES`] flag (for [`super::pinning::pin_isolated_groups`]).
+pub fn mark_touches(unknowns: &[u32], touched: &[u32], flags: &mut [u32]) {
+    for (&i, &t) in unknowns.iter().zip(touched) {
+        if t != 0 {
+            flags[i as usize] |= TOUCHES;
+        }
+    }
 }
 
 /// What a Neumann wall neighbour adds to a row: the particles (velocities `u*` after

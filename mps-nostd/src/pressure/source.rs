@@ -29,7 +29,7 @@ use crate::boundary::mirror::Walls;
 use crate::models::kernel::KernelConstants;
 use crate::models::{divergence, number_density};
 use crate::neighbours::NeighbourLists;
-use crate::parallel::{each_block, Executor};
+use crate::parallel::{each_block, each_block2, Executor};
 use crate::particles::flags::walls_of;
 use crate::particles::View;
 
@@ -157,12 +157,68 @@ fn add_divergence<const D: usize>(
     b: &mut [f64],
 ) {
     for (k, &i) in unknowns.iter().enumerate() {
-        let i = i as usize;
-        let div = divergence::at(i, large, view, lists);
-        b[k] -= density / dt * div;
-        if walls_of(view.flags[i]) != 0 {
-            let ghosts = divergence::ghosts(i, large, walls, view, lists);
-            b[k] -= density / dt * ghosts;
-        }
+        let (real, ghosts) = divergence_term(density, dt, large, walls, view, lists, i as usize);
+        b[k] -= real;
+        b[k] -= ghosts;
+    }
+}
+
+/// `rho/dt div(u*)_i` over the real neighbours and over the mirror ghosts (`+0`
+/// without walls: subtracting it leaves every value as it is).
+fn divergence_term<const D: usize>(
+    density: f64,
+    dt: f64,
+    large: &KernelConstants,
+    walls: &Walls,
+    view: &View<D>,
+    lists: &NeighbourLists,
+    i: usize,
+) -> (f64, f64) {
+    let real = density / dt * divergence::at(i, large, view, lists);
+    if walls_of(view.flags[i]) == 0 {
+        return (real, 0.0);
+    }
+    (
+        real,
+        density / dt * divergence::ghosts(i, large, walls, view, lists),
+    )
+}
+
+/// The mixed source's velocity part apart from `b`: `real[k]` and `ghosts[k]` of
+/// unknown `k` (particle `unknowns[k]`) as [`PpeSource::add_velocity_part`] subtracts
+/// them, on `exec`'s blocks, so that it can run while the matrix is assembled into
+/// `b`; [`subtract_divergence`] then gives `b` the same bits.
+#[allow(clippy::too_many_arguments)]
+pub fn divergence_terms<const D: usize>(
+    density: f64,
+    dt: f64,
+    large: &KernelConstants,
+    walls: &Walls,
+    view: &View<D>,
+    lists: &NeighbourLists,
+    unknowns: &[u32],
+    (real, ghosts, exec): (&mut [f64], &mut [f64], &dyn Executor),
+) {
+    let m = unknowns.len();
+    each_block2(
+        exec,
+        0,
+        &mut real[..m],
+        &mut ghosts[..m],
+        &|first, real, ghosts| {
+            let rows = &unknowns[first..first + real.len()];
+            for ((r, g), &i) in real.iter_mut().zip(ghosts.iter_mut()).zip(rows) {
+                (*r, *g) = divergence_term(density, dt, large, walls, view, lists, i as usize);
+            }
+        },
+    );
+}
+
+/// `b[k] -= real[k]`, then `b[k] -= ghosts[k]`: the mixed source's velocity part from
+/// [`divergence_terms`].
+pub fn subtract_divergence(b: &mut [f64], real: &[f64], ghosts: &[f64]) {
+    for ((b, &r), &g) in b.iter_mut().zip(real).zip(ghosts) {
+        *b -= r;
+        *b -= g;
     }
 }

@@ -12,7 +12,7 @@ use crate::models::number_density;
 use crate::parallel::{each_particle, each_particle2, Executor};
 use crate::particles::flags::UNKNOWN;
 use crate::pressure::assembly::{self, Assembled, DensitySource, Neumann};
-use crate::pressure::source::StartOfStep;
+use crate::pressure::source::{self, PpeSource, StartOfStep};
 use crate::pressure::walls::{self, WallPressure};
 use crate::pressure::{pinning, surface};
 
@@ -138,9 +138,10 @@ impl<const D: usize> Solver<'_, D> {
         exec: &dyn Executor,
     ) -> Result<usize, Error> {
         let (n, prm) = (self.n, self.params);
-        let (f, ppe) = (&mut self.f, &mut self.ppe);
         let walls = prm.wall_pressure.walls_are_unknowns();
-        let m = surface::collect_unknowns(walls, &f.kind[..n], f.flags, ppe.unknowns);
+        let (kind, flags) = (&self.f.kind[..n], &mut *self.f.flags);
+        let m = surface::collect_unknowns(walls, kind, flags, self.ppe.unknowns);
+        let (f, ppe) = (&self.f, &mut self.ppe);
         let unknowns = &ppe.unknowns[..m];
         let src = DensitySource {
             factor: prm.density_weight(dt) * prm.density / (dt * dt),
@@ -161,37 +162,42 @@ impl<const D: usize> Solver<'_, D> {
             u: &f.u[..n],
             v: &f.v[..n],
         });
-        assembly::assemble_upper(
-            &self.large,
-            &src,
-            neumann,
-            &pts,
-            f.flags,
-            &self.lists,
-            unknowns,
-            ppe.label,
-            &mut sys,
-        )?;
+        let touched = &mut ppe.queue[..m];
+        let (large, lists) = (&self.large, &self.lists);
+        let mut assembled = Ok(0);
+        let mut assemble = || {
+            assembled = assembly::assemble_upper(
+                large, &src, neumann, &pts, touched, lists, unknowns, ppe.label, &mut sys,
+            );
+        };
         let view = view!(self.f, n);
-        let (large, walls, lists) = (&self.large, &self.walls, &self.lists);
-        let start = prm.source.needs_start_of_step().then_some(StartOfStep {
-            n: &*self.vec.q,
-            rate: &*self.vec.inv_diag,
-        });
-        let (rho, b) = (prm.density, &mut *sys.b);
-        prm.source.add_velocity_part(
-            rho,
-            dt,
-            large,
-            walls,
-            &view,
-            lists,
-            unknowns,
-            start,
-            (b, exec),
-        );
+        let (rho, walls) = (prm.density, &self.walls);
+        if let PpeSource::Mixed { .. } = prm.source {
+            // The pair loop runs on one thread; the velocity part, apart from `b`,
+            // beside it on the others.
+            let (real, ghosts) = (&mut self.vec.r[..m], &mut self.vec.z[..m]);
+            let mut velocity = || {
+                let terms = (&mut *real, &mut *ghosts, exec);
+                source::divergence_terms(rho, dt, large, walls, &view, lists, unknowns, terms);
+            };
+            exec.join(&mut assemble, &mut velocity);
+            assembled?;
+            source::subtract_divergence(sys.b, real, ghosts);
+        } else {
+            assemble();
+            assembled?;
+            let start = prm.source.needs_start_of_step().then_some(StartOfStep {
+                n: &*self.vec.q,
+                rate: &*self.vec.inv_diag,
+            });
+            let b = &mut *sys.b;
+            let terms = (b, exec);
+            prm.source
+                .add_velocity_part(rho, dt, large, walls, &view, lists, unknowns, start, terms);
+        }
         assembly::add_mirror_ghosts(large, walls, &view, lists, unknowns, ppe.label, &mut sys)?;
         let f = &mut self.f;
+        assembly::mark_touches(unknowns, &ppe.queue[..m], f.flags);
         stats.pinned = pinning::pin_isolated_groups(
             unknowns, f.flags, f.nd, lists, &mut sys, ppe.label, ppe.queue,
         );

@@ -173,8 +173,17 @@ impl DamBreakPpe {
                 n0: small.n0,
                 nd,
             };
+            let mut touched = vec![0u32; m];
             let stored = assembly::assemble_upper(
-                &large, &src, None, pts, &mut flags, lists, &unknowns, &mut pos, &mut sys,
+                &large,
+                &src,
+                None,
+                pts,
+                &mut touched,
+                lists,
+                &unknowns,
+                &mut pos,
+                &mut sys,
             )
             .unwrap();
             let grid = p.grid();
