@@ -122,10 +122,18 @@ impl PpeSource {
         let b = &mut b[..unknowns.len()];
         match self {
             PpeSource::NumberDensity => {}
-            PpeSource::Mixed { .. } => each_block(exec, 0, b, &|first, b| {
-                let rows = &unknowns[first..first + b.len()];
-                add_divergence(density, dt, large, walls, view, lists, rows, b)
-            }),
+            PpeSource::Mixed { .. } => {
+                let div = Divergence {
+                    rho_dt: density / dt,
+                    large,
+                    walls,
+                    view,
+                    lists,
+                };
+                each_block(exec, 0, b, &|first, b| {
+                    div.subtract_from(&unknowns[first..first + b.len()], b)
+                })
+            }
             PpeSource::HigherOrder { ecs } => each_block(exec, 0, b, &|first, b| {
                 let (n0, to_b) = (large.n0, density / (large.n0 * dt));
                 for (b, &i) in b.iter_mut().zip(&unknowns[first..]) {
@@ -143,79 +151,81 @@ impl PpeSource {
     }
 }
 
-/// Subtracts `rho/dt div(u*)` (the mixed source's velocity part) from `b`, the real
-/// neighbours' divergence first, then the mirror ghosts'.
-#[allow(clippy::too_many_arguments)]
-fn add_divergence<const D: usize>(
-    density: f64,
-    dt: f64,
-    large: &KernelConstants,
-    walls: &Walls,
-    view: &View<D>,
-    lists: &NeighbourLists,
-    unknowns: &[u32],
-    b: &mut [f64],
-) {
-    for (k, &i) in unknowns.iter().enumerate() {
-        let (real, ghosts) = divergence_term(density, dt, large, walls, view, lists, i as usize);
-        b[k] -= real;
-        b[k] -= ghosts;
-    }
+/// What the mixed source's velocity part, `rho/dt div(u*)`, reads: `rho/dt`, the PPE's
+/// kernel, the mirror walls, the particles after the explicit step and their lists.
+#[derive(Clone, Copy)]
+pub struct Divergence<'a, const D: usize> {
+    /// `rho / dt`.
+    pub rho_dt: f64,
+    /// The PPE's kernel (the projection's radius).
+    pub large: &'a KernelConstants,
+    /// The mirror walls.
+    pub walls: &'a Walls,
+    /// The particles, velocities `u*`.
+    pub view: &'a View<'a, D>,
+    /// The neighbour lists.
+    pub lists: &'a NeighbourLists<'a>,
 }
 
-/// `rho/dt div(u*)_i` over the real neighbours and over the mirror ghosts (`+0`
-/// without walls: subtracting it leaves every value as it is).
-fn divergence_term<const D: usize>(
-    density: f64,
-    dt: f64,
-    large: &KernelConstants,
-    walls: &Walls,
-    view: &View<D>,
-    lists: &NeighbourLists,
-    i: usize,
-) -> (f64, f64) {
-    let real = density / dt * divergence::at(i, large, view, lists);
-    if walls_of(view.flags[i]) == 0 {
-        return (real, 0.0);
+impl<const D: usize> Divergence<'_, D> {
+    /// `rho/dt div(u*)_i` over the real neighbours and over the mirror ghosts (`+0`
+    /// without walls: subtracting it leaves every value as it is).
+    fn term(&self, i: usize) -> (f64, f64) {
+        let Divergence {
+            rho_dt,
+            large,
+            walls,
+            view,
+            lists,
+        } = *self;
+        let real = rho_dt * divergence::at(i, large, view, lists);
+        if walls_of(view.flags[i]) == 0 {
+            return (real, 0.0);
+        }
+        (
+            real,
+            rho_dt * divergence::ghosts(i, large, walls, view, lists),
+        )
     }
-    (
-        real,
-        density / dt * divergence::ghosts(i, large, walls, view, lists),
-    )
-}
 
-/// The mixed source's velocity part apart from `b`: `real[k]` and `ghosts[k]` of
-/// unknown `k` (particle `unknowns[k]`) as [`PpeSource::add_velocity_part`] subtracts
-/// them, on `exec`'s blocks, so that it can run while the matrix is assembled into
-/// `b`; [`subtract_divergence`] then gives `b` the same bits.
-#[allow(clippy::too_many_arguments)]
-pub fn divergence_terms<const D: usize>(
-    density: f64,
-    dt: f64,
-    large: &KernelConstants,
-    walls: &Walls,
-    view: &View<D>,
-    lists: &NeighbourLists,
-    unknowns: &[u32],
-    (real, ghosts, exec): (&mut [f64], &mut [f64], &dyn Executor),
-) {
-    let m = unknowns.len();
-    each_block2(
-        exec,
-        0,
-        &mut real[..m],
-        &mut ghosts[..m],
-        &|first, real, ghosts| {
-            let rows = &unknowns[first..first + real.len()];
-            for ((r, g), &i) in real.iter_mut().zip(ghosts.iter_mut()).zip(rows) {
-                (*r, *g) = divergence_term(density, dt, large, walls, view, lists, i as usize);
-            }
-        },
-    );
+    /// Subtracts the velocity part from `b` (`b[k]` of particle `unknowns[k]`), the
+    /// real neighbours' divergence first, then the mirror ghosts'.
+    fn subtract_from(&self, unknowns: &[u32], b: &mut [f64]) {
+        for (b, &i) in b.iter_mut().zip(unknowns) {
+            let (real, ghosts) = self.term(i as usize);
+            *b -= real;
+            *b -= ghosts;
+        }
+    }
+
+    /// The velocity part apart from `b`: `real[k]` and `ghosts[k]` of unknown `k` as
+    /// [`PpeSource::add_velocity_part`] subtracts them, on `exec`'s blocks, so that it
+    /// can run while the matrix is assembled into `b`; [`subtract_divergence`] then
+    /// gives `b` the same bits.
+    pub fn terms(
+        &self,
+        unknowns: &[u32],
+        (real, ghosts): (&mut [f64], &mut [f64]),
+        exec: &dyn Executor,
+    ) {
+        let m = unknowns.len();
+        each_block2(
+            exec,
+            0,
+            &mut real[..m],
+            &mut ghosts[..m],
+            &|first, real, ghosts| {
+                let rows = &unknowns[first..first + real.len()];
+                for ((r, g), &i) in real.iter_mut().zip(ghosts.iter_mut()).zip(rows) {
+                    (*r, *g) = self.term(i as usize);
+                }
+            },
+        );
+    }
 }
 
 /// `b[k] -= real[k]`, then `b[k] -= ghosts[k]`: the mixed source's velocity part from
-/// [`divergence_terms`].
+/// [`Divergence::terms`].
 pub fn subtract_divergence(b: &mut [f64], real: &[f64], ghosts: &[f64]) {
     for ((b, &r), &g) in b.iter_mut().zip(real).zip(ghosts) {
         *b -= r;

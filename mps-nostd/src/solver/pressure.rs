@@ -176,10 +176,14 @@ impl<const D: usize> Solver<'_, D> {
             // The pair loop runs on one thread; the velocity part, apart from `b`,
             // beside it on the others.
             let (real, ghosts) = (&mut self.vec.r[..m], &mut self.vec.z[..m]);
-            let mut velocity = || {
-                let terms = (&mut *real, &mut *ghosts, exec);
-                source::divergence_terms(rho, dt, large, walls, &view, lists, unknowns, terms);
+            let div = source::Divergence {
+                rho_dt: rho / dt,
+                large,
+                walls,
+                view: &view,
+                lists,
             };
+            let mut velocity = || div.terms(unknowns, (&mut *real, &mut *ghosts), exec);
             exec.join(&mut assemble, &mut velocity);
             assembled?;
             source::subtract_divergence(sys.b, real, ghosts);

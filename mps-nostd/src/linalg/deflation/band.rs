@@ -16,7 +16,7 @@
 
 use super::CoarseFailure;
 
-/// Entries (rows) summed side by side.
+/// Entries of a row summed side by side.
 const LANES: usize = 4;
 
 /// `L[i][k]` for `k` in `ks`: `LANES` consecutive rows from `i`, each a slice over the
