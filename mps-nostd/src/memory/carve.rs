@@ -49,7 +49,8 @@ pub(crate) struct PpeBuffers<'a> {
     pub unknowns: &'a mut [u32],
     /// Particle -> unknown during assembly, then the union-find parents.
     pub label: &'a mut [u32],
-    /// The group search's second work list.
+    /// Which unknowns touch a `P = 0` neighbour, from the assembly to its flags, then
+    /// the group search's second work list.
     pub queue: &'a mut [u32],
 }
 
