@@ -165,6 +165,12 @@ named! {
         DomainMaxZ => "domain_max_z",
         /// [`crate::Params::planes`], the mirror walls of eq. (16).
         Plane => "mirror walls (planes)",
+        /// A mirror plane across the depth ([`crate::Across`]).
+        PlaneAcross => "mirror plane across the depth",
+        /// The z of a mirror plane across the depth.
+        PlaneAcrossZ => "mirror plane z",
+        /// The z component of a mirror plane's normal, squared.
+        PlaneAcrossNormal => "mirror plane normal_z^2",
         /// [`crate::Params::wall_pressure`] set to extrapolated.
         WallPressure => "wall_pressure = extrapolated",
         /// [`crate::Params::preconditioner`] set to the deflation.
@@ -290,6 +296,11 @@ pub enum Error {
         /// The parameter.
         name: Param,
     },
+    /// A parameter set that only a 3D run can take.
+    Only3d {
+        /// The parameter.
+        name: Param,
+    },
     /// The parameters are of one dimension ([`crate::Params::dimension`]) and the
     /// solver or the arenas of another.
     Dimension {
@@ -369,6 +380,11 @@ impl fmt::Display for Error {
             Error::NotIn3d { name } => write!(
                 f,
                 "`{}` is two-dimensional and cannot be used in a 3D run",
+                name.name()
+            ),
+            Error::Only3d { name } => write!(
+                f,
+                "`{}` is three-dimensional and cannot be used in a 2D run",
                 name.name()
             ),
             Error::Dimension { params, solver } => write!(

@@ -38,7 +38,7 @@ pub mod particles;
 pub mod pressure;
 pub mod solver;
 
-pub use boundary::mirror::Plane;
+pub use boundary::mirror::{Across, Plane};
 pub use boundary::motion::{AfterMotion, Motion};
 pub use error::{CheckpointError, Error, Param, Quantity, Resource, StateError};
 pub use linalg::cg::Preconditioner;

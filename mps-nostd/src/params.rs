@@ -293,9 +293,9 @@ impl Params {
         range(Param::DomainMaxY, max[1], min[1], FAR)
     }
 
-    /// What 3D runs refuse: mirror walls (eq. 16 is built on 2D lines), extrapolated
-    /// wall pressure (its wall normal is 2D); and a z extent that is not finite and
-    /// ordered.
+    /// What 3D runs refuse: mirror walls on 2D lines (a 3D mirror wall is a plane
+    /// across the depth, [`crate::Across`]), extrapolated wall pressure (its wall
+    /// normal is 2D); and a z extent that is not finite and ordered.
     fn validate_3d(&self) -> Result<(), Error> {
         let [z0, z1] = self.depth.unwrap_or([0.0, 0.0]);
         range(Param::DomainMinZ, z0, -FAR, z1)?;
@@ -307,7 +307,8 @@ impl Params {
                 Ok(())
             }
         };
-        refuse(Param::Plane, self.planes.iter().any(Option::is_some))?;
+        let lines = self.planes.iter().flatten().any(|p| p.across.is_none());
+        refuse(Param::Plane, lines)?;
         refuse(
             Param::WallPressure,
             self.wall_pressure == WallPressure::Extrapolated,
@@ -315,6 +316,19 @@ impl Params {
     }
 
     fn validate_plane(&self, p: &Plane) -> Result<(), Error> {
+        if let Some(c) = p.across {
+            let Some([z0, z1]) = self.depth else {
+                return Err(Error::Only3d {
+                    name: Param::PlaneAcross,
+                });
+            };
+            range(Param::PlaneAcrossZ, c.z, z0, z1)?;
+            let n2 = c.normal_z * c.normal_z;
+            range(Param::PlaneAcrossNormal, n2, 1.0 - 1e-9, 1.0 + 1e-9)?;
+            // A plane across the depth stands still.
+            let k = p.motion.map_or(0.0, |k| k as f64 + 1.0);
+            return range(Param::PlaneMotion, k, 0.0, 0.0);
+        }
         for c in [p.a[0], p.a[1], p.b[0], p.b[1]] {
             range(Param::PlaneEndPoint, c, -FAR, FAR)?;
         }

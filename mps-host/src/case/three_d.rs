@@ -6,12 +6,12 @@
 
 use super::range::{num, positive, within};
 use super::surfaces::{inside_nodes, ranges_of, Solids3};
-use super::{Boundary, Case, WallPressureSpec};
+use super::{Boundary, Case, SideWalls, WallPressureSpec};
 use anyhow::{bail, Result};
 use mps_nostd::geometry::lattice_count;
 use mps_nostd::particles::boxes::{self, BoxSolid};
 use mps_nostd::particles::Vec3;
-use mps_nostd::{Error, Kind};
+use mps_nostd::{Across, Error, Kind, Plane};
 
 /// Where a builder puts each particle: its kind, position and motion (`Some(0)`: the
 /// gate or a holder).
@@ -128,7 +128,8 @@ impl Case {
         }
         let layers = self.layers();
         let size = [g.tank_width, g.tank_height, d];
-        boxes::tank(size, l0, layers, &mut |k, r| sink(k, r, None))?;
+        let mirror_sides = self.mirror_sides();
+        boxes::tank(size, l0, layers, mirror_sides, &mut |k, r| sink(k, r, None))?;
         solids.particles(layers, &mut |k, r| sink(k, r, None))?;
         let mut moving = |k, r| sink(k, r, Some(0));
         if let (Some(gate), Some(t), Some(h)) = (&g.gate, self.gate_thickness(), self.gate_height())
@@ -177,7 +178,7 @@ impl Case {
         } else if self.model.boundary == Boundary::Mirror {
             Some((
                 "model.boundary",
-                "mirror walls (eq. 16) are built on 2D lines; use \"dummy\"",
+                "it makes every wall a mirror line of eq. (16), a 2D model; use \"dummy\" (the side walls across the depth can be mirror planes: `geometry.side_walls = \"mirror\"`)",
             ))
         } else if g.initial.is_some() {
             Some(("geometry.initial", "a .prof file holds 2D particles"))
@@ -194,6 +195,7 @@ impl Case {
                 "`{key}` is 2D only and this case is 3D (`geometry.tank_depth` is given): {reason}"
             );
         }
+        self.check_mirror_sides()?;
         let d = self.tank_depth();
         positive("geometry.tank_depth", d, 1e3)?;
         self.check_surfaces_in_tank()?;
@@ -208,11 +210,73 @@ impl Case {
         self.validate_sensors_3d()
     }
 
+    /// Whether the tank's walls across the depth are mirror planes
+    /// (`geometry.side_walls = "mirror"`, 3D only).
+    pub fn mirror_sides(&self) -> bool {
+        self.is_3d() && self.geometry.side_walls == SideWalls::Mirror
+    }
+
+    /// The mirror planes across the depth for `geometry.side_walls = "mirror"`: z = 0
+    /// and the tank's depth on the lattice, normals into the tank.
+    pub fn side_planes(&self) -> Vec<Plane> {
+        if !self.mirror_sides() {
+            return Vec::new();
+        }
+        let plane = |z, normal_z| Plane {
+            a: [0.0; 2],
+            b: [0.0; 2],
+            normal: [0.0; 2],
+            motion: None,
+            across: Some(Across { z, normal_z }),
+        };
+        vec![plane(0.0, 1.0), plane(self.tank_depth_on_lattice(), -1.0)]
+    }
+
+    /// Mirror side walls take a tank of fluid alone: the floor and end walls run past
+    /// the planes, an obstacle, surface solid, gate or holder would not.
+    fn check_mirror_sides(&self) -> Result<()> {
+        if !self.mirror_sides() {
+            return Ok(());
+        }
+        let g = &self.geometry;
+        let other = if !g.obstacles.is_empty() {
+            Some("geometry.obstacles")
+        } else if !g.surfaces.is_empty() {
+            Some("geometry.surfaces")
+        } else if g.gate.is_some() {
+            Some("geometry.gate")
+        } else if !self.holders().is_empty() {
+            Some("time.settle (its holders)")
+        } else {
+            None
+        };
+        if let Some(key) = other {
+            bail!(
+                "`geometry.side_walls` = \"mirror\" takes a tank of fluid alone, and `{key}` is given: the planes mirror the floor and end walls, not solids standing on the floor; use \"particles\""
+            );
+        }
+        let (l0, d) = (g.l0, self.tank_depth());
+        for (k, p) in self.probes.iter().enumerate() {
+            let on_wall = matches!(p.on, super::ProbeOn::Wall | super::ProbeOn::Wall2);
+            let z = p.z.unwrap_or(0.5 * d);
+            if on_wall && (z < 0.5 * l0 || z > d - 0.5 * l0) {
+                bail!(
+                    "`probe[{k}].z` = {z} puts a wall probe on a side wall, and `geometry.side_walls` = \"mirror\" makes the side walls mirror planes without wall particles to read; move it at least l0/2 = {} m off them",
+                    0.5 * l0
+                );
+            }
+        }
+        Ok(())
+    }
+
     /// The first 3D-only key a case gives, named as in the file.
     fn first_3d_key(&self) -> Option<String> {
         let g = &self.geometry;
         if !g.surfaces.is_empty() {
             return Some("geometry.surfaces".into());
+        }
+        if !g.side_walls.is_particles() {
+            return Some("geometry.side_walls".into());
         }
         let column = g.columns.iter().enumerate().find_map(|(k, c)| {
             let f = if c.z.is_some() { "z" } else { "depth" };

@@ -156,6 +156,9 @@ impl Case {
                 p.planes[k] = Some(plane);
             }
         }
+        for (k, plane) in self.side_planes().into_iter().enumerate() {
+            p.planes[k] = Some(plane);
+        }
         p
     }
 
@@ -186,6 +189,7 @@ impl Case {
         let g = &self.geometry;
         let (w, h) = (g.tank_width, g.tank_height);
         let plane = |a: [f64; 2], b: [f64; 2], normal: [f64; 2], motion| Plane {
+            across: None,
             a,
             b,
             normal,

@@ -1,7 +1,8 @@
 //! The mirror ("moving boundary") wall condition of eq. (16), the paper's Case02.
 //!
-//! A wall is a straight segment with a normal pointing into the fluid ([`Plane`]). For a
-//! fluid particle `j` near it, eq. (16) places a ghost ("dummy") at
+//! A wall is a straight segment with a normal pointing into the fluid ([`Plane`]); in
+//! 3D a plane of constant z ([`Across`]: a narrow tank's side walls, or a plane of
+//! symmetry). For a fluid particle `j` near it, eq. (16) places a ghost ("dummy") at
 //!
 //! ```text
 //! x_dum = 2 x_wall - x_j        (the mirror image of x_j in the wall line)
@@ -13,7 +14,10 @@
 //! is a mirror wall too). Ghosts are not stored: particle `i` sees the ghost of `j` in
 //! wall `k` exactly when both `i` and `j` are fluid particles on the fluid side of `k`,
 //! within reach of it and within its extent ([`update_masks`] keeps that set as bits of
-//! each particle's flag word). Since the mirror image is farther from `i` than `j`
+//! each particle's flag word). A plane across the depth mirrors the whole domain: wall
+//! and dummy particles near it see it too and are sources of ghosts, which each model
+//! takes as it takes a real neighbour of the source's kind, so the floor and end walls
+//! that stop at the plane continue beyond it. Since the mirror image is farther from `i` than `j`
 //! itself, `j` is already in `i`'s neighbour list: a model sums its real neighbours,
 //! then the ghosts of `i` itself and of its neighbours in list order
 //! ([`Walls::for_each_ghost`]), so the order of every sum is fixed by the neighbour
@@ -41,13 +45,14 @@
 use super::motion::{Motion, MAX_MOTIONS};
 use crate::neighbours::NeighbourLists;
 use crate::particles::flags::{walls_of, with_walls};
-use crate::particles::{View, FLUID};
+use crate::particles::{Vec3, View, FLUID, RETIRED};
 
 /// Largest number of mirror walls (the width of the wall set in the flag word).
 pub const MAX_PLANES: usize = 8;
 
-/// A straight mirror wall of eq. (16): the segment from `a` to `b` (its extent), with a
-/// unit `normal` pointing into the fluid, optionally following a motion.
+/// A straight mirror wall of eq. (16): in 2D the segment from `a` to `b` (its extent),
+/// with a unit `normal` pointing into the fluid, optionally following a motion; in 3D
+/// a plane of constant z ([`Across`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Plane {
     /// One end of the wall segment at t = 0 (m).
@@ -58,58 +63,97 @@ pub struct Plane {
     pub normal: [f64; 2],
     /// Index into [`crate::Params::motions`] of the motion the wall follows.
     pub motion: Option<usize>,
+    /// In 3D, the plane across the depth this wall is (`a`, `b` and `normal` unused).
+    pub across: Option<Across>,
 }
 
-/// A mirror wall at one time: position, normal and wall velocity `u_surf` of eq. (16).
+/// A 3D mirror wall: the still plane `z = z`, spanning the whole domain, with the
+/// normal `(0, 0, normal_z)` into the fluid (`normal_z` = 1 or -1): the side walls of
+/// a narrow tank, or a plane of symmetry.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Across {
+    /// z of the plane (m).
+    pub z: f64,
+    /// z component of the unit normal into the fluid, 1 or -1.
+    pub normal_z: f64,
+}
+
+/// A mirror wall at one time: position, normal and wall velocity `u_surf` of eq. (16),
+/// third components 0 in 2D.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct PlaneState {
-    /// Segment start.
-    pub a: [f64; 2],
+    /// Segment start (a point of the plane in 3D).
+    pub a: Vec3,
     /// Segment end.
-    pub b: [f64; 2],
+    pub b: Vec3,
     /// Unit normal into the fluid.
-    pub n: [f64; 2],
+    pub n: Vec3,
     /// Wall velocity.
-    pub velocity: [f64; 2],
+    pub velocity: Vec3,
     /// No-slip variant: the tangential velocity is mirrored too, `u_dum.t = 2 u_surf.t
     /// - u.t` (eq. 16 as printed, `false`, keeps `u_dum.t = u.t`: free slip).
     pub no_slip: bool,
+    /// Whether the wall ends at `a` and `b` (2D segments); 3D planes span everything.
+    pub bounded: bool,
+}
+
+/// `(p - a) . n` over the first `D` components, in component order.
+#[inline(always)]
+fn along<const D: usize>(p: &Vec3, a: &Vec3, n: &Vec3) -> f64 {
+    let s = (p[0] - a[0]) * n[0] + (p[1] - a[1]) * n[1];
+    if D == 3 {
+        s + (p[2] - a[2]) * n[2]
+    } else {
+        s
+    }
 }
 
 impl PlaneState {
-    /// Signed distance of `(x, y)` from the wall line, positive on the fluid side.
+    /// Signed distance of `p` from the wall, positive on the fluid side.
     #[inline]
-    pub fn distance(&self, x: f64, y: f64) -> f64 {
-        (x - self.a[0]) * self.n[0] + (y - self.a[1]) * self.n[1]
+    pub fn distance<const D: usize>(&self, p: &Vec3) -> f64 {
+        along::<D>(p, &self.a, &self.n)
     }
 
-    /// Whether the foot of `(x, y)` on the wall line lies within the segment.
+    /// Whether the foot of `p` on the wall lies within the segment (always for a plane).
     #[inline]
-    pub fn within(&self, x: f64, y: f64) -> bool {
+    pub fn within(&self, p: &Vec3) -> bool {
+        if !self.bounded {
+            return true;
+        }
         let tx = self.b[0] - self.a[0];
         let ty = self.b[1] - self.a[1];
-        let s = (x - self.a[0]) * tx + (y - self.a[1]) * ty;
+        let s = (p[0] - self.a[0]) * tx + (p[1] - self.a[1]) * ty;
         s >= 0.0 && s <= tx * tx + ty * ty
     }
 
     /// `x_dum = 2 x_wall - x` of eq. (16).
     #[inline]
-    pub fn reflect(&self, x: f64, y: f64) -> (f64, f64) {
-        let d = self.distance(x, y);
-        (x - 2.0 * d * self.n[0], y - 2.0 * d * self.n[1])
+    pub fn reflect<const D: usize>(&self, p: &Vec3) -> Vec3 {
+        let d = self.distance::<D>(p);
+        let z = if D == 3 {
+            p[2] - 2.0 * d * self.n[2]
+        } else {
+            0.0
+        };
+        [p[0] - 2.0 * d * self.n[0], p[1] - 2.0 * d * self.n[1], z]
     }
 
     /// The ghost velocity of eq. (16): `u.n -> 2 u_surf.n - u.n`, `u.t` kept (or, with
     /// `no_slip`, `u -> 2 u_surf - u`).
     #[inline]
-    pub fn reflect_velocity(&self, u: f64, v: f64) -> (f64, f64) {
+    pub fn reflect_velocity<const D: usize>(&self, u: &Vec3) -> Vec3 {
+        let s = &self.velocity;
         if self.no_slip {
-            return (2.0 * self.velocity[0] - u, 2.0 * self.velocity[1] - v);
+            let w = if D == 3 { 2.0 * s[2] - u[2] } else { 0.0 };
+            return [2.0 * s[0] - u[0], 2.0 * s[1] - u[1], w];
         }
-        let un = u * self.n[0] + v * self.n[1];
-        let sn = self.velocity[0] * self.n[0] + self.velocity[1] * self.n[1];
+        let zero = [0.0; 3];
+        let un = along::<D>(u, &zero, &self.n);
+        let sn = along::<D>(s, &zero, &self.n);
         let k = 2.0 * (sn - un);
-        (u + k * self.n[0], v + k * self.n[1])
+        let w = if D == 3 { u[2] + k * self.n[2] } else { 0.0 };
+        [u[0] + k * self.n[0], u[1] + k * self.n[1], w]
     }
 }
 
@@ -123,7 +167,8 @@ pub struct Walls {
     pub count: usize,
     /// Distance from a wall within which a particle sees it (the larger kernel radius).
     pub reach: f64,
-    /// `rho g` (the vector), for the hydrostatic term of `P_dum`.
+    /// `rho g` (the vector; gravity has no z component), for the hydrostatic term of
+    /// `P_dum`.
     pub hydro: [f64; 2],
 }
 
@@ -145,6 +190,18 @@ impl Walls {
             ..Walls::default()
         };
         for p in planes.iter().flatten() {
+            if let Some(c) = p.across {
+                w.planes[w.count] = PlaneState {
+                    a: [0.0, 0.0, c.z],
+                    b: [0.0, 0.0, c.z],
+                    n: [0.0, 0.0, c.normal_z],
+                    velocity: [0.0; 3],
+                    no_slip,
+                    bounded: false,
+                };
+                w.count += 1;
+                continue;
+            }
             let (mut off, mut vel) = ([0.0; 2], [0.0; 2]);
             if let Some(m) = p.motion.and_then(|k| motions[k]) {
                 if m.removed_at(t) {
@@ -155,11 +212,12 @@ impl Walls {
                 vel = [d[0] / dt, d[1] / dt];
             }
             w.planes[w.count] = PlaneState {
-                a: [p.a[0] + off[0], p.a[1] + off[1]],
-                b: [p.b[0] + off[0], p.b[1] + off[1]],
-                n: p.normal,
-                velocity: vel,
+                a: [p.a[0] + off[0], p.a[1] + off[1], 0.0],
+                b: [p.b[0] + off[0], p.b[1] + off[1], 0.0],
+                n: [p.normal[0], p.normal[1], 0.0],
+                velocity: [vel[0], vel[1], 0.0],
                 no_slip,
+                bounded: true,
             };
             w.count += 1;
         }
@@ -172,39 +230,35 @@ impl Walls {
         self.count > 0
     }
 
-    /// Calls `f(x', y', u', v')` for every image of the point `(x, y)` with velocity
-    /// `(u, v)` in the walls of `mask`: the single mirror images in wall order, each
-    /// followed by its double images in later perpendicular walls (concave corners).
+    /// Calls `f(x', u')` for every image of the point `x` with velocity `u` in the
+    /// walls of `mask`: the single mirror images in wall order, each followed by its
+    /// double images in later perpendicular walls (concave corners).
     #[inline]
-    pub fn for_each_image(
+    pub fn for_each_image<const D: usize>(
         &self,
         mask: u32,
-        x: f64,
-        y: f64,
-        u: f64,
-        v: f64,
-        mut f: impl FnMut(f64, f64, f64, f64),
+        x: &Vec3,
+        u: &Vec3,
+        mut f: impl FnMut(Vec3, Vec3),
     ) {
         for k in 0..self.count {
             if mask & (1 << k) == 0 {
                 continue;
             }
             let p = &self.planes[k];
-            let (gx, gy) = p.reflect(x, y);
-            let (gu, gv) = p.reflect_velocity(u, v);
-            f(gx, gy, gu, gv);
+            let g = p.reflect::<D>(x);
+            let gu = p.reflect_velocity::<D>(u);
+            f(g, gu);
             for k2 in k + 1..self.count {
                 if mask & (1 << k2) == 0 {
                     continue;
                 }
                 let q = &self.planes[k2];
-                let dot = p.n[0] * q.n[0] + p.n[1] * q.n[1];
-                if libm::fabs(dot) > 1e-9 {
+                let zero = [0.0; 3];
+                if libm::fabs(along::<D>(&p.n, &zero, &q.n)) > 1e-9 {
                     continue;
                 }
-                let (hx, hy) = q.reflect(gx, gy);
-                let (hu, hv) = q.reflect_velocity(gu, gv);
-                f(hx, hy, hu, hv);
+                f(q.reflect::<D>(&g), q.reflect_velocity::<D>(&gu));
             }
         }
     }
@@ -212,12 +266,12 @@ impl Walls {
     /// `rho g . (r' - r)`: the hydrostatic pressure difference between a ghost at `r'`
     /// and its source at `r` (`rho g h` of eq. 16).
     #[inline]
-    pub fn hydrostatic(&self, dx: f64, dy: f64) -> f64 {
-        self.hydro[0] * dx + self.hydro[1] * dy
+    pub fn hydrostatic(&self, ghost: &Vec3, source: &Vec3) -> f64 {
+        self.hydro[0] * (ghost[0] - source[0]) + self.hydro[1] * (ghost[1] - source[1])
     }
 
-    /// Calls `f(j, x', y', u', v')` for every ghost that particle `i` sees within the
-    /// part of its list a model of radius `re` needs: for each source `j` of
+    /// Calls `f(j, x', u')` for every ghost that particle `i` sees within the part of
+    /// its list a model of radius `re` needs: for each source `j` of
     /// [`for_each_source`] (`i` itself first), its images of [`Walls::for_each_image`]
     /// with the velocity of eq. (16). The order is fixed by the neighbour list.
     #[inline]
@@ -227,31 +281,40 @@ impl Walls {
         re: f64,
         view: &View<D>,
         lists: &NeighbourLists,
-        mut f: impl FnMut(usize, f64, f64, f64, f64),
+        mut f: impl FnMut(usize, Vec3, Vec3),
     ) {
-        let View { x, y, u, v, .. } = *view;
         for_each_source(i, re, view, lists, |_, j, c| {
-            self.for_each_image(c, x[j], y[j], u[j], v[j], |gx, gy, gu, gv| {
-                f(j, gx, gy, gu, gv)
-            });
+            let (xj, uj) = (view.points().at(j), view.velocity(j));
+            self.for_each_image::<D>(c, &xj, &uj, |g, gu| f(j, g, gu));
         });
     }
 }
 
-/// Stores in each fluid particle's flags the set of walls it sees: on the fluid side,
-/// closer than the reach, and within the segment. Other particles see none. Without
-/// walls nothing is written (no particle can have a wall set then).
-pub fn update_masks(w: &Walls, x: &[f64], y: &[f64], kind: &[u32], flags: &mut [u32]) {
+/// Stores in each particle's flags the set of walls it sees: on the fluid side, closer
+/// than the reach, and within the segment; a fluid particle sees every such wall, a
+/// wall or dummy particle only the planes across the depth (the whole domain is
+/// mirrored in a plane of symmetry, [`crate::Across`]), a retired one none. Without
+/// walls nothing is written (no particle can have a wall set then). `z` is empty in 2D.
+pub fn update_masks<const D: usize>(
+    w: &Walls,
+    [x, y, z]: [&[f64]; 3],
+    kind: &[u32],
+    flags: &mut [u32],
+) {
     if !w.any() {
         return;
     }
     for i in 0..kind.len() {
         let mut m = 0u32;
-        if kind[i] == FLUID {
+        if kind[i] != RETIRED {
+            let p = [x[i], y[i], if D == 3 { z[i] } else { 0.0 }];
             for k in 0..w.count {
-                let p = &w.planes[k];
-                let d = p.distance(x[i], y[i]);
-                if d > 0.0 && d < w.reach && p.within(x[i], y[i]) {
+                let plane = &w.planes[k];
+                if kind[i] != FLUID && plane.bounded {
+                    continue;
+                }
+                let d = plane.distance::<D>(&p);
+                if d > 0.0 && d < w.reach && plane.within(&p) {
                     m |= 1 << k;
                 }
             }
@@ -260,9 +323,12 @@ pub fn update_masks(w: &Walls, x: &[f64], y: &[f64], kind: &[u32], flags: &mut [
     }
 }
 
-/// Calls `f(slot, j, common)` for particle `i` itself (slot `None`) and every fluid
+/// Calls `f(slot, j, common)` for particle `i` itself (slot `None`) and every
 /// neighbour `j` sharing walls with it (in the part of the list a model of radius `re`
-/// needs), `common` the shared wall set: the sources of the ghosts `i` sees.
+/// needs), `common` the shared wall set: the sources of the ghosts `i` sees. Only fluid
+/// particles see the walls of 2D segments, so their sources are fluid; a plane across
+/// the depth mirrors every kind ([`update_masks`]), and each model takes a ghost as it
+/// takes a real neighbour of its source's kind.
 #[inline]
 pub fn for_each_source<const D: usize>(
     i: usize,
@@ -271,7 +337,7 @@ pub fn for_each_source<const D: usize>(
     lists: &NeighbourLists,
     mut f: impl FnMut(Option<usize>, usize, u32),
 ) {
-    let View { kind, flags, .. } = *view;
+    let flags = view.flags;
     let mi = walls_of(flags[i]);
     if mi == 0 {
         return;
@@ -279,9 +345,6 @@ pub fn for_each_source<const D: usize>(
     f(None, i, mi);
     for (s, &j) in lists.within(i, re).iter().enumerate() {
         let j = j as usize;
-        if kind[j] != FLUID {
-            continue;
-        }
         let c = mi & walls_of(flags[j]);
         if c != 0 {
             f(Some(s), j, c);
@@ -289,44 +352,53 @@ pub fn for_each_source<const D: usize>(
     }
 }
 
-/// Puts back every fluid particle that has crossed a wall line within the wall's extent
-/// by less than `depth`: its position is reflected to the fluid side (at least
-/// `1e-6 depth` from the line) and its normal velocity relative to the wall reversed.
-/// Returns the number of particles put back and the largest displacement.
-pub fn keep_inside(
+/// Puts back every fluid particle that has crossed a wall within the wall's extent by
+/// less than `depth`: its position is reflected to the fluid side (at least `1e-6
+/// depth` from the wall) and its normal velocity relative to the wall reversed.
+/// `pos` and `vel` are the x, y and z components (z empty in 2D). Returns the number of
+/// particles put back and the largest displacement.
+pub fn keep_inside<const D: usize>(
     w: &Walls,
     depth: f64,
-    x: &mut [f64],
-    y: &mut [f64],
-    u: &mut [f64],
-    v: &mut [f64],
+    pos: [&mut [f64]; 3],
+    vel: [&mut [f64]; 3],
     kind: &[u32],
 ) -> (usize, f64) {
     if !w.any() {
         return (0, 0.0);
     }
+    let ([x, y, z], [u, v, wz]) = (pos, vel);
     let mut count = 0;
     let mut largest: f64 = 0.0;
+    let zero = [0.0; 3];
     for i in 0..kind.len() {
         if kind[i] != FLUID {
             continue;
         }
         for k in 0..w.count {
             let p = &w.planes[k];
-            let d = p.distance(x[i], y[i]);
-            if d > 0.0 || d <= -depth || !p.within(x[i], y[i]) {
+            let at = [x[i], y[i], if D == 3 { z[i] } else { 0.0 }];
+            let d = p.distance::<D>(&at);
+            if d > 0.0 || d <= -depth || !p.within(&at) {
                 continue;
             }
             let target = if -d > 1e-6 * depth { -d } else { 1e-6 * depth };
             let shift = target - d;
             x[i] += shift * p.n[0];
             y[i] += shift * p.n[1];
-            let un = u[i] * p.n[0] + v[i] * p.n[1];
-            let sn = p.velocity[0] * p.n[0] + p.velocity[1] * p.n[1];
+            if D == 3 {
+                z[i] += shift * p.n[2];
+            }
+            let ui = [u[i], v[i], if D == 3 { wz[i] } else { 0.0 }];
+            let un = along::<D>(&ui, &zero, &p.n);
+            let sn = along::<D>(&p.velocity, &zero, &p.n);
             if un < sn {
                 let dk = 2.0 * (sn - un);
                 u[i] += dk * p.n[0];
                 v[i] += dk * p.n[1];
+                if D == 3 {
+                    wz[i] += dk * p.n[2];
+                }
             }
             if shift > largest {
                 largest = shift;

@@ -21,7 +21,7 @@
 
 use crate::boundary::mirror::Walls;
 use crate::neighbours::NeighbourLists;
-use crate::particles::{dot, Vec3, View, FLUID, RETIRED};
+use crate::particles::{dot, offset, Vec3, View, FLUID, RETIRED};
 use crate::pressure::walls::wall_normal;
 
 /// The collision model's parameters.
@@ -92,9 +92,10 @@ pub fn velocity_after<const D: usize>(
     let [fluid, wall, inner] = distances;
     let (d2, wall_d2, inner2) = (fluid * fluid, wall * wall, inner * inner);
     let vel = view.velocity(i);
-    let (ui, vi) = ghosts(i, d2, restitution, walls, view, lists, (vel[0], vel[1]));
-    let mut out = [ui, vi, vel[2]];
     let pairs_with_walls = contact == WallContact::Pairs;
+    let solid_reach2 = if pairs_with_walls { wall_d2 } else { inner2 };
+    let reach = (d2, solid_reach2, fluid.max(wall));
+    let mut out = ghosts(i, reach, restitution, walls, view, lists, vel);
     let mut nearest_wall: Option<(f64, usize)> = None;
     let mut paired_with_wall = false;
     for &j in lists.within(i, fluid.max(wall)) {
@@ -172,35 +173,40 @@ fn bounce_off<const D: usize>(
     }
 }
 
-/// The mirror ghosts' part: each ghost closer than `sqrt(d2)` that approaches with its
-/// eq. (16) velocity takes `(1 + e)/2` of the approach speed off `velocity`, as a wall
-/// particle does.
+/// The mirror ghosts' part: each ghost of a fluid particle closer than `sqrt(d2)`, or
+/// of a wall or dummy particle (across the depth) closer than `sqrt(solid2)`, that
+/// approaches with its eq. (16) velocity takes `(1 + e)/2` of the approach speed off
+/// `velocity`, pair by pair; in 3D the sources are those within `radius` (the larger
+/// of the two distances), in 2D (fluid sources only) within `sqrt(d2)`.
 fn ghosts<const D: usize>(
     i: usize,
-    d2: f64,
+    (d2, solid2, radius): (f64, f64, f64),
     restitution: f64,
     walls: &Walls,
     view: &View<D>,
     lists: &NeighbourLists,
-    velocity: (f64, f64),
-) -> (f64, f64) {
-    let View { x, y, u, v, .. } = *view;
-    let (mut ui, mut vi) = velocity;
-    let (xi, yi) = (x[i], y[i]);
-    walls.for_each_ghost(i, libm::sqrt(d2), view, lists, |_, gx, gy, gu, gv| {
-        let dx = gx - xi;
-        let dy = gy - yi;
-        let r2 = dx * dx + dy * dy;
-        if r2 >= d2 || r2 == 0.0 {
+    velocity: Vec3,
+) -> Vec3 {
+    let mut out = velocity;
+    let (xi, ui) = (view.points().at(i), view.velocity(i));
+    let radius = if D == 3 { radius } else { libm::sqrt(d2) };
+    walls.for_each_ghost(i, radius, view, lists, |j, g, gu| {
+        let d = offset::<D>(&g, &xi);
+        let r2 = dot::<D>(&d, &d);
+        let reach2 = if view.kind[j] == FLUID { d2 } else { solid2 };
+        if r2 >= reach2 || r2 == 0.0 {
             return;
         }
         let r = libm::sqrt(r2);
-        let approach = ((u[i] - gu) * dx + (v[i] - gv) * dy) / r;
+        let approach = dot::<D>(&offset::<D>(&ui, &gu), &d) / r;
         if approach > 0.0 {
             let dv = 0.5 * (1.0 + restitution) * approach;
-            ui -= dv * dx / r;
-            vi -= dv * dy / r;
+            out[0] -= dv * d[0] / r;
+            out[1] -= dv * d[1] / r;
+            if D == 3 {
+                out[2] -= dv * d[2] / r;
+            }
         }
     });
-    (ui, vi)
+    out
 }

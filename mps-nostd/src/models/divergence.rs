@@ -7,7 +7,7 @@
 use crate::boundary::mirror::Walls;
 use crate::models::kernel::{weight, KernelConstants};
 use crate::neighbours::NeighbourLists;
-use crate::particles::{dot, View, RETIRED};
+use crate::particles::{dot, offset, View, RETIRED};
 
 /// Divergence of `(view.u, view.v)` at particle `i` over its real neighbours.
 #[inline]
@@ -48,17 +48,15 @@ pub fn ghosts<const D: usize>(
     view: &View<D>,
     lists: &NeighbourLists,
 ) -> f64 {
-    let View { x, y, u, v, .. } = *view;
-    let (xi, yi, ui, vi) = (x[i], y[i], u[i], v[i]);
+    let (xi, ui) = (view.points().at(i), view.velocity(i));
     let re2 = k.re * k.re;
     let mut s = 0.0;
-    walls.for_each_ghost(i, k.re, view, lists, |_, gx, gy, gu, gv| {
-        let dx = gx - xi;
-        let dy = gy - yi;
-        let r2 = dx * dx + dy * dy;
+    walls.for_each_ghost(i, k.re, view, lists, |_, g, gu| {
+        let (d, du) = (offset::<D>(&g, &xi), offset::<D>(&gu, &ui));
+        let r2 = dot::<D>(&d, &d);
         if r2 < re2 && r2 > 0.0 {
             let wt = weight(libm::sqrt(r2), k.re);
-            s += ((gu - ui) * dx + (gv - vi) * dy) * wt / r2;
+            s += dot::<D>(&du, &d) * wt / r2;
         }
     });
     k.gradient_coefficient() * s

@@ -17,7 +17,7 @@ use crate::boundary::mirror::Walls;
 use crate::models::kernel::{weight, KernelConstants};
 use crate::neighbours::NeighbourLists;
 use crate::particles::flags::SURFACE;
-use crate::particles::{dot, Vec3, View, DUMMY, FLUID, WALL};
+use crate::particles::{dot, offset, Vec3, View, DUMMY, FLUID, WALL};
 use crate::pressure::walls::WallSide;
 
 /// Which form of the gradient model, eq. (4), the pressure correction uses.
@@ -110,12 +110,12 @@ pub fn at<const D: usize>(
         GradientVariant::Plain => view.p[i],
         GradientVariant::KoshizukaOka => {
             let pmin = neighbour_min(i, k, model, side, view, lists);
-            ghost_min(i, k, walls, view, lists, pmin)
+            ghost_min(i, k, model, walls, view, lists, pmin)
         }
     };
     let moments = model.corrected && view.flags[i] & SURFACE == 0;
     let real = sums(i, k, model, side, view, lists, (base, moments));
-    let Sums { g, m } = ghost_sums(i, k, walls, view, lists, real, (base, moments));
+    let Sums { g, m } = ghost_sums(i, k, model, walls, view, lists, real, (base, moments));
     if moments {
         let c = if D == 3 {
             corrective_matrix_3d(m, k)
@@ -244,23 +244,26 @@ fn sums<const D: usize>(
 }
 
 /// The mirror part of `P_min,i`: the least of `pmin` and the ghost pressures
-/// `P_j + rho g h` within `k.re`.
+/// `P_j + rho g h` within `k.re` (of the sources that carry pressure).
 fn ghost_min<const D: usize>(
     i: usize,
     k: &KernelConstants,
+    model: GradientModel,
     walls: &Walls,
     view: &View<D>,
     lists: &NeighbourLists,
     mut pmin: f64,
 ) -> f64 {
-    let View { x, y, p, .. } = *view;
-    let (xi, yi) = (x[i], y[i]);
+    let (pts, p) = (view.points(), view.p);
+    let xi = pts.at(i);
     let re2 = k.re * k.re;
-    walls.for_each_ghost(i, k.re, view, lists, |j, gx, gy, _, _| {
-        let dx = gx - xi;
-        let dy = gy - yi;
-        let pg = p[j] + walls.hydrostatic(gx - x[j], gy - y[j]);
-        if dx * dx + dy * dy < re2 && pg < pmin {
+    walls.for_each_ghost(i, k.re, view, lists, |j, g, _| {
+        if !model.carries(view.kind[j]) {
+            return;
+        }
+        let d = offset::<D>(&g, &xi);
+        let pg = p[j] + walls.hydrostatic(&g, &pts.at(j));
+        if dot::<D>(&d, &d) < re2 && pg < pmin {
             pmin = pg;
         }
     });
@@ -268,27 +271,32 @@ fn ghost_min<const D: usize>(
 }
 
 /// The mirror part of the [`Sums`], added to the real neighbours' `s`: the ghosts with
-/// `P_dum = P_j + rho g h`.
+/// `P_dum = P_j + rho g h` (of the sources that carry pressure).
+#[allow(clippy::too_many_arguments)]
 fn ghost_sums<const D: usize>(
     i: usize,
     k: &KernelConstants,
+    model: GradientModel,
     walls: &Walls,
     view: &View<D>,
     lists: &NeighbourLists,
     mut s: Sums,
     (base, moments): (f64, bool),
 ) -> Sums {
-    let View { x, y, p, .. } = *view;
-    let (xi, yi) = (x[i], y[i]);
+    let (pts, p) = (view.points(), view.p);
+    let xi = pts.at(i);
     let re2 = k.re * k.re;
-    walls.for_each_ghost(i, k.re, view, lists, |j, hx, hy, _, _| {
-        let (dx, dy) = (hx - xi, hy - yi);
-        let r2 = dx * dx + dy * dy;
+    walls.for_each_ghost(i, k.re, view, lists, |j, g, _| {
+        if !model.carries(view.kind[j]) {
+            return;
+        }
+        let d = offset::<D>(&g, &xi);
+        let r2 = dot::<D>(&d, &d);
         if r2 >= re2 || r2 == 0.0 {
             return;
         }
-        let dp = p[j] + walls.hydrostatic(hx - x[j], hy - y[j]) - base;
-        s.add::<D>(([dx, dy, 0.0], r2), k.re, dp, moments);
+        let dp = p[j] + walls.hydrostatic(&g, &pts.at(j)) - base;
+        s.add::<D>((d, r2), k.re, dp, moments);
     });
     s
 }

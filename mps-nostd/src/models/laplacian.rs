@@ -8,7 +8,7 @@ use crate::boundary::mirror::Walls;
 use crate::models::kernel::{weight, KernelConstants};
 use crate::neighbours::NeighbourLists;
 use crate::particles::flags::walls_of;
-use crate::particles::{dot, Vec3, View, FLUID, RETIRED};
+use crate::particles::{dot, offset, Vec3, View, FLUID, RETIRED};
 
 /// How walls act on the viscous term (the paper's Case01 treatment; with mirror walls
 /// it also picks the ghost velocity, see [`crate::boundary::mirror::PlaneState`]).
@@ -60,26 +60,32 @@ pub fn velocity_at<const D: usize>(
 }
 
 /// The mirror ghosts' part of the viscous Laplacian at `i`, with the ghost velocities of
-/// eq. (16), summed on its own.
+/// eq. (16), summed on its own: the ghosts of the sources the viscous terms take
+/// ([`takes`]).
 pub fn ghosts<const D: usize>(
     i: usize,
     k: &KernelConstants,
+    wall: WallCondition,
     walls: &Walls,
     view: &View<D>,
     lists: &NeighbourLists,
-) -> [f64; 2] {
-    let View { x, y, u, v, .. } = *view;
-    let (xi, yi, ui, vi) = (x[i], y[i], u[i], v[i]);
-    let (mut lu, mut lv) = (0.0, 0.0);
-    walls.for_each_ghost(i, k.re, view, lists, |_, gx, gy, gu, gv| {
-        let dx = gx - xi;
-        let dy = gy - yi;
-        let wt = weight(libm::sqrt(dx * dx + dy * dy), k.re);
-        lu += (gu - ui) * wt;
-        lv += (gv - vi) * wt;
+) -> Vec3 {
+    let (xi, ui) = (view.points().at(i), view.velocity(i));
+    let mut l = [0.0; 3];
+    walls.for_each_ghost(i, k.re, view, lists, |j, g, gu| {
+        if !takes(wall, view.kind[j]) {
+            return;
+        }
+        let d = offset::<D>(&g, &xi);
+        let wt = weight(libm::sqrt(dot::<D>(&d, &d)), k.re);
+        l[0] += (gu[0] - ui[0]) * wt;
+        l[1] += (gu[1] - ui[1]) * wt;
+        if D == 3 {
+            l[2] += (gu[2] - ui[2]) * wt;
+        }
     });
     let c = k.laplacian_coefficient();
-    [c * lu, c * lv]
+    [c * l[0], c * l[1], c * l[2]]
 }
 
 /// The viscous Laplacian as the step uses it: [`velocity_at`] plus the [`ghosts`] of
@@ -97,6 +103,7 @@ pub fn viscous_at<const D: usize>(
     if walls_of(view.flags[i]) == 0 {
         return lap;
     }
-    let g = ghosts(i, k, walls, view, lists);
-    [lap[0] + g[0], lap[1] + g[1], lap[2]]
+    let g = ghosts(i, k, wall, walls, view, lists);
+    let z = if D == 3 { lap[2] + g[2] } else { lap[2] };
+    [lap[0] + g[0], lap[1] + g[1], z]
 }

@@ -4,7 +4,7 @@ use crate::boundary::mirror::Walls;
 use crate::models::kernel::weight;
 use crate::neighbours::NeighbourLists;
 use crate::particles::flags::walls_of;
-use crate::particles::{dot, Points, View, FLUID, RETIRED, WALL};
+use crate::particles::{dot, offset, Points, View, FLUID, RETIRED, WALL};
 
 /// Number density of particle `i` with kernel radius `re`, summed over its neighbour list
 /// (every kind but retired particles counts: dummies exist to fill it near walls).
@@ -31,12 +31,11 @@ pub fn ghosts<const D: usize>(
     view: &View<D>,
     lists: &NeighbourLists,
 ) -> f64 {
-    let (xi, yi) = (view.x[i], view.y[i]);
+    let xi = view.points().at(i);
     let mut n = 0.0;
-    walls.for_each_ghost(i, re, view, lists, |_, gx, gy, _, _| {
-        let dx = gx - xi;
-        let dy = gy - yi;
-        n += weight(libm::sqrt(dx * dx + dy * dy), re);
+    walls.for_each_ghost(i, re, view, lists, |_, g, _| {
+        let d = offset::<D>(&g, &xi);
+        n += weight(libm::sqrt(dot::<D>(&d, &d)), re);
     });
     n
 }
@@ -146,16 +145,14 @@ pub fn rate_ghosts<const D: usize>(
     view: &View<D>,
     lists: &NeighbourLists,
 ) -> f64 {
-    let View { x, y, u, v, .. } = *view;
-    let (xi, yi, ui, vi) = (x[i], y[i], u[i], v[i]);
+    let (xi, ui) = (view.points().at(i), view.velocity(i));
     let re2 = re * re;
     let mut s = 0.0;
-    walls.for_each_ghost(i, re, view, lists, |_, gx, gy, gu, gv| {
-        let dx = gx - xi;
-        let dy = gy - yi;
-        let r2 = dx * dx + dy * dy;
+    walls.for_each_ghost(i, re, view, lists, |_, g, gu| {
+        let (d, du) = (offset::<D>(&g, &xi), offset::<D>(&gu, &ui));
+        let r2 = dot::<D>(&d, &d);
         if r2 < re2 && r2 > 0.0 {
-            s += re * ((gu - ui) * dx + (gv - vi) * dy) / (r2 * libm::sqrt(r2));
+            s += re * dot::<D>(&du, &d) / (r2 * libm::sqrt(r2));
         }
     });
     -s

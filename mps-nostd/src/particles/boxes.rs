@@ -63,16 +63,20 @@ fn outside(i: i64, n: i64) -> i64 {
 /// the tank's height, edges and corners filled. A node `m` layers outside the fluid
 /// region along its farthest axis (Chebyshev distance, as at the corners of the 2D
 /// tank) is in layer `m - 1`: wall particles in the first `layers.wall`, dummies
-/// behind. x fastest, then y, then z.
+/// behind. x fastest, then y, then z. With `mirror_sides` the walls at z = 0 and z =
+/// `depth` are left out for mirror planes there ([`crate::Across`]): the floor and end
+/// walls stop at the planes, whose ghosts mirror them too.
 pub fn tank(
     size: Vec3,
     l0: f64,
     layers: TankLayers,
+    mirror_sides: bool,
     sink: &mut impl FnMut(Kind, Vec3) -> Result<(), Error>,
 ) -> Result<(), Error> {
     let [nx, ny, nz] = size.map(|s| lattice_count(s, l0) as i64);
     let nl = layers.total() as i64;
-    for k in -nl..nz + nl {
+    let nk = if mirror_sides { 0 } else { nl };
+    for k in -nk..nz + nk {
         for j in -nl..ny {
             for i in -nl..nx + nl {
                 let m = outside(i, nx).max(outside(j, ny)).max(outside(k, nz));
@@ -98,7 +102,7 @@ pub fn dam_break(
     sink: &mut impl FnMut(Kind, Vec3) -> Result<(), Error>,
 ) -> Result<(), Error> {
     fluid_box([0.0; 3], column, l0, sink)?;
-    tank(tank_size, l0, layers, sink)
+    tank(tank_size, l0, layers, false, sink)
 }
 
 /// The Chebyshev distance (in lattice steps) of node `ijk` to the nearest node for which

@@ -8,7 +8,7 @@ pub mod geometry;
 pub mod solids;
 mod view;
 
-pub use view::{dot, Points, Vec3, View};
+pub use view::{dot, offset, Points, Vec3, View};
 
 /// The kind of a particle.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]

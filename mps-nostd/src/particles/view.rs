@@ -19,6 +19,13 @@ pub fn dot<const D: usize>(a: &Vec3, b: &Vec3) -> f64 {
     }
 }
 
+/// `a - b` over the first `D` components (third component 0 in 2D).
+#[inline(always)]
+pub fn offset<const D: usize>(a: &Vec3, b: &Vec3) -> Vec3 {
+    let z = if D == 3 { a[2] - b[2] } else { 0.0 };
+    [a[0] - b[0], a[1] - b[1], z]
+}
+
 /// Positions and kind codes: all that the geometry-only models (number density, the
 /// neighbour count) read, and all that a phase rewriting the flag words borrows beside
 /// them.

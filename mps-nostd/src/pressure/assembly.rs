@@ -21,7 +21,7 @@ use crate::error::{Error, Resource, StateError};
 use crate::models::kernel::{weight, KernelConstants};
 use crate::neighbours::NeighbourLists;
 use crate::particles::flags::{TOUCHES, UNKNOWN};
-use crate::particles::{dot, Points, View, DUMMY, RETIRED, WALL};
+use crate::particles::{dot, offset, Points, View, DUMMY, RETIRED, WALL};
 use crate::pressure::walls::WallSide;
 
 /// The number-density part of the source of eq. (12):
@@ -242,25 +242,28 @@ pub fn add_mirror_ghosts<const D: usize>(
     if !walls.any() {
         return Ok(());
     }
-    let View { x, y, flags, .. } = *view;
+    let (pts, flags) = (view.points(), view.flags);
     let c = k.laplacian_coefficient();
     let mut missing = false;
     for (q, &i) in unknowns.iter().enumerate() {
         let i = i as usize;
-        let (xi, yi) = (x[i], y[i]);
+        let xi = pts.at(i);
         let (mut diag, mut rhs) = (0.0, 0.0);
         let (lo, hi) = (sys.start[q] as usize, sys.start[q + 1] as usize);
         for_each_source(i, k.re, view, lists, |slot, j, common| {
-            let (xj, yj) = (x[j], y[j]);
+            if view.kind[j] == DUMMY {
+                // As a real dummy: no pressure, no coupling (planes across the depth).
+                return;
+            }
+            let xj = pts.at(j);
             let mut off = 0.0;
-            walls.for_each_image(common, xj, yj, 0.0, 0.0, |gx, gy, _, _| {
-                let dx = gx - xi;
-                let dy = gy - yi;
-                let wt = weight(libm::sqrt(dx * dx + dy * dy), k.re);
+            walls.for_each_image::<D>(common, &xj, &[0.0; 3], |g, _| {
+                let d = offset::<D>(&g, &xi);
+                let wt = weight(libm::sqrt(dot::<D>(&d, &d)), k.re);
                 if wt == 0.0 {
                     return;
                 }
-                rhs += c * wt * walls.hydrostatic(gx - xj, gy - yj);
+                rhs += c * wt * walls.hydrostatic(&g, &xj);
                 off += c * wt;
             });
             // Own ghost (slot None): A_ii += c w and the column of i -= c w cancel.

@@ -49,8 +49,13 @@ impl<const D: usize> Solver<'_, D> {
                 }
             }
         }
-        let (count, shift) =
-            keep_inside(&self.walls, 0.5 * prm.l0, f.x, f.y, f.u, f.v, &f.kind[..n]);
+        let (count, shift) = keep_inside::<D>(
+            &self.walls,
+            0.5 * prm.l0,
+            [f.x, f.y, f.z],
+            [f.u, f.v, f.w],
+            &f.kind[..n],
+        );
         self.put_back += count;
         self.moved += shift;
         count

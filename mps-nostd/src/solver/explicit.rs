@@ -16,7 +16,7 @@ impl<const D: usize> Solver<'_, D> {
     pub(super) fn viscosity_and_gravity(&mut self, dt: f64, exec: &dyn Executor) {
         let (n, prm) = (self.n, self.params);
         let f = &mut self.f;
-        update_masks(&self.walls, f.x, f.y, &f.kind[..n], f.flags);
+        update_masks::<D>(&self.walls, [f.x, f.y, f.z], &f.kind[..n], f.flags);
         let view = view!(self.f, n);
         let v = &mut self.vec;
         let out = [&mut v.b[..n], &mut v.r[..n], &mut v.z[..n]];
@@ -58,7 +58,7 @@ impl<const D: usize> Solver<'_, D> {
         let distances = [c.distance_ratio * l0, c.wall_distance_ratio * l0, inner];
         let normal_radius = self.large.re;
         let f = &mut self.f;
-        update_masks(&self.walls, f.x, f.y, &f.kind[..n], f.flags);
+        update_masks::<D>(&self.walls, [f.x, f.y, f.z], &f.kind[..n], f.flags);
         let view = view!(self.f, n);
         let v = &mut self.vec;
         let out = [&mut v.z[..n], &mut v.d[..n], &mut v.b[..n]];

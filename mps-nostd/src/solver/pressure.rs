@@ -74,7 +74,7 @@ impl<const D: usize> Solver<'_, D> {
     pub(super) fn update_number_density(&mut self, exec: &dyn Executor) {
         let n = self.n;
         let f = &mut self.f;
-        update_masks(&self.walls, f.x, f.y, &f.kind[..n], f.flags);
+        update_masks::<D>(&self.walls, [f.x, f.y, f.z], &f.kind[..n], f.flags);
         let view = view!(self.f, n);
         let (re, walls, lists) = (self.small.re, &self.walls, &self.lists);
         each_particle(exec, &mut self.f.nd[..n], |i, nd| {
@@ -91,7 +91,7 @@ impl<const D: usize> Solver<'_, D> {
         }
         let n = self.n;
         let f = &mut self.f;
-        update_masks(&self.walls, f.x, f.y, &f.kind[..n], f.flags);
+        update_masks::<D>(&self.walls, [f.x, f.y, f.z], &f.kind[..n], f.flags);
         let view = view!(self.f, n);
         let (re, walls, lists) = (self.large.re, &self.walls, &self.lists);
         let (q, rate) = (&mut self.vec.q[..n], &mut self.vec.inv_diag[..n]);

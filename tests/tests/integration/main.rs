@@ -14,7 +14,7 @@
 //! - [`three_d`] and [`three_d_flows`]: the solver in 3D, from the cubic lattice to
 //!   still water, a box obstacle and the dam break; [`three_d_cases`]: 3D case files,
 //!   their sensors and bundled cases; [`surfaces_3d`]: solids from STL surfaces and
-//!   the probes on their faces;
+//!   the probes on their faces; [`mirror_3d`]: mirror planes across the depth;
 //! - [`bad_cases`]: the corpus of bad case files and random mutations of a good one.
 
 mod bad_cases;
@@ -22,6 +22,7 @@ mod digests;
 mod gate_and_mirror;
 mod golden;
 mod higher_order;
+mod mirror_3d;
 mod noise;
 mod physics;
 mod ppe;
@@ -33,3 +34,20 @@ mod three_d_cases;
 mod three_d_flows;
 mod validation;
 mod zhou;
+
+/// Runs `case` to `end` s with its output in a fresh temporary folder `mps-TAG-PID`,
+/// checking that it ends without an error: the outcome and the folder (the caller
+/// removes it).
+pub(crate) fn run_into_temp(
+    case: &mps_host::case::Case,
+    end: f64,
+    tag: &str,
+) -> (mps_host::run::Outcome, std::path::PathBuf) {
+    let dir = std::env::temp_dir().join(format!("mps-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let mut opts = mps_host::run::RunOptions::quiet(end);
+    opts.out = Some(dir.clone());
+    let out = mps_host::run::run(case, &opts).unwrap();
+    assert!(out.error.is_none(), "{:?}", out.error);
+    (out, dir)
+}

@@ -100,12 +100,7 @@ fn solids_become_wall_and_dummy_particles_and_the_water_leaves_them_empty() {
 fn still_water_rests_hydrostatic_on_a_box_and_a_slope_and_never_enters_them() {
     let free = 0.3;
     let case = resting_water(free);
-    let dir = std::env::temp_dir().join(format!("mps-solids-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    let mut opts = RunOptions::quiet(free);
-    opts.out = Some(dir.clone());
-    let out = run(&case, &opts).unwrap();
-    assert!(out.error.is_none(), "{:?}", out.error);
+    let (out, dir) = crate::run_into_temp(&case, free, "solids");
     let at_release = out.front.iter().rfind(|r| r.t_star <= 0.0).unwrap();
     let last = out.front.last().unwrap();
     eprintln!("resting water: at the release {at_release:?}; at the end {last:?}");

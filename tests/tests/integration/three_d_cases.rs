@@ -113,12 +113,7 @@ fn still_water_in_3d_rests_hydrostatic_and_the_3d_sensors_read_it() {
     let (settle, free) = (0.2, 0.1);
     let case = resting_water_3d(settle, free);
     assert_eq!(case.dimension(), 3);
-    let dir = std::env::temp_dir().join(format!("mps-3d-rest-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    let mut opts = RunOptions::quiet(free);
-    opts.out = Some(dir.clone());
-    let out = run(&case, &opts).unwrap();
-    assert!(out.error.is_none(), "{:?}", out.error);
+    let (out, dir) = crate::run_into_temp(&case, free, "3d-rest");
     let at_release = out.front.iter().rfind(|r| r.t_star <= 0.0).unwrap();
     eprintln!("3D resting water at the release: {at_release:?}");
     assert!(at_release.u_rms < 0.01, "{at_release:?}");

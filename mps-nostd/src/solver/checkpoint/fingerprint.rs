@@ -158,6 +158,11 @@ fn boundaries(
             p.map(|p| [p.a[0], p.a[1], p.b[0], p.b[1], p.normal[0], p.normal[1]]),
         );
         h.word(p.and_then(|p| p.motion).map_or(0, |k| k as u64 + 1));
+        // Planes across the depth (3D only) add their words; 2D planes add none.
+        if let Some(c) = p.and_then(|p| p.across) {
+            h.float(c.z);
+            h.float(c.normal_z);
+        }
     }
 }
 

@@ -1,0 +1,156 @@
+//! Mirror planes across the depth in 3D (`geometry.side_walls = "mirror"`, eq. 16 on
+//! the planes z = 0 and z = depth): still water between them rests hydrostatic and
+//! the same at every z; nothing crosses them; the same bits on any number of threads;
+//! the key refused in 2D, beside solids it cannot hold and under a wall probe on a
+//! side wall.
+
+use crate::three_d_cases::tail_mean;
+use mps_host::case::Case;
+use mps_host::output::read_snapshot;
+use mps_host::run::{run, RunOptions};
+use mps_nostd::Kind;
+
+/// Still water 0.15 m deep filling a tank 0.2 m long and 0.06 m (6 l0) across between
+/// two mirror planes, settled `settle` s and left alone `free` s; a probe on the back
+/// wall and the load on the far wall.
+fn between_mirrors(settle: f64, free: f64) -> Case {
+    let text = format!(
+        r#"
+name = "between_mirrors"
+[geometry]
+l0 = 0.01
+tank_width = 0.2
+tank_height = 0.25
+tank_depth = 0.06
+side_walls = "mirror"
+[[geometry.columns]]
+x = 0.0
+y = 0.0
+width = 0.2
+height = 0.15
+[model]
+re_large = 3.1
+wall = "free-slip"
+[time]
+dt = 1.0e-3
+end = {free}
+settle = {settle}
+output_interval = 0.01
+snapshot_interval = {free}
+[[probe]]
+name = "back"
+x = 0.0
+y = 0.05
+z = 0.03
+radius = 0.015
+on = "wall"
+[[wall_load]]
+name = "far"
+x0 = 0.2
+y0 = 0.0
+x1 = 0.2
+y1 = 0.15
+"#
+    );
+    Case::from_toml(&text).unwrap()
+}
+
+#[test]
+fn still_water_between_mirror_planes_rests_hydrostatic_and_the_same_across_z() {
+    let (settle, free) = (0.2, 0.1);
+    let case = between_mirrors(settle, free);
+    let (out, dir) = crate::run_into_temp(&case, free, "mirror-3d");
+    let at_release = out.front.iter().rfind(|r| r.t_star <= 0.0).unwrap();
+    assert!(at_release.u_rms < 0.01, "{at_release:?}");
+    let p = out.probes.unwrap();
+    let from = settle + free - 0.05;
+    let (rho_g, h) = (1000.0 * 9.81, 0.15);
+    let back = tail_mean(&p, "p_back", from);
+    let far = tail_mean(&p, "F_far", from);
+    eprintln!("between mirrors: back wall {back:.1} Pa, far wall {far:.2} N/m");
+    // The first layer of wall particles lies l0/2 behind the face.
+    let back_exact = rho_g * (h - 0.05);
+    assert!((back / back_exact - 1.0).abs() < 0.05, "back {back}");
+    let far_exact = rho_g * h * h / 2.0;
+    assert!((far / far_exact - 1.0).abs() < 0.05, "far wall {far}");
+    // Across z: the layers by the planes carry the pressure of the middle ones.
+    let snap = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|q| q.extension().is_some_and(|e| e == "csv"))
+        .filter(|q| q.to_string_lossy().contains("particles_"))
+        .max()
+        .unwrap();
+    let s = read_snapshot(&snap).unwrap();
+    let _ = std::fs::remove_dir_all(&dir);
+    let mean_p = |z0: f64, z1: f64| {
+        let v: Vec<f64> = (0..s.len())
+            .filter(|&i| s.kind[i] == Kind::Fluid)
+            .filter(|&i| s.y[i] > 0.03 && s.y[i] < 0.09 && s.z[i] > z0 && s.z[i] < z1)
+            .map(|i| s.p[i])
+            .collect();
+        assert!(!v.is_empty());
+        v.iter().sum::<f64>() / v.len() as f64
+    };
+    let (by_plane, middle) = (mean_p(0.0, 0.01), mean_p(0.02, 0.04));
+    let other_plane = mean_p(0.05, 0.06);
+    eprintln!(
+        "mean pressure by z = 0 {by_plane:.1}, middle {middle:.1}, by z = 0.06 {other_plane:.1} Pa"
+    );
+    assert!(
+        (by_plane / middle - 1.0).abs() < 0.02,
+        "{by_plane} vs {middle}"
+    );
+    assert!((other_plane / middle - 1.0).abs() < 0.02, "{other_plane}");
+    for i in (0..s.len()).filter(|&i| s.kind[i] == Kind::Fluid) {
+        assert!(
+            s.z[i] > 0.0 && s.z[i] < 0.06,
+            "fluid particle {i} at z = {}",
+            s.z[i]
+        );
+    }
+    assert_eq!(out.summary.retired, 0);
+}
+
+#[test]
+fn a_dam_break_between_mirror_planes_is_the_same_bits_on_one_and_two_threads() {
+    let sets = ["geometry.side_walls=mirror".to_string()];
+    let case = Case::load_with("dam_break_dry_3d", &sets).unwrap();
+    // The floor and end walls alone: 1848 wall and 1944 dummy particles, against
+    // 13 880 and 16 568 with the side walls of particles.
+    let c = case.counts();
+    assert_eq!((c.wall, c.dummy), (1848, 1944));
+    let digest = |threads| {
+        let opts = RunOptions {
+            threads: Some(threads),
+            ..RunOptions::quiet(0.04)
+        };
+        let out = run(&case, &opts).unwrap();
+        assert!(out.error.is_none(), "{:?}", out.error);
+        out.summary.digest
+    };
+    assert_eq!(digest(1), digest(2));
+}
+
+#[test]
+fn mirror_side_walls_are_refused_in_2d_and_beside_solids() {
+    let e = Case::load_with("dam_break_dry", &["geometry.side_walls=mirror".to_string()]);
+    let e = format!("{:#}", e.unwrap_err());
+    assert!(e.contains("`geometry.side_walls` is a 3D key"), "{e}");
+    let text = toml::to_string(&between_mirrors(0.0, 0.01)).unwrap();
+    let boxed =
+        format!("{text}\n[[geometry.obstacles]]\nx = 0.06\ny = 0.0\nwidth = 0.06\nheight = 0.05\n");
+    let e = format!("{:#}", Case::from_toml(&boxed).unwrap_err());
+    assert!(e.contains("`geometry.obstacles` is given"), "{e}");
+    // A wall probe on a side wall would read a face without wall particles.
+    let probe =
+        "\n[[probe]]\nname = \"side\"\nx = 0.1\ny = 0.05\nz = 0.0\nradius = 0.015\non = \"wall\"\n";
+    let e = format!(
+        "{:#}",
+        Case::from_toml(&format!("{text}{probe}")).unwrap_err()
+    );
+    assert!(
+        e.contains("`probe[1].z` = 0 puts a wall probe on a side wall"),
+        "{e}"
+    );
+}
