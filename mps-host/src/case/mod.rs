@@ -211,6 +211,9 @@ impl Case {
         if m.boundary == Boundary::Mirror {
             parts.push("mirror walls".into());
         }
+        if self.mirror_sides() {
+            parts.push("mirror side walls".into());
+        }
         parts.join(", ")
     }
 

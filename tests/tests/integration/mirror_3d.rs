@@ -1,6 +1,7 @@
 //! Mirror planes across the depth in 3D (`geometry.side_walls = "mirror"`, eq. 16 on
 //! the planes z = 0 and z = depth): still water between them rests hydrostatic and
-//! the same at every z; nothing crosses them; the same bits on any number of threads;
+//! the same at every z; nothing crosses them; the same bits on any number of threads
+//! and through a checkpoint;
 //! the key refused in 2D, beside solids it cannot hold and under a wall probe on a
 //! side wall.
 
@@ -113,23 +114,42 @@ fn still_water_between_mirror_planes_rests_hydrostatic_and_the_same_across_z() {
 }
 
 #[test]
-fn a_dam_break_between_mirror_planes_is_the_same_bits_on_one_and_two_threads() {
+fn a_dam_break_between_mirror_planes_is_the_same_bits_on_two_threads_and_when_resumed() {
     let sets = ["geometry.side_walls=mirror".to_string()];
     let case = Case::load_with("dam_break_dry_3d", &sets).unwrap();
     // The floor and end walls alone: 1848 wall and 1944 dummy particles, against
     // 13 880 and 16 568 with the side walls of particles.
     let c = case.counts();
     assert_eq!((c.wall, c.dummy), (1848, 1944));
+    let end = 0.02;
     let digest = |threads| {
         let opts = RunOptions {
             threads: Some(threads),
-            ..RunOptions::quiet(0.04)
+            ..RunOptions::quiet(end)
         };
         let out = run(&case, &opts).unwrap();
         assert!(out.error.is_none(), "{:?}", out.error);
         out.summary.digest
     };
-    assert_eq!(digest(1), digest(2));
+    let one = digest(1);
+    assert_eq!(digest(2), one);
+    // Checkpoints at steps 20 and 40; the run resumed from 20 ends as the whole one.
+    let dir = std::env::temp_dir().join(format!("mps-mirror-3d-resume-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let mut opts = RunOptions::quiet(end);
+    opts.out = Some(dir.clone());
+    opts.checkpoint_every = Some(20);
+    let whole = run(&case, &opts).unwrap();
+    assert_eq!(whole.summary.digest, one);
+    std::fs::remove_file(dir.join("checkpoint_000040.bin")).unwrap();
+    let again = mps_host::run::ResumeOptions {
+        quiet: true,
+        ..Default::default()
+    };
+    let resumed = mps_host::run::resume(&dir, &again).unwrap();
+    let _ = std::fs::remove_dir_all(&dir);
+    assert_eq!(resumed.summary.resumed_from_step, Some(20));
+    assert_eq!(resumed.summary.digest, one);
 }
 
 #[test]
