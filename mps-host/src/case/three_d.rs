@@ -266,6 +266,15 @@ impl Case {
                 );
             }
         }
+        for (k, h) in self.gauges.iter().enumerate() {
+            let z = h.z.unwrap_or(0.5 * d);
+            if z < 2.0 * l0 || z > d - 2.0 * l0 {
+                bail!(
+                    "`gauge[{k}].z` = {z} is within 2 l0 = {} m of a mirror side wall (`geometry.side_walls` = \"mirror\"): its column of 4 l0 would reach past the plane and count half the water; move it at least 2 l0 off",
+                    2.0 * l0
+                );
+            }
+        }
         Ok(())
     }
 

@@ -2,8 +2,8 @@
 //! the planes z = 0 and z = depth): still water between them rests hydrostatic and
 //! the same at every z; nothing crosses them; the same bits on any number of threads
 //! and through a checkpoint;
-//! the key refused in 2D, beside solids it cannot hold and under a wall probe on a
-//! side wall.
+//! the key refused in 2D, beside solids it cannot hold, under a wall probe on a side
+//! wall and for a gauge whose column reaches a plane.
 
 use crate::three_d_cases::tail_mean;
 use mps_host::case::Case;
@@ -173,4 +173,9 @@ fn mirror_side_walls_are_refused_in_2d_and_beside_solids() {
         e.contains("`probe[1].z` = 0 puts a wall probe on a side wall"),
         "{e}"
     );
+    // A gauge's column of 4 l0 would reach past a plane.
+    let gauge = |z: f64| format!("{text}\n[[gauge]]\nname = \"g\"\nx = 0.1\nz = {z}\n");
+    let e = format!("{:#}", Case::from_toml(&gauge(0.015)).unwrap_err());
+    assert!(e.contains("`gauge[0].z` = 0.015 is within 2 l0"), "{e}");
+    assert!(Case::from_toml(&gauge(0.03)).is_ok());
 }
