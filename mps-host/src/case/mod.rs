@@ -18,6 +18,7 @@ pub mod wetted;
 pub use particles::Counts;
 pub use schema::*;
 pub use solids::{ObstacleSpec, PolygonSpec};
+pub use three_d::SideWalls;
 
 use anyhow::{bail, Context, Result};
 use std::path::Path;

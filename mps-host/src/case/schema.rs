@@ -101,28 +101,11 @@ pub struct GeometrySpec {
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub surfaces: Vec<super::surfaces::SurfaceSpec>,
     /// 3D only: the tank's walls at z = 0 and z = `tank_depth`.
-    #[serde(default, skip_serializing_if = "SideWalls::is_particles")]
-    pub side_walls: SideWalls,
-}
-
-/// `geometry.side_walls` (3D only): what the tank's walls across the depth are.
-#[derive(Clone, Copy, Debug, Default, Deserialize, Serialize, PartialEq, Eq)]
-#[serde(rename_all = "kebab-case")]
-pub enum SideWalls {
-    /// `"particles"`: wall and dummy particles, as the floor and end walls (the default).
-    #[default]
-    Particles,
-    /// `"mirror"`: the mirror planes of eq. (16) (`mps_nostd::Across`), free slip or
-    /// no slip as `model.wall`: the side walls of a narrow tank without their drag, or
-    /// planes of symmetry.
-    Mirror,
-}
-
-impl SideWalls {
-    /// Whether this is the default, [`SideWalls::Particles`].
-    pub fn is_particles(&self) -> bool {
-        *self == SideWalls::Particles
-    }
+    #[serde(
+        default,
+        skip_serializing_if = "super::three_d::SideWalls::is_particles"
+    )]
+    pub side_walls: super::three_d::SideWalls,
 }
 
 fn default_wall_layers() -> usize {

@@ -6,12 +6,13 @@
 
 use super::range::{num, positive, within};
 use super::surfaces::{inside_nodes, ranges_of, Solids3};
-use super::{Boundary, Case, SideWalls, WallPressureSpec};
+use super::{Boundary, Case, WallPressureSpec};
 use anyhow::{bail, Result};
 use mps_nostd::geometry::lattice_count;
 use mps_nostd::particles::boxes::{self, BoxSolid};
 use mps_nostd::particles::Vec3;
 use mps_nostd::{Across, Error, Kind, Plane};
+use serde::{Deserialize, Serialize};
 
 /// Where a builder puts each particle: its kind, position and motion (`Some(0)`: the
 /// gate or a holder).
@@ -411,5 +412,25 @@ impl Case {
             within(&format!("wall_load[{k}].z1"), z1, z0 + l0, d)?;
         }
         Ok(())
+    }
+}
+
+/// `geometry.side_walls` (3D only): what the tank's walls across the depth are.
+#[derive(Clone, Copy, Debug, Default, Deserialize, Serialize, PartialEq, Eq)]
+#[serde(rename_all = "kebab-case")]
+pub enum SideWalls {
+    /// `"particles"`: wall and dummy particles, as the floor and end walls (the default).
+    #[default]
+    Particles,
+    /// `"mirror"`: the mirror planes of eq. (16) (`mps_nostd::Across`), free slip or
+    /// no slip as `model.wall`: the side walls of a narrow tank without their drag, or
+    /// planes of symmetry.
+    Mirror,
+}
+
+impl SideWalls {
+    /// Whether this is the default, [`SideWalls::Particles`].
+    pub fn is_particles(&self) -> bool {
+        *self == SideWalls::Particles
     }
 }

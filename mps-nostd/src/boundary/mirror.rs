@@ -40,7 +40,8 @@
 //!   the wall with the restitution coefficient.
 //!
 //! A particle that still crosses a wall line within its extent (by less than half a
-//! spacing) is put back by reflection ([`keep_inside`]); the solver counts these.
+//! spacing) is put back by reflection ([`super::put_back::keep_inside`]); the solver
+//! counts these.
 
 use super::motion::{Motion, MAX_MOTIONS};
 use crate::neighbours::NeighbourLists;
@@ -99,7 +100,7 @@ pub struct PlaneState {
 
 /// `(p - a) . n` over the first `D` components, in component order.
 #[inline(always)]
-fn along<const D: usize>(p: &Vec3, a: &Vec3, n: &Vec3) -> f64 {
+pub(crate) fn along<const D: usize>(p: &Vec3, a: &Vec3, n: &Vec3) -> f64 {
     let s = (p[0] - a[0]) * n[0] + (p[1] - a[1]) * n[1];
     if D == 3 {
         s + (p[2] - a[2]) * n[2]
@@ -350,61 +351,4 @@ pub fn for_each_source<const D: usize>(
             f(Some(s), j, c);
         }
     }
-}
-
-/// Puts back every fluid particle that has crossed a wall within the wall's extent by
-/// less than `depth`: its position is reflected to the fluid side (at least `1e-6
-/// depth` from the wall) and its normal velocity relative to the wall reversed.
-/// `pos` and `vel` are the x, y and z components (z empty in 2D). Returns the number of
-/// particles put back and the largest displacement.
-pub fn keep_inside<const D: usize>(
-    w: &Walls,
-    depth: f64,
-    pos: [&mut [f64]; 3],
-    vel: [&mut [f64]; 3],
-    kind: &[u32],
-) -> (usize, f64) {
-    if !w.any() {
-        return (0, 0.0);
-    }
-    let ([x, y, z], [u, v, wz]) = (pos, vel);
-    let mut count = 0;
-    let mut largest: f64 = 0.0;
-    let zero = [0.0; 3];
-    for i in 0..kind.len() {
-        if kind[i] != FLUID {
-            continue;
-        }
-        for k in 0..w.count {
-            let p = &w.planes[k];
-            let at = [x[i], y[i], if D == 3 { z[i] } else { 0.0 }];
-            let d = p.distance::<D>(&at);
-            if d > 0.0 || d <= -depth || !p.within(&at) {
-                continue;
-            }
-            let target = if -d > 1e-6 * depth { -d } else { 1e-6 * depth };
-            let shift = target - d;
-            x[i] += shift * p.n[0];
-            y[i] += shift * p.n[1];
-            if D == 3 {
-                z[i] += shift * p.n[2];
-            }
-            let ui = [u[i], v[i], if D == 3 { wz[i] } else { 0.0 }];
-            let un = along::<D>(&ui, &zero, &p.n);
-            let sn = along::<D>(&p.velocity, &zero, &p.n);
-            if un < sn {
-                let dk = 2.0 * (sn - un);
-                u[i] += dk * p.n[0];
-                v[i] += dk * p.n[1];
-                if D == 3 {
-                    wz[i] += dk * p.n[2];
-                }
-            }
-            if shift > largest {
-                largest = shift;
-            }
-            count += 1;
-        }
-    }
-    (count, largest)
 }

@@ -2,7 +2,7 @@
 //! position (eqs. 13-15); particles that crossed a mirror wall are put back.
 
 use super::{view, Solver};
-use crate::boundary::mirror::keep_inside;
+use crate::boundary::put_back::keep_inside;
 use crate::memory::Fields;
 use crate::models::gradient::{self, GradientModel};
 use crate::parallel::{each_vector, Executor};

@@ -88,7 +88,7 @@ pub struct StepStats {
     /// Time step used (the case's, or smaller with `adaptive_dt`).
     pub dt: f64,
     /// Fluid particles put back across a mirror wall they had crossed (eq. 16 walls;
-    /// see [`crate::boundary::mirror::keep_inside`]).
+    /// see [`crate::boundary::put_back::keep_inside`]).
     pub put_back: usize,
 }
 

@@ -132,6 +132,9 @@ fn a_dam_break_between_mirror_planes_is_the_same_bits_on_two_threads_and_when_re
         out.summary.digest
     };
     let one = digest(1);
+    // Recorded as the other digests are (docs/determinism.md): a change to the 3D mirror
+    // arithmetic says so and updates it.
+    assert_eq!(one, "13fcd579ce57139d");
     assert_eq!(digest(2), one);
     // Checkpoints at steps 20 and 40; the run resumed from 20 ends as the whole one.
     let dir = std::env::temp_dir().join(format!("mps-mirror-3d-resume-{}", std::process::id()));
