@@ -233,16 +233,16 @@ impl Case {
         vec![plane(0.0, 1.0), plane(self.tank_depth_on_lattice(), -1.0)]
     }
 
-    /// Mirror side walls take a tank of fluid alone: the floor and end walls run past
-    /// the planes, an obstacle, surface solid, gate or holder would not.
+    /// Mirror side walls take the tank's water and box obstacles: the planes mirror
+    /// every particle near them, and a box's layers beside a plane are those of the
+    /// whole box it is half of (an open node across the plane has an image on this side
+    /// at least as near). Surface solids, a gate and holders are refused, untested.
     fn check_mirror_sides(&self) -> Result<()> {
         if !self.mirror_sides() {
             return Ok(());
         }
         let g = &self.geometry;
-        let other = if !g.obstacles.is_empty() {
-            Some("geometry.obstacles")
-        } else if !g.surfaces.is_empty() {
+        let other = if !g.surfaces.is_empty() {
             Some("geometry.surfaces")
         } else if g.gate.is_some() {
             Some("geometry.gate")
@@ -253,7 +253,7 @@ impl Case {
         };
         if let Some(key) = other {
             bail!(
-                "`geometry.side_walls` = \"mirror\" takes a tank of fluid alone, and `{key}` is given: the planes mirror the floor and end walls, not solids standing on the floor; use \"particles\""
+                "`geometry.side_walls` = \"mirror\" takes the tank's water and box obstacles, and `{key}` is given; use \"particles\""
             );
         }
         let (l0, d) = (g.l0, self.tank_depth());

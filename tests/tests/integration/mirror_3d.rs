@@ -2,8 +2,9 @@
 //! the planes z = 0 and z = depth): still water between them rests hydrostatic and
 //! the same at every z; nothing crosses them; the same bits on any number of threads
 //! and through a checkpoint;
-//! the key refused in 2D, beside solids it cannot hold, under a wall probe on a side
-//! wall and for a gauge whose column reaches a plane.
+//! a box across the depth between them carries the water above it; the key refused in
+//! 2D, beside a gate, under a wall probe on a side wall and for a gauge whose column
+//! reaches a plane.
 
 use crate::three_d_cases::tail_mean;
 use mps_host::case::Case;
@@ -113,6 +114,26 @@ fn still_water_between_mirror_planes_rests_hydrostatic_and_the_same_across_z() {
     assert_eq!(out.summary.retired, 0);
 }
 
+/// A box obstacle 0.06 m long and 0.05 m high across the whole depth between the planes,
+/// under the still water of [`between_mirrors`]: a wall probe on its top.
+#[test]
+fn still_water_over_a_box_between_mirror_planes_loads_its_top_hydrostatically() {
+    let (settle, free) = (0.2, 0.1);
+    let mut text = toml::to_string(&between_mirrors(settle, free)).unwrap();
+    text.push_str("\n[[geometry.obstacles]]\nx = 0.06\ny = 0.0\nwidth = 0.06\nheight = 0.05\n");
+    text.push_str("\n[[probe]]\nname = \"top\"\nx = 0.09\ny = 0.05\nz = 0.03\nradius = 0.015\non = \"wall\"\n");
+    let case = Case::from_toml(&text).unwrap();
+    let (out, dir) = crate::run_into_temp(&case, free, "mirror-3d-box");
+    let _ = std::fs::remove_dir_all(&dir);
+    let p = out.probes.unwrap();
+    let top = tail_mean(&p, "p_top", settle + free - 0.05);
+    // The first layer of wall particles lies l0/2 below the face.
+    let exact = 1000.0 * 9.81 * (0.15 - 0.045);
+    eprintln!("box top between mirrors {top:.1} Pa against {exact:.1}");
+    assert!((top / exact - 1.0).abs() < 0.05, "box top {top}");
+    assert_eq!(out.summary.retired, 0);
+}
+
 #[test]
 fn a_dam_break_between_mirror_planes_is_the_same_bits_on_two_threads_and_when_resumed() {
     let sets = ["geometry.side_walls=mirror".to_string()];
@@ -161,10 +182,9 @@ fn mirror_side_walls_are_refused_in_2d_and_beside_solids() {
     let e = format!("{:#}", e.unwrap_err());
     assert!(e.contains("`geometry.side_walls` is a 3D key"), "{e}");
     let text = toml::to_string(&between_mirrors(0.0, 0.01)).unwrap();
-    let boxed =
-        format!("{text}\n[[geometry.obstacles]]\nx = 0.06\ny = 0.0\nwidth = 0.06\nheight = 0.05\n");
-    let e = format!("{:#}", Case::from_toml(&boxed).unwrap_err());
-    assert!(e.contains("`geometry.obstacles` is given"), "{e}");
+    let gated = format!("{text}\n[geometry.gate]\nx = 0.1\nlift = 0.1\nduration = 0.1\n");
+    let e = format!("{:#}", Case::from_toml(&gated).unwrap_err());
+    assert!(e.contains("`geometry.gate` is given"), "{e}");
     // A wall probe on a side wall would read a face without wall particles.
     let probe =
         "\n[[probe]]\nname = \"side\"\nx = 0.1\ny = 0.05\nz = 0.0\nradius = 0.015\non = \"wall\"\n";
