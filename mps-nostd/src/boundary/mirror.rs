@@ -17,12 +17,12 @@
 //! each particle's flag word). A plane across the depth mirrors the whole domain: wall
 //! and dummy particles near it see it too and are sources of ghosts, which each model
 //! takes as it takes a real neighbour of the source's kind, so the floor and end walls
-//! that stop at the plane continue beyond it. Since the mirror image is farther from `i` than `j`
-//! itself, `j` is already in `i`'s neighbour list: a model sums its real neighbours,
-//! then the ghosts of `i` itself and of its neighbours in list order
+//! that stop at the plane continue beyond it. Since the mirror image is farther from
+//! `i` than `j` itself, `j` is already in `i`'s neighbour list: a model sums its real
+//! neighbours, then the ghosts of `i` itself and of its neighbours in list order
 //! ([`Walls::for_each_ghost`]), so the order of every sum is fixed by the neighbour
-//! lists, and the memory is that of the particles (no ghost slots at all, so no capacity
-//! can overflow). At a
+//! lists, and the memory is that of the particles (no ghost slots at all, so no
+//! capacity can overflow). At a
 //! concave right-angled corner (floor and side wall) the double image, mirrored in both
 //! walls, is included, so a corner particle's neighbourhood is complete.
 //!
@@ -46,7 +46,7 @@
 use super::motion::{Motion, MAX_MOTIONS};
 use crate::neighbours::NeighbourLists;
 use crate::particles::flags::{walls_of, with_walls};
-use crate::particles::{Vec3, View, FLUID, RETIRED};
+use crate::particles::{dot, Vec3, View, FLUID, RETIRED};
 
 /// Largest number of mirror walls (the width of the wall set in the flag word).
 pub const MAX_PLANES: usize = 8;
@@ -100,7 +100,7 @@ pub struct PlaneState {
 
 /// `(p - a) . n` over the first `D` components, in component order.
 #[inline(always)]
-pub(crate) fn along<const D: usize>(p: &Vec3, a: &Vec3, n: &Vec3) -> f64 {
+fn along<const D: usize>(p: &Vec3, a: &Vec3, n: &Vec3) -> f64 {
     let s = (p[0] - a[0]) * n[0] + (p[1] - a[1]) * n[1];
     if D == 3 {
         s + (p[2] - a[2]) * n[2]
@@ -149,9 +149,7 @@ impl PlaneState {
             let w = if D == 3 { 2.0 * s[2] - u[2] } else { 0.0 };
             return [2.0 * s[0] - u[0], 2.0 * s[1] - u[1], w];
         }
-        let zero = [0.0; 3];
-        let un = along::<D>(u, &zero, &self.n);
-        let sn = along::<D>(s, &zero, &self.n);
+        let (un, sn) = (dot::<D>(u, &self.n), dot::<D>(s, &self.n));
         let k = 2.0 * (sn - un);
         let w = if D == 3 { u[2] + k * self.n[2] } else { 0.0 };
         [u[0] + k * self.n[0], u[1] + k * self.n[1], w]
@@ -255,8 +253,7 @@ impl Walls {
                     continue;
                 }
                 let q = &self.planes[k2];
-                let zero = [0.0; 3];
-                if libm::fabs(along::<D>(&p.n, &zero, &q.n)) > 1e-9 {
+                if libm::fabs(dot::<D>(&p.n, &q.n)) > 1e-9 {
                     continue;
                 }
                 f(q.reflect::<D>(&g), q.reflect_velocity::<D>(&gu));

@@ -1,8 +1,8 @@
 //! Putting back the fluid particles that crossed a mirror wall of eq. (16)
 //! ([`super::mirror`]): by less than half a spacing, within the wall's extent.
 
-use super::mirror::{along, Walls};
-use crate::particles::FLUID;
+use super::mirror::Walls;
+use crate::particles::{dot, FLUID};
 
 /// Puts back every fluid particle that has crossed a wall within the wall's extent by
 /// less than `depth`: its position is reflected to the fluid side (at least `1e-6
@@ -22,7 +22,6 @@ pub fn keep_inside<const D: usize>(
     let ([x, y, z], [u, v, wz]) = (pos, vel);
     let mut count = 0;
     let mut largest: f64 = 0.0;
-    let zero = [0.0; 3];
     for i in 0..kind.len() {
         if kind[i] != FLUID {
             continue;
@@ -42,8 +41,7 @@ pub fn keep_inside<const D: usize>(
                 z[i] += shift * p.n[2];
             }
             let ui = [u[i], v[i], if D == 3 { wz[i] } else { 0.0 }];
-            let un = along::<D>(&ui, &zero, &p.n);
-            let sn = along::<D>(&p.velocity, &zero, &p.n);
+            let (un, sn) = (dot::<D>(&ui, &p.n), dot::<D>(&p.velocity, &p.n));
             if un < sn {
                 let dk = 2.0 * (sn - un);
                 u[i] += dk * p.n[0];
