@@ -28,7 +28,7 @@ impl BoxCase {
         let c = &self.column;
         let (min, size) = ([c.x, c.y, 0.0], [c.width, c.height, self.tank[2]]);
         boxes::fluid_box(min, size, self.l0, &mut |k, r| sink(k, r))?;
-        boxes::tank(self.tank, self.l0, self.layers, false, &mut |k, r| {
+        boxes::tank(self.tank, self.l0, self.layers, [false; 2], &mut |k, r| {
             sink(k, r)
         })
     }

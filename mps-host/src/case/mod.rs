@@ -212,8 +212,10 @@ impl Case {
         if m.boundary == Boundary::Mirror {
             parts.push("mirror walls".into());
         }
-        if self.mirror_sides() {
-            parts.push("mirror side walls".into());
+        match self.mirror_sides() {
+            [true, true] => parts.push("mirror side walls".into()),
+            [false, true] => parts.push("symmetry plane at z = depth".into()),
+            _ => {}
         }
         parts.join(", ")
     }

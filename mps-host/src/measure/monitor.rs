@@ -104,6 +104,8 @@ pub struct Monitor {
     /// wall particles keep their index and kind).
     solids_checked: bool,
     gauges: Vec<GaugeSpec>,
+    /// The z of the mirror planes across the depth, whose images the gauges count.
+    mirrors: Vec<f64>,
     impulse: Vec<f64>,
     kinds: Vec<Kind>,
     surface: Vec<bool>,
@@ -183,6 +185,7 @@ impl Monitor {
             solid_loads,
             solids_checked: false,
             gauges: case.gauges.clone(),
+            mirrors: case.side_plane_zs(),
             impulse: vec![0.0; case.wall_loads.len()],
             kinds: Vec::new(),
             surface: Vec::new(),
@@ -276,7 +279,7 @@ impl Monitor {
             row.extend_from_slice(&load.force(s.pressure())[..D]);
         }
         let depths: Vec<[f64; 2]> = (self.gauges.iter())
-            .map(|h| gauge_depths(ps, h.x, h.z.unwrap_or(0.0)))
+            .map(|h| gauge_depths(ps, h.x, h.z.unwrap_or(0.0), &self.mirrors))
             .collect();
         row.extend(depths.iter().map(|d| d[0]));
         row.extend(depths.iter().map(|d| d[1]));

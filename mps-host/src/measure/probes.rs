@@ -161,23 +161,42 @@ pub fn wall_force(ps: Particles, w: &WallLoadSpec) -> (f64, usize) {
 /// Water depths (m) at `x`: `[h, h_bed]`. `h` is the fluid particles in the strip
 /// `|x_i - x| < 2 l0` times `l0^2` over the strip width `4 l0`; in 3D at `(x, z)`, those
 /// in the square column `|x_i - x|, |z_i - z| < 2 l0` times `l0^3` over its section
-/// `(4 l0)^2`. `h_bed` counts only the fluid that stands on the bed.
+/// `(4 l0)^2`. A column that reaches past a mirror plane across the depth at one of
+/// `mirrors` (its z) counts there the particles' images, `z' = 2 z_m - z_i`, as eq. (16)
+/// mirrors them. `h_bed` counts only the fluid that stands on the bed.
 ///
 /// Standing on the bed: the column is cut into layers `l0` thick (`floor(y / l0)`); a
 /// layer is ground when a wall or dummy particle of the column is in it, or below the
 /// tank floor (`y < 0`); a layer with fluid counts when it or the layer under it is
 /// ground or counts. Water connected to the floor or to a solid's top counts; spray or
 /// a jet crossing the column above a dry bed, with an empty layer under it, does not.
-pub fn gauge_depths(ps: Particles, x: f64, z: f64) -> [f64; 2] {
+pub fn gauge_depths(ps: Particles, x: f64, z: f64, mirrors: &[f64]) -> [f64; 2] {
     let half = 2.0 * ps.l0;
     let deep = !ps.z.is_empty();
-    let near = |i: usize| (ps.x[i] - x).abs() < half && (!deep || (ps.z[i] - z).abs() < half);
+    // Each particle in the column once for itself and once for each image in it.
+    let copies = |i: usize| {
+        if (ps.x[i] - x).abs() >= half {
+            return 0;
+        }
+        if !deep {
+            return 1;
+        }
+        let zi = ps.z[i];
+        let own = usize::from((zi - z).abs() < half);
+        own + (mirrors.iter())
+            .filter(|&&m| (2.0 * m - zi - z).abs() < half)
+            .count()
+    };
     let layer = |i: usize| ((ps.y[i] / ps.l0).floor().max(-1.0) + 1.0) as usize;
     // Per layer (index 0: below the floor): fluid particles, and whether it is ground.
     let (mut fluid, mut ground) = (Vec::<usize>::new(), vec![true]);
-    for i in (0..ps.x.len()).filter(|&i| near(i)) {
+    for i in 0..ps.x.len() {
         let solid = matches!(ps.kind[i], Kind::Wall | Kind::Dummy);
         if ps.kind[i] != Kind::Fluid && !solid {
+            continue;
+        }
+        let c = copies(i);
+        if c == 0 {
             continue;
         }
         let k = layer(i);
@@ -188,7 +207,7 @@ pub fn gauge_depths(ps: Particles, x: f64, z: f64) -> [f64; 2] {
         if solid {
             ground[k] = true;
         } else {
-            fluid[k] += 1;
+            fluid[k] += c;
         }
     }
     let (mut all, mut bed, mut below) = (0, 0, true);

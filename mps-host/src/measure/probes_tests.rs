@@ -386,8 +386,23 @@ fn in_3d_the_sensors_are_exact_on_the_hydrostatic_lattice() {
     assert_eq!(n, 30 * 4);
     assert!((f - exact / 4.0).abs() < 1e-9 * exact, "{f}");
     // The gauge's square column holds 4 x 4 columns of particles: the height.
-    for d in gauge_depths(ps, 0.04, 0.05) {
+    for d in gauge_depths(ps, 0.04, 0.05, &[]) {
         assert!((d - h).abs() < 1e-12);
+    }
+    // On a side of the slab half the column is empty; with a mirror plane there its
+    // images fill it, on the plane and a spacing off it, at either side.
+    let side = nz as f64 * l0;
+    for d in gauge_depths(ps, 0.04, side, &[]) {
+        assert!((d - h / 2.0).abs() < 1e-12, "{d}");
+    }
+    for (z, planes) in [
+        (side, [0.0, side]),
+        (side - l0, [side, 0.0]),
+        (0.0, [0.0, 9.0]),
+    ] {
+        for d in gauge_depths(ps, 0.04, z, &planes) {
+            assert!((d - h).abs() < 1e-12, "at z = {z}: {d}");
+        }
     }
     // A wall probe on the face: rows and layers symmetric about its centre.
     let at = (0.0, 0.3, 0.05);
@@ -436,7 +451,7 @@ fn gauge_counts_the_water_that_stands_on_the_bed() {
     let depth = |parts: &[(Kind, std::ops::Range<usize>)]| {
         let (x, y, kind) = strip(parts);
         let p = vec![0.0; x.len()];
-        let [all, bed] = gauge_depths(view(&x, &y, &p, &kind, 0.01, &[]), 0.05, 0.0);
+        let [all, bed] = gauge_depths(view(&x, &y, &p, &kind, 0.01, &[]), 0.05, 0.0, &[]);
         assert!(bed <= all);
         bed
     };
@@ -460,10 +475,10 @@ fn gauge_reads_the_lattice_column_height() {
     let (x, y, p, kind) = lattice(h, l0, 2);
     let ps = view(&x, &y, &p, &kind, l0, &[]);
     // Strip centred on a lattice line between fluid columns: 4 columns inside.
-    let [d, bed] = gauge_depths(ps, 0.04, 0.0);
+    let [d, bed] = gauge_depths(ps, 0.04, 0.0, &[]);
     assert!((d - h).abs() < 1e-12 && d == bed, "{d} {bed}");
     // At the wall face only the two fluid columns on one side count: half.
-    for d in gauge_depths(ps, 0.0, 0.0) {
+    for d in gauge_depths(ps, 0.0, 0.0, &[]) {
         assert!((d - h / 2.0).abs() < 1e-12);
     }
 }

@@ -63,20 +63,20 @@ fn outside(i: i64, n: i64) -> i64 {
 /// the tank's height, edges and corners filled. A node `m` layers outside the fluid
 /// region along its farthest axis (Chebyshev distance, as at the corners of the 2D
 /// tank) is in layer `m - 1`: wall particles in the first `layers.wall`, dummies
-/// behind. x fastest, then y, then z. With `mirror_sides` the walls at z = 0 and z =
-/// `depth` are left out for mirror planes there ([`crate::Across`]): the floor and end
-/// walls stop at the planes, whose ghosts mirror them too.
+/// behind. x fastest, then y, then z. `mirror` leaves out the wall at z = 0 (`[0]`)
+/// and at z = `depth` (`[1]`) for a mirror plane there ([`crate::Across`]): the floor
+/// and end walls stop at the plane, whose ghosts mirror them too.
 pub fn tank(
     size: Vec3,
     l0: f64,
     layers: TankLayers,
-    mirror_sides: bool,
+    mirror: [bool; 2],
     sink: &mut impl FnMut(Kind, Vec3) -> Result<(), Error>,
 ) -> Result<(), Error> {
     let [nx, ny, nz] = size.map(|s| lattice_count(s, l0) as i64);
     let nl = layers.total() as i64;
-    let nk = if mirror_sides { 0 } else { nl };
-    for k in -nk..nz + nk {
+    let [near, far] = mirror.map(|m| if m { 0 } else { nl });
+    for k in -near..nz + far {
         for j in -nl..ny {
             for i in -nl..nx + nl {
                 let m = outside(i, nx).max(outside(j, ny)).max(outside(k, nz));
@@ -102,7 +102,7 @@ pub fn dam_break(
     sink: &mut impl FnMut(Kind, Vec3) -> Result<(), Error>,
 ) -> Result<(), Error> {
     fluid_box([0.0; 3], column, l0, sink)?;
-    tank(tank_size, l0, layers, false, sink)
+    tank(tank_size, l0, layers, [false; 2], sink)
 }
 
 /// The Chebyshev distance (in lattice steps) of node `ijk` to the nearest node for which

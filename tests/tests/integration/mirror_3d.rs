@@ -2,9 +2,10 @@
 //! the planes z = 0 and z = depth): still water between them rests hydrostatic and
 //! the same at every z; nothing crosses them; the same bits on any number of threads
 //! and through a checkpoint;
-//! a box across the depth between them carries the water above it; the key refused in
-//! 2D, beside a gate, under a wall probe on a side wall and for a gauge whose column
-//! reaches a plane.
+//! a box across the depth between them carries the water above it; a half tank with a
+//! plane of symmetry (`"symmetry"`) runs as the whole; the key refused in 2D, beside a
+//! gate, under a wall probe on a plane and for a gauge whose column reaches past both
+//! planes.
 
 use crate::three_d_cases::tail_mean;
 use mps_host::case::Case;
@@ -196,9 +197,93 @@ fn mirror_side_walls_are_refused_in_2d_and_beside_solids() {
         e.contains("`probe[1].z` = 0 puts a wall probe on a side wall"),
         "{e}"
     );
-    // A gauge's column of 4 l0 would reach past a plane.
+    // A gauge's column counts the images across one plane, not across both.
     let gauge = |z: f64| format!("{text}\n[[gauge]]\nname = \"g\"\nx = 0.1\nz = {z}\n");
-    let e = format!("{:#}", Case::from_toml(&gauge(0.015)).unwrap_err());
-    assert!(e.contains("`gauge[0].z` = 0.015 is within 2 l0"), "{e}");
-    assert!(Case::from_toml(&gauge(0.03)).is_ok());
+    assert!(Case::from_toml(&gauge(0.0)).is_ok());
+    let narrow = (text.replace("tank_depth = 0.06", "tank_depth = 0.03"))
+        .replace("z = 0.03\n", "z = 0.015\n");
+    let narrow = format!("{narrow}\n[[gauge]]\nname = \"g\"\nx = 0.1\nz = 0.015\n");
+    let e = format!("{:#}", Case::from_toml(&narrow).unwrap_err());
+    assert!(
+        e.contains("`gauge[0].z` = 0.015: the gauge's column"),
+        "{e}"
+    );
+    assert!(e.contains("reaches past both mirror side walls"), "{e}");
+    // With a plane of symmetry the side wall at z = 0 has particles to read.
+    let half = text.replace("side_walls = \"mirror\"", "side_walls = \"symmetry\"");
+    assert!(Case::from_toml(&format!("{half}{probe}")).is_ok());
+    let far = probe.replace("z = 0.0", "z = 0.06");
+    let e = format!(
+        "{:#}",
+        Case::from_toml(&format!("{half}{far}")).unwrap_err()
+    );
+    assert!(
+        e.contains("`geometry.side_walls` = \"symmetry\" makes a mirror plane"),
+        "{e}"
+    );
+}
+
+/// The fluid particles of `dir`'s last snapshot as `(x, y, z)`, sorted, those with
+/// `z < below`.
+fn fluid_below(dir: &std::path::Path, below: f64) -> Vec<[f64; 3]> {
+    let snap = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|q| q.extension().is_some_and(|e| e == "csv"))
+        .filter(|q| q.to_string_lossy().contains("particles_"))
+        .max()
+        .unwrap();
+    let s = read_snapshot(&snap).unwrap();
+    let mut v: Vec<[f64; 3]> = (0..s.len())
+        .filter(|&i| s.kind[i] == Kind::Fluid && s.z[i] < below)
+        .map(|i| [s.x[i], s.y[i], s.z[i]])
+        .collect();
+    v.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    v
+}
+
+/// The 3D dam break in a tank 0.06 m deep with side walls of particles, and its half
+/// 0.03 m deep with a plane of symmetry at z = 0.03 m (`geometry.side_walls =
+/// "symmetry"`), each with a gauge on the centre plane: the half is the whole.
+#[test]
+fn a_half_tank_with_a_plane_of_symmetry_runs_as_the_whole_tank() {
+    let end = 0.06;
+    let run_with = |depth: &str, sides: &str, tag: &str| {
+        let sets = [
+            format!("geometry.tank_depth={depth}"),
+            format!("geometry.side_walls={sides}"),
+            format!("time.snapshot_interval={end}"),
+        ];
+        let case = Case::load_with("dam_break_dry_3d", &sets).unwrap();
+        let mut text = toml::to_string(&case).unwrap();
+        text.push_str("\n[[gauge]]\nname = \"centre\"\nx = 0.1\nz = 0.03\n");
+        let case = Case::from_toml(&text).unwrap();
+        let particles = case.counts().total;
+        let (out, dir) = crate::run_into_temp(&case, end, tag);
+        let fluid = fluid_below(&dir, 0.03);
+        let _ = std::fs::remove_dir_all(&dir);
+        (out, fluid, particles)
+    };
+    let (whole, whole_fluid, n_whole) = run_with("0.06", "particles", "whole-tank");
+    let (half, half_fluid, n_half) = run_with("0.03", "symmetry", "half-tank");
+    eprintln!("particles: whole {n_whole}, half {n_half}");
+    assert!(2 * n_half < n_whole + 2000, "{n_half} of {n_whole}");
+    // The same fluid particles, to rounding.
+    assert_eq!(half_fluid.len(), whole_fluid.len());
+    let worst = (half_fluid.iter().zip(&whole_fluid))
+        .flat_map(|(a, b)| (0..3).map(move |k| (a[k] - b[k]).abs()))
+        .fold(0.0, f64::max);
+    eprintln!("largest difference of a fluid coordinate: {worst:.2e} m");
+    assert!(worst < 1e-7, "{worst}");
+    let (a, b) = (whole.front.last().unwrap(), half.front.last().unwrap());
+    assert!(
+        a.t_star > 0.6 && (a.z_over_l - b.z_over_l).abs() < 1e-6,
+        "{a:?} {b:?}"
+    );
+    // The gauge on the plane counts the images of the half for the other half.
+    let (pw, ph) = (whole.probes.unwrap(), half.probes.unwrap());
+    let hw = tail_mean(&pw, "h_centre", 0.0);
+    let hh = tail_mean(&ph, "h_centre", 0.0);
+    eprintln!("centre gauge: whole {hw:.5} m, half {hh:.5} m");
+    assert!(hw > 0.01 && (hw - hh).abs() < 1e-9, "{hw} {hh}");
 }

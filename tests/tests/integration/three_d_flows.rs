@@ -75,9 +75,13 @@ fn hydrostatic_box_in_3d() {
     let (p, layers) = still_params(l0, h, side);
     let build = move |sink: &mut Sink| {
         boxes::fluid_box([0.0; 3], [side, h, side], l0, &mut |k, r| sink(k, r))?;
-        boxes::tank([side, h + 0.05, side], l0, layers, false, &mut |k, r| {
-            sink(k, r)
-        })
+        boxes::tank(
+            [side, h + 0.05, side],
+            l0,
+            layers,
+            [false; 2],
+            &mut |k, r| sink(k, r),
+        )
     };
     with_solver(p, build, |s| {
         let inner = |c: f64| c > 3.0 * l0 && c < side - 3.0 * l0;
@@ -125,7 +129,7 @@ fn still_water_over_a_box_obstacle_in_3d() {
                 sink(k, r)
             }
         })?;
-        boxes::tank(solids.tank, l0, layers, false, &mut |k, r| sink(k, r))?;
+        boxes::tank(solids.tank, l0, layers, [false; 2], &mut |k, r| sink(k, r))?;
         solids.particles(layers, &mut |k, r| sink(k, r))
     };
     // More than l0/2 inside the box.
