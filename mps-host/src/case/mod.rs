@@ -72,12 +72,13 @@ impl Case {
     /// [`apply_override`]), then checks it. Files it names are relative to the current
     /// folder.
     pub fn from_toml_with(text: &str, sets: &[String]) -> Result<Self> {
-        Self::from_toml_in(text, sets, Path::new("."))
+        Self::from_toml_in(text, sets, Path::new("."), None)
     }
 
     /// [`Case::from_toml_with`] for a case whose files (`geometry.polygons[].file`) are
-    /// relative to `base`.
-    fn from_toml_in(text: &str, sets: &[String], base: &Path) -> Result<Self> {
+    /// relative to `base`, at the spacing `l0` when given ([`Case::refine`], before the
+    /// checks, which then see the spacing the run will have).
+    fn from_toml_in(text: &str, sets: &[String], base: &Path, l0: Option<f64>) -> Result<Self> {
         let mut table: toml::Table = text.parse().map_err(|e: toml::de::Error| {
             anyhow::anyhow!("{}", e.message())
                 .context(format!("TOML syntax {}", line_of(text, e.span())))
@@ -103,6 +104,9 @@ impl Case {
         for (k, s) in case.geometry.surfaces.iter_mut().enumerate() {
             s.load_file(&format!("geometry.surfaces[{k}]"), base)?;
         }
+        if let Some(l0) = l0 {
+            case.rescale(l0)?;
+        }
         case.validate()?;
         Ok(case)
     }
@@ -114,12 +118,19 @@ impl Case {
 
     /// [`Case::load`] with `key=value` overrides.
     pub fn load_with(spec: &str, sets: &[String]) -> Result<Self> {
+        Self::load_at(spec, sets, None)
+    }
+
+    /// [`Case::load_with`] at the spacing `l0` when given (`--l0`): the case is refined
+    /// ([`Case::refine`]) before it is checked, so a key bounded by the spacing is
+    /// checked against the run's spacing.
+    pub fn load_at(spec: &str, sets: &[String], l0: Option<f64>) -> Result<Self> {
         let path = Path::new(spec);
         if path.is_file() {
             let text = std::fs::read_to_string(path)
                 .with_context(|| format!("reading {}", path.display()))?;
             let base = path.parent().unwrap_or(Path::new("."));
-            let mut case = Case::from_toml_in(&text, sets, base)
+            let mut case = Case::from_toml_in(&text, sets, base, l0)
                 .with_context(|| format!("in case file {}", path.display()))?;
             if let Some(initial) = &case.geometry.initial {
                 let full = std::path::absolute(base.join(initial))
@@ -142,9 +153,8 @@ impl Case {
         }
         let name = spec;
         match BUNDLED.iter().find(|(n, _)| *n == name) {
-            Some((n, text)) => {
-                Case::from_toml_with(text, sets).with_context(|| format!("in bundled case {n}"))
-            }
+            Some((n, text)) => Case::from_toml_in(text, sets, Path::new("."), l0)
+                .with_context(|| format!("in bundled case {n}")),
             None => bail!(
                 "no case file `{spec}` and no bundled case of that name (bundled: {})",
                 bundled_names()
@@ -156,6 +166,12 @@ impl Case {
     /// stays the same), and with it `model.density_relaxation_time` (the mixed source's
     /// density weight `dt / T` stays the same).
     pub fn refine(&mut self, l0: f64) -> Result<()> {
+        self.rescale(l0)?;
+        self.validate()
+    }
+
+    /// [`Case::refine`] without the checks.
+    fn rescale(&mut self, l0: f64) -> Result<()> {
         validate::positive("--l0", l0, 1.0)?;
         let ratio = l0 / self.geometry.l0;
         self.time.dt *= ratio;
@@ -166,7 +182,7 @@ impl Case {
         if self.time.output_interval < self.time.dt {
             self.time.output_interval = self.time.dt;
         }
-        self.validate()
+        Ok(())
     }
 
     /// `solver.max_memory_gb` in bytes.

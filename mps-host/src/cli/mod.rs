@@ -76,11 +76,5 @@ pub fn execute(cli: Cli) -> Result<()> {
 
 /// Loads a case by path or bundled name, refined to `l0` when given.
 fn load(case: &str, l0: Option<f64>, sets: &[String]) -> Result<crate::case::Case> {
-    crate::exit::bad_input((|| {
-        let mut c = crate::case::Case::load_with(case, sets)?;
-        if let Some(l0) = l0 {
-            c.refine(l0)?;
-        }
-        Ok(c)
-    })())
+    crate::exit::bad_input(crate::case::Case::load_at(case, sets, l0))
 }

@@ -246,6 +246,19 @@ fn columns_are_checked_as_the_lattice_they_fill() {
 }
 
 #[test]
+fn keys_bounded_by_the_spacing_are_checked_at_the_spacing_of_l0() {
+    // 0.015 m is 1.5 spacings at the case's 0.01 m and 3 at 0.005 m.
+    let sets = ["--set", "geometry.tank_depth=0.015"];
+    let o = run(&[&["check", "dam_break_dry_3d", "--l0", "0.005"][..], &sets].concat());
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("(3D)"), "{}", stdout(&o));
+    refused(
+        &run(&[&["check", "dam_break_dry_3d"][..], &sets].concat()),
+        &["geometry.tank_depth / l0", "1.5"],
+    );
+}
+
+#[test]
 fn the_relaxation_time_scales_with_l0_and_an_empty_set_value_removes_it() {
     // `--l0` doubles the step and T together: the weight stays 0.0025, and check says so.
     let o = run(&["check", "zhou_1999", "--l0", "0.02"]);
