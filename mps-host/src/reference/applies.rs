@@ -177,12 +177,19 @@ fn kleefsman(c: &Case) -> Verdict {
         && (g.obstacles[0].x - KLEEFSMAN_BOX_FACE).abs() <= g.l0
         && near(g.obstacles[0].width, 0.161, 0.05)
         && near(g.obstacles[0].height, 0.161, 0.05);
-    // In 3D the tank is 1.0 m wide and the box 0.403 m of it, in the middle.
+    // In 3D the tank is 1.0 m wide and the box 0.403 m of it, in the middle; with a
+    // plane of symmetry at z = depth, the case is the half of a tank twice as deep and
+    // a box that reaches the plane the half of one twice as long across.
     let across = !boxed || !c.is_3d() || {
-        let [z0, z1] = c.z_range(g.obstacles[0].z, g.obstacles[0].depth);
-        near(c.tank_depth(), 1.0, 0.02)
-            && near(z1 - z0, 0.403, 0.05)
-            && (z0 + z1 - 1.0).abs() <= g.l0
+        let [z0, mut z1] = c.z_range(g.obstacles[0].z, g.obstacles[0].depth);
+        let mut depth = c.tank_depth();
+        if c.mirror_sides() == [false, true] {
+            if z1 >= depth - g.l0 {
+                z1 = 2.0 * depth - z0;
+            }
+            depth *= 2.0;
+        }
+        near(depth, 1.0, 0.02) && near(z1 - z0, 0.403, 0.05) && (z0 + z1 - 1.0).abs() <= g.l0
     };
     if !tank || !boxed || !across {
         return Err(format!(
@@ -251,6 +258,22 @@ mod tests {
         let k = bundled("kleefsman_2005_2d");
         assert!(k.dry_column.is_err() && k.stoker.is_err() && k.zhou.is_err());
         assert!(k.kleefsman.is_ok());
+        // The 3D tank's half, with a plane of symmetry on its centre line.
+        let full = crate::case::BUNDLED
+            .iter()
+            .find(|c| c.0 == "kleefsman_2005")
+            .unwrap()
+            .1;
+        let half = (full.replace(
+            "tank_depth = 1.0",
+            "tank_depth = 0.5\nside_walls = \"symmetry\"",
+        ))
+        .replace("depth = 0.403", "depth = 0.2015");
+        let half = Case::from_toml(&half).unwrap();
+        assert!(Applicable::of(Some(&half)).kleefsman.is_ok());
+        let mut off = half.clone();
+        off.geometry.side_walls = crate::case::SideWalls::Particles;
+        assert!(Applicable::of(Some(&off)).kleefsman.is_err());
         let mut boxed = Case::load("dam_break_dry").unwrap();
         boxed.geometry.obstacles = k_case_obstacle();
         let b = Applicable::of(Some(&boxed));
