@@ -57,6 +57,10 @@ pub const BUNDLED: &[(&str, &str)] = &[
         include_str!("../../../cases/kleefsman_2005.toml"),
     ),
     (
+        "kleefsman_2005_half",
+        include_str!("../../../cases/kleefsman_2005_half.toml"),
+    ),
+    (
         "kleefsman_2005_2d",
         include_str!("../../../cases/kleefsman_2005_2d.toml"),
     ),

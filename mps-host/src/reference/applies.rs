@@ -259,17 +259,7 @@ mod tests {
         assert!(k.dry_column.is_err() && k.stoker.is_err() && k.zhou.is_err());
         assert!(k.kleefsman.is_ok());
         // The 3D tank's half, with a plane of symmetry on its centre line.
-        let full = crate::case::BUNDLED
-            .iter()
-            .find(|c| c.0 == "kleefsman_2005")
-            .unwrap()
-            .1;
-        let half = (full.replace(
-            "tank_depth = 1.0",
-            "tank_depth = 0.5\nside_walls = \"symmetry\"",
-        ))
-        .replace("depth = 0.403", "depth = 0.2015");
-        let half = Case::from_toml(&half).unwrap();
+        let half = Case::load("kleefsman_2005_half").unwrap();
         assert!(Applicable::of(Some(&half)).kleefsman.is_ok());
         let mut off = half.clone();
         off.geometry.side_walls = crate::case::SideWalls::Particles;

@@ -77,14 +77,7 @@ fn still_water_between_mirror_planes_rests_hydrostatic_and_the_same_across_z() {
     let far_exact = rho_g * h * h / 2.0;
     assert!((far / far_exact - 1.0).abs() < 0.05, "far wall {far}");
     // Across z: the layers by the planes carry the pressure of the middle ones.
-    let snap = std::fs::read_dir(&dir)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|q| q.extension().is_some_and(|e| e == "csv"))
-        .filter(|q| q.to_string_lossy().contains("particles_"))
-        .max()
-        .unwrap();
-    let s = read_snapshot(&snap).unwrap();
+    let s = last_snapshot(&dir);
     let _ = std::fs::remove_dir_all(&dir);
     let mean_p = |z0: f64, z1: f64| {
         let v: Vec<f64> = (0..s.len())
@@ -183,16 +176,14 @@ fn mirror_side_walls_are_refused_in_2d_and_beside_solids() {
     let e = format!("{:#}", e.unwrap_err());
     assert!(e.contains("`geometry.side_walls` is a 3D key"), "{e}");
     let text = toml::to_string(&between_mirrors(0.0, 0.01)).unwrap();
+    let refusal = |text: &str| format!("{:#}", Case::from_toml(text).unwrap_err());
     let gated = format!("{text}\n[geometry.gate]\nx = 0.1\nlift = 0.1\nduration = 0.1\n");
-    let e = format!("{:#}", Case::from_toml(&gated).unwrap_err());
+    let e = refusal(&gated);
     assert!(e.contains("`geometry.gate` is given"), "{e}");
     // A wall probe on a side wall would read a face without wall particles.
     let probe =
         "\n[[probe]]\nname = \"side\"\nx = 0.1\ny = 0.05\nz = 0.0\nradius = 0.015\non = \"wall\"\n";
-    let e = format!(
-        "{:#}",
-        Case::from_toml(&format!("{text}{probe}")).unwrap_err()
-    );
+    let e = refusal(&format!("{text}{probe}"));
     assert!(
         e.contains("`probe[1].z` = 0 puts a wall probe on a side wall"),
         "{e}"
@@ -203,7 +194,7 @@ fn mirror_side_walls_are_refused_in_2d_and_beside_solids() {
     let narrow = (text.replace("tank_depth = 0.06", "tank_depth = 0.03"))
         .replace("z = 0.03\n", "z = 0.015\n");
     let narrow = format!("{narrow}\n[[gauge]]\nname = \"g\"\nx = 0.1\nz = 0.015\n");
-    let e = format!("{:#}", Case::from_toml(&narrow).unwrap_err());
+    let e = refusal(&narrow);
     assert!(
         e.contains("`gauge[0].z` = 0.015: the gauge's column"),
         "{e}"
@@ -213,19 +204,15 @@ fn mirror_side_walls_are_refused_in_2d_and_beside_solids() {
     let half = text.replace("side_walls = \"mirror\"", "side_walls = \"symmetry\"");
     assert!(Case::from_toml(&format!("{half}{probe}")).is_ok());
     let far = probe.replace("z = 0.0", "z = 0.06");
-    let e = format!(
-        "{:#}",
-        Case::from_toml(&format!("{half}{far}")).unwrap_err()
-    );
+    let e = refusal(&format!("{half}{far}"));
     assert!(
         e.contains("`geometry.side_walls` = \"symmetry\" makes a mirror plane"),
         "{e}"
     );
 }
 
-/// The fluid particles of `dir`'s last snapshot as `(x, y, z)`, sorted, those with
-/// `z < below`.
-fn fluid_below(dir: &std::path::Path, below: f64) -> Vec<[f64; 3]> {
+/// The last particle snapshot a run wrote into `dir`.
+fn last_snapshot(dir: &std::path::Path) -> mps_host::output::snapshot::Snapshot {
     let snap = std::fs::read_dir(dir)
         .unwrap()
         .map(|e| e.unwrap().path())
@@ -233,7 +220,13 @@ fn fluid_below(dir: &std::path::Path, below: f64) -> Vec<[f64; 3]> {
         .filter(|q| q.to_string_lossy().contains("particles_"))
         .max()
         .unwrap();
-    let s = read_snapshot(&snap).unwrap();
+    read_snapshot(&snap).unwrap()
+}
+
+/// The fluid particles of `dir`'s last snapshot as `(x, y, z)`, sorted, those with
+/// `z < below`.
+fn fluid_below(dir: &std::path::Path, below: f64) -> Vec<[f64; 3]> {
+    let s = last_snapshot(dir);
     let mut v: Vec<[f64; 3]> = (0..s.len())
         .filter(|&i| s.kind[i] == Kind::Fluid && s.z[i] < below)
         .map(|i| [s.x[i], s.y[i], s.z[i]])
