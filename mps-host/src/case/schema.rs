@@ -212,6 +212,22 @@ pub struct ModelSpec {
     /// [`mps_nostd::pressure::surface::flag_spray`]).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub spray_count: Option<u32>,
+    /// The free surface by space potential particles instead of eq. (17).
+    pub space_potential: bool,
+    /// The scan test of the free surface: its radius in l0 (unset: off).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub surface_scan: Option<f64>,
+    /// The gradient correction on the free surface too.
+    pub gc_surface: bool,
+    /// The density part of the source only where compressed.
+    pub fill_density: bool,
+    /// Dynamic stabilisation distance in l0 (unset: off).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stabilization: Option<f64>,
+    /// The density part of the source only away from the free surface.
+    pub density_interior: bool,
+    /// Fluid-solid pairs of the divergence along the wall normal.
+    pub wall_divergence_normal: bool,
     /// Gradient model.
     pub gradient: Gradient,
     /// Wall condition of the viscous term.
@@ -269,6 +285,13 @@ impl Default for ModelSpec {
             beta: p.beta,
             surface_count: p.surface_count_ratio.unwrap_or(0.0),
             spray_count: p.spray_count,
+            space_potential: p.space_potential,
+            surface_scan: p.surface_scan,
+            gc_surface: p.gc_surface,
+            fill_density: p.fill_density,
+            stabilization: p.stabilization,
+            density_interior: p.density_interior,
+            wall_divergence_normal: p.wall_divergence_normal,
             gradient: p.gradient.into(),
             wall: p.wall.into(),
             smagorinsky: p.smagorinsky,

@@ -196,6 +196,7 @@ pub(super) fn zhou(a: ZhouArgs) -> Result<()> {
     let samples = Samples::read(&a.dir.join("probes.csv"))?;
     let c = zhou::compare(&samples, &a.probe).map_err(|e| tag(Exit::BadInput, e))?;
     print!("{}", zhou::report(&c));
+    print!("{}", zhou::impact_table(&c));
     field_holes(&a.dir, case.as_ref(), c.sim_rise)?;
     Ok(())
 }

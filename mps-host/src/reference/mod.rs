@@ -19,6 +19,8 @@ const ZHOU_H1: &str = include_str!("../../../cases/data/zhou_1999_h1.csv");
 const ZHOU_H2: &str = include_str!("../../../cases/data/zhou_1999_h2.csv");
 const ABDOLMALEKI_P2: &str = include_str!("../../../cases/data/abdolmaleki_2004_p2.csv");
 const KLEEFSMAN: &str = include_str!("../../../cases/data/kleefsman_2005_heights.csv");
+const MARRONE_P1: &str = include_str!("../../../cases/data/marrone_2011_delta_sph_P1.csv");
+const MARRONE_P2: &str = include_str!("../../../cases/data/marrone_2011_delta_sph_P2.csv");
 
 /// Every bundled data file, `(file name, text)`, for the provenance checks.
 pub const FILES: &[(&str, &str)] = &[
@@ -30,6 +32,8 @@ pub const FILES: &[(&str, &str)] = &[
     ("zhou_1999_h2.csv", ZHOU_H2),
     ("abdolmaleki_2004_p2.csv", ABDOLMALEKI_P2),
     ("kleefsman_2005_heights.csv", KLEEFSMAN),
+    ("marrone_2011_delta_sph_P1.csv", MARRONE_P1),
+    ("marrone_2011_delta_sph_P2.csv", MARRONE_P2),
 ];
 
 /// The `(x, y)` points of the columns named `x` and `y` of a bundled file, from the rows
@@ -145,6 +149,24 @@ pub fn abdolmaleki_p2() -> Vec<(f64, f64)> {
     .collect()
 }
 
+/// The scales of the Marrone et al. (2011) files: `H` (m), `g` (m/s^2), `rho g H` (Pa),
+/// as their headers give them.
+pub const MARRONE_SCALES: (f64, f64, f64) = (0.6, 9.81, 5886.0);
+
+/// The curves of the Marrone et al. (2011) file at the 0.16 m sensor (Zhou's P2), by
+/// column: `"h40"`, `"h80"`, `"h320"` (their 2D delta-SPH at `H/dx` = 40, 80, 320) or
+/// `"exp"` (Buchner 2002 on the same digitised grid), in seconds from the release and
+/// pascals (the file holds `t*`, `p*`).
+pub fn marrone_p1(column: &str) -> Vec<(f64, f64)> {
+    let (h, g, p0) = MARRONE_SCALES;
+    let tt = (g / h).sqrt();
+    let y = format!("p_star_{column}");
+    curve("marrone_2011_delta_sph_P1.csv", MARRONE_P1, None, "t_star", &y)
+        .into_iter()
+        .map(|(t, p)| (t / tt, p * p0))
+        .collect()
+}
+
 /// Linear interpolation of the series `(xs, ys)` (xs increasing) at `x`; `None` outside.
 pub fn interpolate(xs: &[f64], ys: &[f64], x: f64) -> Option<f64> {
     if xs.is_empty() || x < xs[0] || x > xs[xs.len() - 1] {
@@ -180,6 +202,9 @@ mod tests {
             assert!(csv.contains("openmps"));
         }
         assert!(ABDOLMALEKI_P2.starts_with("# Abdolmaleki"));
+        for csv in [MARRONE_P1, MARRONE_P2] {
+            assert!(csv.starts_with("# Marrone et al. (2011)"));
+        }
     }
 
     #[test]
@@ -197,6 +222,14 @@ mod tests {
             .any(|&(t, hh)| (t - 0.56 * 2f64.sqrt()).abs() < 1e-9 && hh == 0.94));
         assert!(zhou_p2().len() > 200);
         assert!(zhou_h1().len() > 100 && zhou_h2().len() > 100);
+        // Read off the file: the h320 curve's first point is p* = 0.00282 at t* = 2.00471.
+        let m = marrone_p1("h320");
+        let (h, g, p0) = MARRONE_SCALES;
+        assert!((m[0].0 - 2.00471 / (g / h).sqrt()).abs() < 1e-12, "{:?}", m[0]);
+        assert!((m[0].1 - 0.00282 * p0).abs() < 1e-9, "{:?}", m[0]);
+        for c in ["h40", "h80", "exp"] {
+            assert!(marrone_p1(c).len() > 400, "{c}");
+        }
     }
 
     #[test]

@@ -2,7 +2,7 @@
 //! depths (`probes.csv`) against the measurement, and the VOF reference of Abdolmaleki
 //! et al. (2004) measured under the same definitions.
 
-use super::{abdolmaleki_p2, interpolate, zhou_h1, zhou_h2, zhou_p2};
+use super::{abdolmaleki_p2, interpolate, marrone_p1, zhou_h1, zhou_h2, zhou_p2};
 use crate::measure::monitor::Samples;
 use anyhow::{Context, Result};
 
@@ -30,6 +30,79 @@ pub const ZHOU_PLATEAU_WINDOW_S: (f64, f64) = (0.2, 0.7);
 /// many seconds before the rise: the water that reaches the wall in the first-impact
 /// window passes H1 (0.495 m out, at 3-4 m/s) then.
 pub const ZHOU_SURGE_LEAD_S: f64 = 0.1;
+
+/// The first impact's window mean and impulse are taken over `[rise, rise + this]` (s):
+/// the measured hump and the fall after it, past the 30 ms mean's reach of a spike.
+pub const ZHOU_WINDOW_S: f64 = 0.21;
+
+/// The first impact of one P2 signal, each figure from the signal's own rise (first
+/// crossing of [`ZHOU_RISE_PA`]): the peak of its 10 ms mean (a run's per-step signal;
+/// a digitised curve is its own 10 ms mean, so its samples) and of its 30 ms mean over
+/// `[rise, rise + ZHOU_PEAK_WINDOW_S]`, the mean and the impulse `integral p dt` over
+/// `[rise, rise + ZHOU_WINDOW_S]`, and the plateau (`None` when the signal ends before
+/// its window does).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Impact {
+    /// First crossing of [`ZHOU_RISE_PA`] (s, on the signal's own time base).
+    pub rise: f64,
+    /// Largest 10 ms mean (Pa).
+    pub peak: f64,
+    /// Largest 30 ms mean (Pa).
+    pub peak_wide: f64,
+    /// Mean over the impact window (Pa).
+    pub window_mean: f64,
+    /// Impulse over the impact window (Pa s).
+    pub impulse: f64,
+    /// Mean over the plateau window (Pa).
+    pub plateau: Option<f64>,
+}
+
+impl Impact {
+    /// The figures of the signal `(ts, ys)`; `smooth` is its 10 ms mean when it is a
+    /// per-step signal (a run), `None` for a digitised curve. `None` when it never
+    /// rises or does not cover the impact window.
+    pub fn of(ts: &[f64], ys: &[f64], smooth: Option<&[f64]>) -> Option<Impact> {
+        let ten = smooth.unwrap_or(ys);
+        let rise = first_crossing(ts, ten, ZHOU_RISE_PA)?;
+        let window_mean = mean_in(ts, ys, rise, rise + ZHOU_WINDOW_S)?;
+        let (a, b) = ZHOU_PLATEAU_WINDOW_S;
+        Some(Impact {
+            rise,
+            peak: max_in(ts, ten, rise, rise + ZHOU_PEAK_WINDOW_S),
+            peak_wide: wide_peak(ts, ys, ZHOU_WIDE_SMOOTHING_S, rise, rise + ZHOU_PEAK_WINDOW_S),
+            window_mean,
+            impulse: window_mean * ZHOU_WINDOW_S,
+            plateau: mean_in(ts, ten, rise + a, rise + b),
+        })
+    }
+}
+
+/// The name of the measurement in [`reference_impacts`]: the one signal whose time
+/// origin is not the release.
+pub const ZHOU_MEASURED: &str = "measured (Zhou et al. 1999)";
+
+/// The reference signals a run's P2 is measured against, `(name, figures)`: the
+/// measurement of Zhou et al. (1999) (its time origin arbitrary), and the 2D delta-SPH
+/// runs of Marrone et al. (2011) at `H/dx` = 40, 80 and 320 with Buchner's measurement
+/// on their grid (times from the release).
+pub fn reference_impacts() -> Vec<(&'static str, Impact)> {
+    let measured = zhou_p2();
+    let mut out = vec![(ZHOU_MEASURED, measured)];
+    for (name, column) in [
+        ("Buchner 2002 on Marrone's grid", "exp"),
+        ("delta-SPH H/40 (Marrone 2011)", "h40"),
+        ("delta-SPH H/80 (Marrone 2011)", "h80"),
+        ("delta-SPH H/320 (Marrone 2011)", "h320"),
+    ] {
+        out.push((name, marrone_p1(column)));
+    }
+    out.into_iter()
+        .filter_map(|(name, curve)| {
+            let (t, p): (Vec<f64>, Vec<f64>) = curve.into_iter().unzip();
+            Impact::of(&t, &p, None).map(|i| (name, i))
+        })
+        .collect()
+}
 
 /// Centred moving average of `ys` (sampled at increasing `ts`) over `|t - t_k| <= w/2`.
 pub fn moving_average(ts: &[f64], ys: &[f64], w: f64) -> Vec<f64> {
@@ -104,7 +177,7 @@ fn mean_in(ts: &[f64], ys: &[f64], a: f64, b: f64) -> Option<f64> {
 /// [`ZHOU_SMOOTHING_S`]) coincide; the gauges get the same shift (the three files share
 /// one time base). The arrival time is compared against the data's first rise measured
 /// from its first sample, the origin the openmps benchmark plots use.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct ZhouComparison {
     /// Simulated time of the first rise (s from the release).
     pub sim_rise: f64,
@@ -150,6 +223,11 @@ pub struct ZhouComparison {
     /// The VOF reference (Abdolmaleki et al. 2004) under the same definitions: onset,
     /// rise (s from the release), first-impact peak and plateau (Pa).
     pub vof: VofReference,
+    /// The run's first impact ([`Impact`]), `None` when the run does not cover the
+    /// impact window.
+    pub impact: Option<Impact>,
+    /// The reference signals' ([`reference_impacts`]).
+    pub references: Vec<(&'static str, Impact)>,
 }
 
 /// [`abdolmaleki_p2`] measured like a run: onset and rise times (s from the release),
@@ -242,6 +320,8 @@ pub fn compare(s: &Samples, probe: &str) -> Result<ZhouComparison> {
         sim_onset,
         data_shift: shift,
         vof: vof_reference(),
+        impact: Impact::of(&ts, &p, Some(&smooth)),
+        references: reference_impacts(),
     })
 }
 
@@ -347,6 +427,60 @@ pub fn report(c: &ZhouComparison) -> String {
         a = ZHOU_PLATEAU_WINDOW_S.0,
         b = ZHOU_PLATEAU_WINDOW_S.1,
     )
+}
+
+/// The table of [`report`]: the run's first impact beside each reference signal's, and
+/// the run against each (the raw per-step peak against the measured peak too).
+pub fn impact_table(c: &ZhouComparison) -> String {
+    let mut s = format!(
+        "first impact, each signal from its own rise (>= {ZHOU_RISE_PA} Pa): peak of the 10 / 30 ms mean over rise + [0, {ZHOU_PEAK_WINDOW_S}] s, mean and impulse over rise + [0, {ZHOU_WINDOW_S}] s, plateau over rise + [{}, {}] s\n",
+        ZHOU_PLATEAU_WINDOW_S.0, ZHOU_PLATEAU_WINDOW_S.1
+    );
+    s += &format!(
+        "  {:<32} {:>8} {:>8} {:>8} {:>8} {:>9} {:>8}\n",
+        "signal", "rise s", "10 ms", "30 ms", "mean", "impulse", "plateau"
+    );
+    let row = |name: &str, i: &Impact| {
+        let plateau = i.plateau.map_or("-".to_string(), |p| format!("{p:.0}"));
+        format!(
+            "  {name:<32} {:>8.4} {:>8.0} {:>8.0} {:>8.0} {:>9.1} {:>8}\n",
+            i.rise, i.peak, i.peak_wide, i.window_mean, i.impulse, plateau
+        )
+    };
+    let Some(run) = c.impact else {
+        s += "  the run does not cover the impact window\n";
+        return s;
+    };
+    s += &row("this run (s; Pa; Pa s)", &run);
+    for (name, r) in &c.references {
+        s += &row(name, r);
+    }
+    let pct = |a: f64, b: f64| 100.0 * (a - b) / b;
+    for (name, r) in &c.references {
+        let plateau = match (run.plateau, r.plateau) {
+            (Some(a), Some(b)) => format!("{:+.1} %", pct(a, b)),
+            _ => "-".to_string(),
+        };
+        let rise = if *name == ZHOU_MEASURED {
+            "rise (its origin is arbitrary) -".to_string()
+        } else {
+            format!("rise {:+.4} s", run.rise - r.rise)
+        };
+        s += &format!(
+            "  run vs {name:<32} {rise}, 10 ms {:+.1} %, 30 ms {:+.1} %, mean {:+.1} %, impulse {:+.1} %, plateau {plateau}\n",
+            pct(run.peak, r.peak),
+            pct(run.peak_wide, r.peak_wide),
+            pct(run.window_mean, r.window_mean),
+            pct(run.impulse, r.impulse),
+        );
+    }
+    s += &format!(
+        "  raw per-step peak {:.0} Pa: {:.2} x the measured peak ({:.0} Pa)\n",
+        c.sim_peak_raw,
+        c.sim_peak_raw / c.data_peak,
+        c.data_peak
+    );
+    s
 }
 
 /// The surge line of [`report`]: the mean depths at H1 and H2 over the surge window.

@@ -17,6 +17,21 @@ pub fn at<const D: usize>(
     view: &View<D>,
     lists: &NeighbourLists,
 ) -> f64 {
+    at_with(i, k, None, view, lists)
+}
+
+/// [`at`], with the relative velocity of every pair of a fluid and a solid particle
+/// taken along `normal` (the wall normal at `i`) when it is given: a wall's motion along
+/// its own face, and the fluid's along it, move no volume.
+#[inline]
+pub fn at_with<const D: usize>(
+    i: usize,
+    k: &KernelConstants,
+    normal: Option<crate::particles::Vec3>,
+    view: &View<D>,
+    lists: &NeighbourLists,
+) -> f64 {
+    let fluid_i = view.kind[i] == crate::particles::FLUID;
     let re2 = k.re * k.re;
     let mut s = 0.0;
     for &j in lists.within(i, k.re) {
@@ -24,7 +39,13 @@ pub fn at<const D: usize>(
         if view.kind[j] == RETIRED {
             continue;
         }
-        let du = view.relative_velocity(i, j);
+        let mut du = view.relative_velocity(i, j);
+        if let Some(n) = normal {
+            if (view.kind[j] == crate::particles::FLUID) != fluid_i {
+                let a = dot::<D>(&du, &n);
+                du = [a * n[0], a * n[1], a * n[2]];
+            }
+        }
         if du == [0.0; 3] {
             // A term of +-0 (two walls at rest): the sum, never -0, keeps its bits.
             continue;

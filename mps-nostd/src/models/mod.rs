@@ -17,4 +17,5 @@ pub mod gradient;
 pub mod kernel;
 pub mod laplacian;
 pub mod number_density;
+pub mod stabilization;
 pub mod turbulence;

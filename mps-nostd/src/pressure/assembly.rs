@@ -34,6 +34,12 @@ pub struct DensitySource<'a> {
     pub n0: f64,
     /// `n*` of every particle.
     pub nd: &'a [f64],
+    /// With space potential particles, `n*` below `n0` counts as `n0`: the space
+    /// potential particle fills it ([`super::space_potential`]).
+    pub filled: bool,
+    /// The density part only for unknowns with no `P = 0` neighbour closer than this
+    /// (m), or everywhere with `None`.
+    pub interior_only: Option<f64>,
 }
 
 /// The PPE of eq. (12) assembled straight into the compressed upper triangle
@@ -77,6 +83,7 @@ pub fn assemble_upper<const D: usize>(
     k: &KernelConstants,
     src: &DensitySource,
     neumann: Option<Neumann>,
+    spp: Option<&[f64]>,
     pts: &Points<D>,
     touched: &mut [u32],
     lists: &NeighbourLists,
@@ -85,7 +92,14 @@ pub fn assemble_upper<const D: usize>(
     out: &mut Assembled,
 ) -> Result<usize, Error> {
     let Points { x, y, kind, .. } = *pts;
-    let DensitySource { factor, n0, nd } = *src;
+    let DensitySource {
+        factor,
+        n0,
+        nd,
+        filled,
+        interior_only,
+    } = *src;
+    let near2 = interior_only.map_or(-1.0, |r| r * r);
     let c = k.laplacian_coefficient();
     let beyond = k.re * k.re * (1.0 + 1e-9);
     let m = unknowns.len();
@@ -108,6 +122,7 @@ pub fn assemble_upper<const D: usize>(
         let i = i as usize;
         out.start[q] = e as u32;
         let mut touches = false;
+        let mut near_surface = false;
         let mut diag = 0.0;
         let mut wall_rhs = 0.0;
         let side = neumann.and_then(|nw| nw.side(i, k.re, pts, lists));
@@ -141,6 +156,7 @@ pub fn assemble_upper<const D: usize>(
                 // A free-surface neighbour: P_j = 0 moves to the diagonal only.
                 diag += c * w;
                 touches = true;
+                near_surface |= r2 < near2;
                 continue;
             }
             let pj = pj as usize;
@@ -159,8 +175,19 @@ pub fn assemble_upper<const D: usize>(
                 out.diag[pj] += c * w;
             }
         }
+        if let Some(w) = spp {
+            if w[i] > 0.0 {
+                diag += c * w[i];
+                touches = true;
+            }
+        }
         out.diag[q] += diag;
-        out.b[q] = factor * (nd[i] - n0) / n0;
+        let ni = if filled && nd[i] < n0 { n0 } else { nd[i] };
+        out.b[q] = if near_surface {
+            0.0
+        } else {
+            factor * (ni - n0) / n0
+        };
         if neumann.is_some() {
             out.b[q] += wall_rhs;
         }

@@ -7,5 +7,6 @@
 pub mod assembly;
 pub mod pinning;
 pub mod source;
+pub mod space_potential;
 pub mod surface;
 pub mod walls;

@@ -129,6 +129,7 @@ impl PpeSource {
                     walls,
                     view,
                     lists,
+                    wall_normal: false,
                 };
                 each_block(exec, 0, b, &|first, b| {
                     div.subtract_from(&unknowns[first..first + b.len()], b)
@@ -165,6 +166,8 @@ pub struct Divergence<'a, const D: usize> {
     pub view: &'a View<'a, D>,
     /// The neighbour lists.
     pub lists: &'a NeighbourLists<'a>,
+    /// Take fluid-solid pairs along the wall normal ([`divergence::at_with`]).
+    pub wall_normal: bool,
 }
 
 impl<const D: usize> Divergence<'_, D> {
@@ -177,8 +180,14 @@ impl<const D: usize> Divergence<'_, D> {
             walls,
             view,
             lists,
+            wall_normal,
         } = *self;
-        let real = rho_dt * divergence::at(i, large, view, lists);
+        let normal = if wall_normal {
+            crate::pressure::walls::wall_normal(i, large.re, &view.points(), lists)
+        } else {
+            None
+        };
+        let real = rho_dt * divergence::at_with(i, large, normal, view, lists);
         if walls_of(view.flags[i]) == 0 {
             return (real, 0.0);
         }

@@ -124,3 +124,107 @@ pub fn collect_unknowns(
     }
     m
 }
+
+/// The scan test of the free surface (Marrone et al. 2010, with the cone of their 3D
+/// form in both dimensions), run after [`detect`]: a particle that eq. (17) flags keeps
+/// the flag only when the space beyond it is empty. Its outward normal `n` points
+/// away from the kernel-weighted centre of its neighbours within `re`; with
+/// `T = r_i + h n`, any particle `j` (of any kind but retired, or a mirror ghost) in the
+/// scan region — within the cone of half-angle 45 degrees about `n` when
+/// `|r_ij| < sqrt(2) h`, within `h` of `T` beyond — makes it an interior particle. A
+/// particle whose neighbours surround it evenly (no normal) is interior too; one with no
+/// neighbours stays on the surface. Returns how many were kept inside.
+///
+/// Eq. (17) reads any dip of `n*` as a free surface: inside a disordered surge, beside
+/// a gap of one particle or next to a wall, a few per cent is enough, and each such
+/// particle is a `P = 0` hole the pressure field bends down to. A real surface has
+/// nothing beyond it; a gap inside the water has water across it.
+pub fn keep_covered_interior<const D: usize>(
+    h: f64,
+    re: f64,
+    walls: &crate::boundary::mirror::Walls,
+    view: &crate::particles::View<D>,
+    lists: &NeighbourLists,
+    kept: &mut [u32],
+) -> usize {
+    let mut count = 0;
+    let pts = view.points();
+    for (i, k) in kept[..pts.kind.len()].iter_mut().enumerate() {
+        *k = 0;
+        if view.flags[i] & SURFACE == 0 || !has_pressure(pts.kind[i]) {
+            continue;
+        }
+        if covered(i, h, re, walls, view, lists) {
+            *k = 1;
+            count += 1;
+        }
+    }
+    count
+}
+
+/// Whether the scan region of particle `i` ([`keep_covered_interior`]) holds a particle.
+fn covered<const D: usize>(
+    i: usize,
+    h: f64,
+    re: f64,
+    walls: &crate::boundary::mirror::Walls,
+    view: &crate::particles::View<D>,
+    lists: &NeighbourLists,
+) -> bool {
+    use crate::models::kernel::weight;
+    use crate::particles::{dot, offset, Vec3, RETIRED};
+    let pts = view.points();
+    let ri = pts.at(i);
+    let re2 = re * re;
+    let (mut g, mut any) = ([0.0; 3], false);
+    let mut centre = |d: Vec3| {
+        let r2 = dot::<D>(&d, &d);
+        if r2 < re2 && r2 > 0.0 {
+            let w = weight(libm::sqrt(r2), re);
+            any = true;
+            for (gk, dk) in g.iter_mut().zip(d).take(D) {
+                *gk += w * dk;
+            }
+        }
+    };
+    for &j in lists.within(i, re) {
+        let j = j as usize;
+        if pts.kind[j] != RETIRED {
+            centre(pts.offset_from(&ri, j));
+        }
+    }
+    walls.for_each_ghost(i, re, view, lists, |_, gp, _| centre(offset::<D>(&gp, &ri)));
+    if !any {
+        return false;
+    }
+    let len = libm::sqrt(dot::<D>(&g, &g));
+    if len <= 1e-12 * re {
+        return true;
+    }
+    let n = g.map(|c| -c / len);
+    let t = [ri[0] + h * n[0], ri[1] + h * n[1], ri[2] + h * n[2]];
+    let (near2, h2, reach) = (2.0 * h * h, h * h, 2.0 * h);
+    let inside = |x: Vec3| {
+        let d = offset::<D>(&x, &ri);
+        let r2 = dot::<D>(&d, &d);
+        if r2 == 0.0 {
+            return false;
+        }
+        if r2 < near2 {
+            let along = dot::<D>(&d, &n);
+            along > 0.0 && 2.0 * along * along >= r2
+        } else {
+            let e = offset::<D>(&x, &t);
+            dot::<D>(&e, &e) < h2
+        }
+    };
+    for &j in lists.within(i, reach) {
+        let j = j as usize;
+        if pts.kind[j] != RETIRED && inside(pts.at(j)) {
+            return true;
+        }
+    }
+    let mut hit = false;
+    walls.for_each_ghost(i, reach, view, lists, |_, gp, _| hit |= inside(gp));
+    hit
+}

@@ -5,6 +5,7 @@ use super::{view, Solver};
 use crate::boundary::put_back::keep_inside;
 use crate::memory::Fields;
 use crate::models::gradient::{self, GradientModel};
+use crate::models::stabilization;
 use crate::parallel::{each_vector, Executor};
 use crate::particles::FLUID;
 use crate::pressure::walls::WallPressure;
@@ -23,6 +24,8 @@ impl<const D: usize> Solver<'_, D> {
                 prm.density / dt,
                 [prm.density * prm.gravity[0], prm.density * prm.gravity[1]],
             )),
+            space_potential: prm.space_potential,
+            corrected_surface: prm.gc_surface,
         };
         let view = view!(self.f, n);
         let v = &mut self.vec;
@@ -36,6 +39,20 @@ impl<const D: usize> Solver<'_, D> {
         let corr = [&*self.vec.b, &*self.vec.r, &*self.vec.z];
         let corr2 = add_correction::<D>(&mut self.f, n, dt, corr);
         self.moved += dt * libm::sqrt(corr2);
+        if let Some(s) = prm.stabilization {
+            let view = view!(self.f, n);
+            let lists = &self.lists;
+            let v = &mut self.vec;
+            let out = [&mut v.b[..n], &mut v.r[..n], &mut v.z[..n]];
+            let d = libm::fabs(s) * prm.l0;
+            each_vector::<D>(exec, out, |i| {
+                (view.kind[i] == FLUID).then(|| stabilization::displacement(i, (d, d), &view, lists))
+            });
+            let shift = [&*self.vec.b, &*self.vec.r, &*self.vec.z];
+            let kick = if s > 0.0 { 1.0 / dt } else { 0.0 };
+            let moved2 = add_shift::<D>(&mut self.f, n, kick, shift);
+            self.moved += libm::sqrt(moved2);
+        }
         let f = &mut self.f;
         if let Some(d) = prm.damping.filter(|d| self.time < d.until) {
             let factor = libm::exp(-dt / d.time_constant);
@@ -83,6 +100,32 @@ fn add_correction<const D: usize>(f: &mut Fields, n: usize, dt: f64, corr: [&[f6
         }
         if c2 > most {
             most = c2;
+        }
+    }
+    most
+}
+
+/// `r += s`, `u += s / dt` for every fluid particle, `s` in components `shift`; returns
+/// the largest `|s|^2`.
+fn add_shift<const D: usize>(f: &mut Fields, n: usize, kick: f64, shift: [&[f64]; 3]) -> f64 {
+    let [sx, sy, sz] = shift;
+    let mut most: f64 = 0.0;
+    for i in 0..n {
+        if f.kind[i] != FLUID {
+            continue;
+        }
+        f.x[i] += sx[i];
+        f.y[i] += sy[i];
+        f.u[i] += sx[i] * kick;
+        f.v[i] += sy[i] * kick;
+        let mut s2 = sx[i] * sx[i] + sy[i] * sy[i];
+        if D == 3 {
+            f.z[i] += sz[i];
+            f.w[i] += sz[i] * kick;
+            s2 += sz[i] * sz[i];
+        }
+        if s2 > most {
+            most = s2;
         }
     }
     most

@@ -10,11 +10,11 @@ use crate::linalg::Upper;
 use crate::memory::PpeBuffers;
 use crate::models::number_density;
 use crate::parallel::{each_particle, each_particle2, Executor};
-use crate::particles::flags::UNKNOWN;
+use crate::particles::flags::{SURFACE, UNKNOWN};
 use crate::pressure::assembly::{self, Assembled, DensitySource, Neumann};
 use crate::pressure::source::{self, PpeSource, StartOfStep};
 use crate::pressure::walls::{self, WallPressure};
-use crate::pressure::{pinning, surface};
+use crate::pressure::{pinning, space_potential, surface};
 
 impl PpeBuffers<'_> {
     /// The assembled matrix of the first `m` unknowns.
@@ -107,7 +107,8 @@ impl<const D: usize> Solver<'_, D> {
         let (n, f) = (self.n, &mut self.f);
         let (prm, n0) = (&self.params, self.small.n0);
         let walls = prm.wall_pressure.walls_are_unknowns();
-        let mut surface = surface::detect(prm.beta, n0, walls, &f.kind[..n], f.nd, f.flags);
+        let beta = if prm.space_potential { 0.0 } else { prm.beta };
+        let mut surface = surface::detect(beta, n0, walls, &f.kind[..n], f.nd, f.flags);
         if let Some(ratio) = self.params.surface_count_ratio {
             let min_count = libm::ceil(ratio * self.small.count0 as f64) as u32;
             let pts = points!(f, n);
@@ -118,6 +119,17 @@ impl<const D: usize> Solver<'_, D> {
                 &self.lists,
                 f.flags,
             );
+        }
+        if let Some(h) = self.params.surface_scan {
+            let view = view!(f, n);
+            let (re, walls, lists) = (self.small.re, &self.walls, &self.lists);
+            let kept = &mut *self.ppe.queue;
+            surface -= surface::keep_covered_interior(h * prm.l0, re, walls, &view, lists, kept);
+            for (flag, &k) in f.flags[..n].iter_mut().zip(&kept[..n]) {
+                if k != 0 {
+                    *flag &= !SURFACE;
+                }
+            }
         }
         if let Some(min_fluid) = self.params.spray_count {
             let pts = points!(f, n);
@@ -147,6 +159,20 @@ impl<const D: usize> Solver<'_, D> {
             factor: prm.density_weight(dt) * prm.density / (dt * dt),
             n0: self.small.n0,
             nd: f.nd,
+            filled: prm.space_potential || prm.fill_density,
+            interior_only: prm.density_interior.then(|| self.small.re),
+        };
+        let spp = if prm.space_potential {
+            let view = view!(f, n);
+            let (large, walls, lists) = (&self.large, &self.walls, &self.lists);
+            let w = &mut self.vec.d[..n];
+            for &i in unknowns {
+                let i = i as usize;
+                w[i] = space_potential::of(i, large, walls, &view, lists).map_or(0.0, |s| s.weight);
+            }
+            Some(&*w)
+        } else {
+            None
         };
         let mut sys = Assembled {
             diag: &mut *ppe.diag,
@@ -167,7 +193,7 @@ impl<const D: usize> Solver<'_, D> {
         let mut assembled = Ok(0);
         let mut assemble = || {
             assembled = assembly::assemble_upper(
-                large, &src, neumann, &pts, touched, lists, unknowns, ppe.label, &mut sys,
+                large, &src, neumann, spp, &pts, touched, lists, unknowns, ppe.label, &mut sys,
             );
         };
         let view = view!(self.f, n);
@@ -182,6 +208,7 @@ impl<const D: usize> Solver<'_, D> {
                 walls,
                 view: &view,
                 lists,
+                wall_normal: prm.wall_divergence_normal,
             };
             let mut velocity = || div.terms(unknowns, (&mut *real, &mut *ghosts), exec);
             exec.join(&mut assemble, &mut velocity);

@@ -277,6 +277,153 @@ fn corrected_gradient_is_exact_for_a_linear_field_on_a_disordered_arrangement() 
     });
 }
 
+/// With `P_min` as the base (the Koshizuka-Oka variant) the correction is not exact for a
+/// linear field: every pair term carries `P_i - P_min` besides `P_j - P_i`, and the
+/// corrective matrix turns that part into an error along the arrangement's asymmetry.
+/// On the block above, at 0.2 l0 of disorder and the PPE's radius (the bundled cases'
+/// projection radius), the median error over the interior particles is measured here.
+#[test]
+fn corrected_gradient_with_p_min_errs_on_a_linear_field() {
+    with_disordered_block(M, L0, 0.2, |s| {
+        let (a, b) = (3.5, -1.25);
+        let phi: Vec<f64> = (0..s.len())
+            .map(|i| a * s.x()[i] + b * s.y()[i] + 7.0)
+            .collect();
+        let interior = vec![0u32; s.len()];
+        let view = View {
+            p: &phi,
+            flags: &interior,
+            ..s.view()
+        };
+        let k = s.large_kernel();
+        let model = |variant| GradientModel {
+            corrected: true,
+            ..GradientModel::of(variant)
+        };
+        let inside = |i: usize| {
+            let (x, y) = (s.x()[i] / L0, s.y()[i] / L0);
+            let edge = 4.5;
+            x > edge && y > edge && x < M as f64 - edge && y < M as f64 - edge
+        };
+        let error = |variant| -> Vec<f64> {
+            let mut e: Vec<f64> = (0..s.len())
+                .filter(|&i| inside(i))
+                .map(|i| {
+                    let [gx, gy, _] = gradient::at(
+                        i,
+                        k,
+                        model(variant),
+                        &Walls::default(),
+                        &view,
+                        s.neighbour_lists(),
+                    );
+                    ((gx - a).powi(2) + (gy - b).powi(2)).sqrt() / (a * a + b * b).sqrt()
+                })
+                .collect();
+            e.sort_by(f64::total_cmp);
+            e
+        };
+        let (plain, pmin) = (error(GradientVariant::Plain), error(GradientVariant::KoshizukaOka));
+        let median = |e: &[f64]| e[e.len() / 2];
+        eprintln!(
+            "{} interior particles: corrected gradient of a linear field, median error (P_j - P_i) {:.2e}, (P_j - P_min) {:.3}",
+            pmin.len(),
+            median(&plain),
+            median(&pmin)
+        );
+        assert!(pmin.len() >= 100, "{} interior particles", pmin.len());
+        assert!(plain[plain.len() - 1] < 1e-9, "(P_j - P_i) is exact: {plain:?}");
+        let m = median(&pmin);
+        assert!(m > 0.3 && m < 0.7, "(P_j - P_min): median error {m}");
+    });
+}
+
+/// The higher-order source of a linear velocity field `u = A x` on the lattice:
+/// `rho/(n0 dt) (Dn/Dt)` with `Dn/Dt = -re tr(A) S / 2`, `S = sum_j 1/r_ij`: negative
+/// where the field expands (it asks for suction), in proportion to `tr A`, and 0 for a
+/// field without divergence. A wrong sign or factor fails.
+#[test]
+fn hs_source_of_a_linear_field_on_the_lattice() {
+    with_disordered_block(M, L0, 0.0, |s| {
+        let n = s.len();
+        let (rho, dt) = (1000.0, 1e-3);
+        let k = s.large_kernel();
+        let i = centre();
+        let inv_r: f64 = (0..n)
+            .filter(|&j| j != i)
+            .map(|j| (s.x()[j] - s.x()[i]).powi(2) + (s.y()[j] - s.y()[i]).powi(2))
+            .filter(|&r2| r2 < k.re * k.re)
+            .map(|r2| 1.0 / r2.sqrt())
+            .sum();
+        let zero = vec![0.0; n];
+        let n0 = vec![k.n0; n];
+        for (a, b, c, d) in [(1.3, -0.6, 0.9, -0.4), (0.5, 0.2, -0.3, 0.5), (0.7, 1.0, -2.0, -0.7)] {
+            let u: Vec<f64> = (0..n).map(|j| a * s.x()[j] + b * s.y()[j]).collect();
+            let v: Vec<f64> = (0..n).map(|j| c * s.x()[j] + d * s.y()[j]).collect();
+            let source = hs_rhs(s, false, &u, &v, &n0, &zero)[i];
+            let expected = rho / (k.n0 * dt) * (-k.re * (a + d) * inv_r / 2.0);
+            assert!(
+                (source - expected).abs() <= 1e-9 * expected.abs().max(1.0),
+                "tr A = {}: source {source} vs {expected}",
+                a + d
+            );
+            if a + d > 0.0 {
+                assert!(source < 0.0, "an expanding field asks for suction: {source}");
+            }
+        }
+    });
+}
+
+/// ECS is there to remove a density error that HS alone keeps: a block compressed by 3 %
+/// in each direction and still converging (`u = -c (x - x_c)`), without gravity. HS asks
+/// for `Dn/Dt = 0`: it stops the compression and leaves the error where it stands. ECS's
+/// terms, weighted by the error and by the rate at the start of each step, push the block
+/// apart while it moves: its inner number-density error falls faster. Measured after 200
+/// steps of 1e-4 s.
+#[test]
+fn ecs_relaxes_a_compressed_block_that_hs_leaves_compressed() {
+    const CONVERGE: f64 = 2.0;
+    const STEPS: usize = 200;
+    let error_after = |ecs: bool| -> (f64, f64) {
+        let side = M as f64 * L0;
+        let mut p = Params::water(L0, 1e-4, [-side, -side], [2.0 * side, 2.0 * side]);
+        p.gravity = [0.0, 0.0];
+        p.source = PpeSource::HigherOrder { ecs };
+        p.collision = None;
+        let cap = Capacity::for_particles(M * M, &p);
+        let (mut fa, mut ua) = (vec![0.0; cap.f64_words()], vec![0; cap.u32_words()]);
+        let mut s = Solver::<2>::new(p, cap, &mut fa, &mut ua).unwrap();
+        let spacing = 0.97 * L0;
+        let centre = 0.5 * M as f64 * spacing;
+        geometry::fluid_block(0.0, 0.0, M as f64 * spacing, M as f64 * spacing, spacing, &mut |k, x, y| {
+            s.add_moving(k, x, y, -CONVERGE * (x - centre), -CONVERGE * (y - centre))
+        })
+        .unwrap();
+        s.prepare().unwrap();
+        let inner_error = |s: &Solver| -> f64 {
+            let (cx, cy) = (0.5 * M as f64 * spacing, 0.5 * M as f64 * spacing);
+            let n0 = s.small_kernel().n0;
+            let inner: Vec<f64> = (0..s.len())
+                .filter(|&i| (s.x()[i] - cx).abs() < 3.0 * L0 && (s.y()[i] - cy).abs() < 3.0 * L0)
+                .map(|i| (s.number_density()[i] - n0) / n0)
+                .collect();
+            inner.iter().sum::<f64>() / inner.len() as f64
+        };
+        s.step().unwrap();
+        let first = inner_error(&s);
+        for _ in 0..STEPS - 1 {
+            s.step().unwrap();
+        }
+        (first, inner_error(&s))
+    };
+    let (hs0, hs) = error_after(false);
+    let (ecs0, ecs) = error_after(true);
+    eprintln!("inner (n* - n0)/n0 after 1 and {STEPS} steps: HS {hs0:.4} -> {hs:.4}, HS + ECS {ecs0:.4} -> {ecs:.4}");
+    assert!(hs0 > 0.04 && ecs0 > 0.04, "the block starts compressed: {hs0}, {ecs0}");
+    assert!(hs > 0.4 * hs0, "HS alone keeps much of the error: {hs0} -> {hs}");
+    assert!(ecs > 0.0 && ecs < 0.7 * hs, "ECS removes more: {ecs} against HS's {hs}");
+}
+
 #[test]
 fn extrapolated_wall_pressure_is_hydrostatic_and_never_pulls() {
     let l0 = 0.01;

@@ -29,6 +29,13 @@ impl Params {
             beta,
             surface_count_ratio,
             spray_count,
+            space_potential,
+            surface_scan,
+            gc_surface,
+            fill_density,
+            stabilization,
+            density_interior,
+            wall_divergence_normal,
             dt,
             courant_max,
             adaptive_dt,
@@ -123,6 +130,30 @@ impl Params {
         if let Some(c) = spray_count {
             h.word(7);
             h.word(u64::from(c));
+        }
+        // And a run with eq. (17)'s free surface hashes no space-potential word.
+        if space_potential {
+            h.word(9);
+        }
+        if gc_surface {
+            h.word(11);
+        }
+        if fill_density {
+            h.word(12);
+        }
+        if density_interior {
+            h.word(14);
+        }
+        if wall_divergence_normal {
+            h.word(15);
+        }
+        if let Some(s) = stabilization {
+            h.word(13);
+            h.float(s);
+        }
+        if let Some(h_scan) = surface_scan {
+            h.word(10);
+            h.float(h_scan);
         }
         for x in [domain_min[0], domain_min[1], domain_max[0], domain_max[1]] {
             h.float(x);
