@@ -44,17 +44,11 @@ pub struct Params {
     /// than this many fluid neighbours within `re_small` is on the surface whatever its
     /// `n*`, after the count test ([`crate::pressure::surface::flag_spray`]).
     pub spray_count: Option<u32>,
-    /// The free surface by space potential particles instead of eq. (17)
-    /// ([`crate::pressure::space_potential`]): no particle is flagged, every fluid and
-    /// wall particle is an unknown.
-    pub space_potential: bool,
     /// The scan test of the free surface, or `None`: its radius `h` in `l0`
     /// ([`crate::pressure::surface::keep_covered_interior`]).
     pub surface_scan: Option<f64>,
     /// The gradient correction on free-surface particles too.
     pub gc_surface: bool,
-    /// The density part of the source only where the fluid is compressed (`n* > n0`).
-    pub fill_density: bool,
     /// Dynamic stabilisation: the distance (in `l0`) below which pairs are pushed apart
     /// after the correction ([`crate::models::stabilization`]), or `None`.
     pub stabilization: Option<f64>,
@@ -157,10 +151,8 @@ impl Params {
             beta: 0.97,
             surface_count_ratio: None,
             spray_count: None,
-            space_potential: false,
             surface_scan: None,
             gc_surface: false,
-            fill_density: false,
             stabilization: None,
             density_interior: false,
             wall_divergence_normal: false,

@@ -5,7 +5,7 @@
 pub mod box3d;
 pub mod spmv;
 
-use crate::case::{Case, ModelSpec, Source, WallPressureSpec};
+use crate::case::{Case, Gradient, ModelSpec, Source, WallPressureSpec};
 use crate::run::threads::Threads;
 use crate::run::Arenas;
 use anyhow::Result;
@@ -146,6 +146,29 @@ pub const SCHEMES: &[(&str, SchemeChange)] = &[
         m.gradient_correction = true;
         m.spray_count = Some(3);
     }),
+    ("mixed + GC + scan test + GC on the surface", |m| {
+        m.source = Source::Mixed;
+        m.gradient_correction = true;
+        m.surface_scan = Some(1.0);
+        m.gc_surface = true;
+    }),
+    (
+        "mixed + GC + wall-normal divergence + density part inside",
+        |m| {
+            m.source = Source::Mixed;
+            m.gradient_correction = true;
+            m.wall_divergence_normal = true;
+            m.density_interior = true;
+        },
+    ),
+    ("mixed + plain gradient + GC + scan + DS 0.95", |m| {
+        m.source = Source::Mixed;
+        m.gradient = Gradient::Plain;
+        m.gradient_correction = true;
+        m.surface_scan = Some(1.0);
+        m.gc_surface = true;
+        m.stabilization = Some(0.95);
+    }),
     ("HS", |m| {
         m.density_relaxation_time = None;
         m.source = Source::Hs;
@@ -171,6 +194,11 @@ pub const SCHEMES: &[(&str, SchemeChange)] = &[
 pub fn plain_scheme(m: &mut ModelSpec) {
     m.surface_count = 0.0;
     m.spray_count = None;
+    m.surface_scan = None;
+    m.gc_surface = false;
+    m.density_interior = false;
+    m.wall_divergence_normal = false;
+    m.stabilization = None;
     m.wall_pressure = WallPressureSpec::Solved;
     m.smagorinsky = None;
     m.ecs = false;

@@ -64,6 +64,10 @@ pub const BUNDLED: &[(&str, &str)] = &[
         "kleefsman_2005_2d",
         include_str!("../../../cases/kleefsman_2005_2d.toml"),
     ),
+    (
+        "still_water",
+        include_str!("../../../cases/still_water.toml"),
+    ),
 ];
 
 impl Case {
@@ -222,6 +226,21 @@ impl Case {
         }
         if let Some(c) = m.spray_count {
             parts.push(format!("spray test {c}"));
+        }
+        if let Some(h) = m.surface_scan {
+            parts.push(format!("scan test {h} l0"));
+        }
+        if m.gc_surface {
+            parts.push("GC on the surface".into());
+        }
+        if m.density_interior {
+            parts.push("density part inside".into());
+        }
+        if m.wall_divergence_normal {
+            parts.push("wall-normal divergence".into());
+        }
+        if let Some(d) = m.stabilization {
+            parts.push(format!("DS {d} l0"));
         }
         if let Some(cs) = m.smagorinsky {
             parts.push(format!("SPS C_s {cs}"));

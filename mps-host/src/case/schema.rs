@@ -212,21 +212,22 @@ pub struct ModelSpec {
     /// [`mps_nostd::pressure::surface::flag_spray`]).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub spray_count: Option<u32>,
-    /// The free surface by space potential particles instead of eq. (17).
-    pub space_potential: bool,
-    /// The scan test of the free surface: its radius in l0 (unset: off).
+    /// The scan test of the free surface (Marrone et al. 2010) after eq. (17): its
+    /// radius in l0 (unset: off; [`mps_nostd::pressure::surface::keep_covered_interior`]).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub surface_scan: Option<f64>,
-    /// The gradient correction on the free surface too.
+    /// The gradient correction (Khayyer & Gotoh 2011) of eq. (4) on free-surface
+    /// particles too.
     pub gc_surface: bool,
-    /// The density part of the source only where compressed.
-    pub fill_density: bool,
-    /// Dynamic stabilisation distance in l0 (unset: off).
+    /// Dynamic stabilisation (Tsuruta, Khayyer & Gotoh 2013) after the correction of
+    /// eq. (4): its distance in l0 (unset: off; [`mps_nostd::models::stabilization`]).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub stabilization: Option<f64>,
-    /// The density part of the source only away from the free surface.
+    /// The density part of the source (eq. 12's `n*`) only at particles with no
+    /// free-surface neighbour within `re_small`.
     pub density_interior: bool,
-    /// Fluid-solid pairs of the divergence along the wall normal.
+    /// With the mixed source: the fluid-solid pairs of the divergence of `u*` along the
+    /// wall normal only ([`mps_nostd::models::divergence::at_with`]).
     pub wall_divergence_normal: bool,
     /// Gradient model.
     pub gradient: Gradient,
@@ -285,10 +286,8 @@ impl Default for ModelSpec {
             beta: p.beta,
             surface_count: p.surface_count_ratio.unwrap_or(0.0),
             spray_count: p.spray_count,
-            space_potential: p.space_potential,
             surface_scan: p.surface_scan,
             gc_surface: p.gc_surface,
-            fill_density: p.fill_density,
             stabilization: p.stabilization,
             density_interior: p.density_interior,
             wall_divergence_normal: p.wall_divergence_normal,

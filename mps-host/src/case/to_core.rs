@@ -126,10 +126,8 @@ impl Case {
         p.beta = m.beta;
         p.surface_count_ratio = (m.surface_count > 0.0).then_some(m.surface_count);
         p.spray_count = m.spray_count;
-        p.space_potential = m.space_potential;
         p.surface_scan = m.surface_scan;
         p.gc_surface = m.gc_surface;
-        p.fill_density = m.fill_density;
         p.stabilization = m.stabilization;
         p.density_interior = m.density_interior;
         p.wall_divergence_normal = m.wall_divergence_normal;

@@ -90,6 +90,25 @@ impl Case {
         if let Some(c) = m.spray_count {
             within("model.spray_count", c as f64, 1.0, 64.0)?;
         }
+        if let Some(h) = m.surface_scan {
+            within("model.surface_scan", h, 0.5, 4.0)?;
+        }
+        if let Some(d) = m.stabilization {
+            within("model.stabilization", d, 0.05, 1.0)?;
+        }
+        if m.gc_surface && !m.gradient_correction {
+            bail!("`model.gc_surface` = true needs `model.gradient_correction` = true: it extends the correction to the surface");
+        }
+        if m.wall_divergence_normal && m.source != Source::Mixed {
+            bail!(
+                "`model.wall_divergence_normal` = true needs `model.source = \"mixed\"`: it changes the mixed source's divergence"
+            );
+        }
+        if m.density_interior && m.source == Source::Hs {
+            bail!(
+                "`model.density_interior` = true needs a density part in the source (`model.source = \"mixed\"` or `\"density\"`)"
+            );
+        }
         within("model.collision_distance", m.collision_distance, 0.0, 1.0)?;
         if let Some(d) = m.wall_collision_distance {
             within("model.wall_collision_distance", d, 0.0, 1.0)?;

@@ -161,10 +161,16 @@ pub fn marrone_p1(column: &str) -> Vec<(f64, f64)> {
     let (h, g, p0) = MARRONE_SCALES;
     let tt = (g / h).sqrt();
     let y = format!("p_star_{column}");
-    curve("marrone_2011_delta_sph_P1.csv", MARRONE_P1, None, "t_star", &y)
-        .into_iter()
-        .map(|(t, p)| (t / tt, p * p0))
-        .collect()
+    curve(
+        "marrone_2011_delta_sph_P1.csv",
+        MARRONE_P1,
+        None,
+        "t_star",
+        &y,
+    )
+    .into_iter()
+    .map(|(t, p)| (t / tt, p * p0))
+    .collect()
 }
 
 /// Linear interpolation of the series `(xs, ys)` (xs increasing) at `x`; `None` outside.
@@ -225,7 +231,11 @@ mod tests {
         // Read off the file: the h320 curve's first point is p* = 0.00282 at t* = 2.00471.
         let m = marrone_p1("h320");
         let (h, g, p0) = MARRONE_SCALES;
-        assert!((m[0].0 - 2.00471 / (g / h).sqrt()).abs() < 1e-12, "{:?}", m[0]);
+        assert!(
+            (m[0].0 - 2.00471 / (g / h).sqrt()).abs() < 1e-12,
+            "{:?}",
+            m[0]
+        );
         assert!((m[0].1 - 0.00282 * p0).abs() < 1e-9, "{:?}", m[0]);
         for c in ["h40", "h80", "exp"] {
             assert!(marrone_p1(c).len() > 400, "{c}");

@@ -69,7 +69,13 @@ impl Impact {
         Some(Impact {
             rise,
             peak: max_in(ts, ten, rise, rise + ZHOU_PEAK_WINDOW_S),
-            peak_wide: wide_peak(ts, ys, ZHOU_WIDE_SMOOTHING_S, rise, rise + ZHOU_PEAK_WINDOW_S),
+            peak_wide: wide_peak(
+                ts,
+                ys,
+                ZHOU_WIDE_SMOOTHING_S,
+                rise,
+                rise + ZHOU_PEAK_WINDOW_S,
+            ),
             window_mean,
             impulse: window_mean * ZHOU_WINDOW_S,
             plateau: mean_in(ts, ten, rise + a, rise + b),

@@ -18,7 +18,6 @@ use crate::models::kernel::{weight, KernelConstants};
 use crate::neighbours::NeighbourLists;
 use crate::particles::flags::SURFACE;
 use crate::particles::{dot, offset, Vec3, View, DUMMY, FLUID, WALL};
-use crate::pressure::space_potential;
 use crate::pressure::walls::WallSide;
 
 /// Which form of the gradient model, eq. (4), the pressure correction uses.
@@ -43,9 +42,6 @@ pub struct GradientModel {
     /// carry the pressure of the PPE's wall condition (see the module notes); `None`:
     /// wall particles carry their solved pressure, dummies none.
     pub reflect_solids: Option<(f64, [f64; 2])>,
-    /// Add the particle's space potential particle (`P = 0`,
-    /// [`crate::pressure::space_potential`]) to the sums.
-    pub space_potential: bool,
     /// Apply the correction on the free surface too.
     pub corrected_surface: bool,
 }
@@ -57,7 +53,6 @@ impl GradientModel {
             variant,
             corrected: false,
             reflect_solids: None,
-            space_potential: false,
             corrected_surface: false,
         }
     }
@@ -123,14 +118,7 @@ pub fn at<const D: usize>(
     };
     let moments = model.corrected && (model.corrected_surface || view.flags[i] & SURFACE == 0);
     let real = sums(i, k, model, side, view, lists, (base, moments));
-    let mut all = ghost_sums(i, k, model, walls, view, lists, real, (base, moments));
-    if model.space_potential {
-        if let Some(s) = space_potential::of(i, k, walls, view, lists) {
-            let r2 = dot::<D>(&s.offset, &s.offset);
-            all.add::<D>((s.offset, r2), k.re, -base, moments);
-        }
-    }
-    let Sums { g, m } = all;
+    let Sums { g, m } = ghost_sums(i, k, model, walls, view, lists, real, (base, moments));
     if moments {
         let c = if D == 3 {
             corrective_matrix_3d(m, k)

@@ -34,9 +34,6 @@ pub struct DensitySource<'a> {
     pub n0: f64,
     /// `n*` of every particle.
     pub nd: &'a [f64],
-    /// With space potential particles, `n*` below `n0` counts as `n0`: the space
-    /// potential particle fills it ([`super::space_potential`]).
-    pub filled: bool,
     /// The density part only for unknowns with no `P = 0` neighbour closer than this
     /// (m), or everywhere with `None`.
     pub interior_only: Option<f64>,
@@ -83,7 +80,6 @@ pub fn assemble_upper<const D: usize>(
     k: &KernelConstants,
     src: &DensitySource,
     neumann: Option<Neumann>,
-    spp: Option<&[f64]>,
     pts: &Points<D>,
     touched: &mut [u32],
     lists: &NeighbourLists,
@@ -96,7 +92,6 @@ pub fn assemble_upper<const D: usize>(
         factor,
         n0,
         nd,
-        filled,
         interior_only,
     } = *src;
     let near2 = interior_only.map_or(-1.0, |r| r * r);
@@ -175,18 +170,11 @@ pub fn assemble_upper<const D: usize>(
                 out.diag[pj] += c * w;
             }
         }
-        if let Some(w) = spp {
-            if w[i] > 0.0 {
-                diag += c * w[i];
-                touches = true;
-            }
-        }
         out.diag[q] += diag;
-        let ni = if filled && nd[i] < n0 { n0 } else { nd[i] };
         out.b[q] = if near_surface {
             0.0
         } else {
-            factor * (ni - n0) / n0
+            factor * (nd[i] - n0) / n0
         };
         if neumann.is_some() {
             out.b[q] += wall_rhs;

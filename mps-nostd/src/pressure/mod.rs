@@ -7,6 +7,5 @@
 pub mod assembly;
 pub mod pinning;
 pub mod source;
-pub mod space_potential;
 pub mod surface;
 pub mod walls;

@@ -24,7 +24,6 @@ impl<const D: usize> Solver<'_, D> {
                 prm.density / dt,
                 [prm.density * prm.gravity[0], prm.density * prm.gravity[1]],
             )),
-            space_potential: prm.space_potential,
             corrected_surface: prm.gc_surface,
         };
         let view = view!(self.f, n);
@@ -44,13 +43,13 @@ impl<const D: usize> Solver<'_, D> {
             let lists = &self.lists;
             let v = &mut self.vec;
             let out = [&mut v.b[..n], &mut v.r[..n], &mut v.z[..n]];
-            let d = libm::fabs(s) * prm.l0;
+            let d = s * prm.l0;
             each_vector::<D>(exec, out, |i| {
-                (view.kind[i] == FLUID).then(|| stabilization::displacement(i, (d, d), &view, lists))
+                (view.kind[i] == FLUID)
+                    .then(|| stabilization::displacement(i, (d, d), &view, lists))
             });
             let shift = [&*self.vec.b, &*self.vec.r, &*self.vec.z];
-            let kick = if s > 0.0 { 1.0 / dt } else { 0.0 };
-            let moved2 = add_shift::<D>(&mut self.f, n, kick, shift);
+            let moved2 = add_shift::<D>(&mut self.f, n, 1.0 / dt, shift);
             self.moved += libm::sqrt(moved2);
         }
         let f = &mut self.f;

@@ -14,7 +14,7 @@ use crate::particles::flags::{SURFACE, UNKNOWN};
 use crate::pressure::assembly::{self, Assembled, DensitySource, Neumann};
 use crate::pressure::source::{self, PpeSource, StartOfStep};
 use crate::pressure::walls::{self, WallPressure};
-use crate::pressure::{pinning, space_potential, surface};
+use crate::pressure::{pinning, surface};
 
 impl PpeBuffers<'_> {
     /// The assembled matrix of the first `m` unknowns.
@@ -107,8 +107,7 @@ impl<const D: usize> Solver<'_, D> {
         let (n, f) = (self.n, &mut self.f);
         let (prm, n0) = (&self.params, self.small.n0);
         let walls = prm.wall_pressure.walls_are_unknowns();
-        let beta = if prm.space_potential { 0.0 } else { prm.beta };
-        let mut surface = surface::detect(beta, n0, walls, &f.kind[..n], f.nd, f.flags);
+        let mut surface = surface::detect(prm.beta, n0, walls, &f.kind[..n], f.nd, f.flags);
         if let Some(ratio) = self.params.surface_count_ratio {
             let min_count = libm::ceil(ratio * self.small.count0 as f64) as u32;
             let pts = points!(f, n);
@@ -159,20 +158,7 @@ impl<const D: usize> Solver<'_, D> {
             factor: prm.density_weight(dt) * prm.density / (dt * dt),
             n0: self.small.n0,
             nd: f.nd,
-            filled: prm.space_potential || prm.fill_density,
-            interior_only: prm.density_interior.then(|| self.small.re),
-        };
-        let spp = if prm.space_potential {
-            let view = view!(f, n);
-            let (large, walls, lists) = (&self.large, &self.walls, &self.lists);
-            let w = &mut self.vec.d[..n];
-            for &i in unknowns {
-                let i = i as usize;
-                w[i] = space_potential::of(i, large, walls, &view, lists).map_or(0.0, |s| s.weight);
-            }
-            Some(&*w)
-        } else {
-            None
+            interior_only: prm.density_interior.then_some(self.small.re),
         };
         let mut sys = Assembled {
             diag: &mut *ppe.diag,
@@ -193,7 +179,7 @@ impl<const D: usize> Solver<'_, D> {
         let mut assembled = Ok(0);
         let mut assemble = || {
             assembled = assembly::assemble_upper(
-                large, &src, neumann, spp, &pts, touched, lists, unknowns, ppe.label, &mut sys,
+                large, &src, neumann, &pts, touched, lists, unknowns, ppe.label, &mut sys,
             );
         };
         let view = view!(self.f, n);

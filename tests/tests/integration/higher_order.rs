@@ -323,7 +323,10 @@ fn corrected_gradient_with_p_min_errs_on_a_linear_field() {
             e.sort_by(f64::total_cmp);
             e
         };
-        let (plain, pmin) = (error(GradientVariant::Plain), error(GradientVariant::KoshizukaOka));
+        let (plain, pmin) = (
+            error(GradientVariant::Plain),
+            error(GradientVariant::KoshizukaOka),
+        );
         let median = |e: &[f64]| e[e.len() / 2];
         eprintln!(
             "{} interior particles: corrected gradient of a linear field, median error (P_j - P_i) {:.2e}, (P_j - P_min) {:.3}",
@@ -332,7 +335,10 @@ fn corrected_gradient_with_p_min_errs_on_a_linear_field() {
             median(&pmin)
         );
         assert!(pmin.len() >= 100, "{} interior particles", pmin.len());
-        assert!(plain[plain.len() - 1] < 1e-9, "(P_j - P_i) is exact: {plain:?}");
+        assert!(
+            plain[plain.len() - 1] < 1e-9,
+            "(P_j - P_i) is exact: {plain:?}"
+        );
         let m = median(&pmin);
         assert!(m > 0.3 && m < 0.7, "(P_j - P_min): median error {m}");
     });
@@ -357,7 +363,11 @@ fn hs_source_of_a_linear_field_on_the_lattice() {
             .sum();
         let zero = vec![0.0; n];
         let n0 = vec![k.n0; n];
-        for (a, b, c, d) in [(1.3, -0.6, 0.9, -0.4), (0.5, 0.2, -0.3, 0.5), (0.7, 1.0, -2.0, -0.7)] {
+        for (a, b, c, d) in [
+            (1.3, -0.6, 0.9, -0.4),
+            (0.5, 0.2, -0.3, 0.5),
+            (0.7, 1.0, -2.0, -0.7),
+        ] {
             let u: Vec<f64> = (0..n).map(|j| a * s.x()[j] + b * s.y()[j]).collect();
             let v: Vec<f64> = (0..n).map(|j| c * s.x()[j] + d * s.y()[j]).collect();
             let source = hs_rhs(s, false, &u, &v, &n0, &zero)[i];
@@ -368,7 +378,10 @@ fn hs_source_of_a_linear_field_on_the_lattice() {
                 a + d
             );
             if a + d > 0.0 {
-                assert!(source < 0.0, "an expanding field asks for suction: {source}");
+                assert!(
+                    source < 0.0,
+                    "an expanding field asks for suction: {source}"
+                );
             }
         }
     });
@@ -395,9 +408,16 @@ fn ecs_relaxes_a_compressed_block_that_hs_leaves_compressed() {
         let mut s = Solver::<2>::new(p, cap, &mut fa, &mut ua).unwrap();
         let spacing = 0.97 * L0;
         let centre = 0.5 * M as f64 * spacing;
-        geometry::fluid_block(0.0, 0.0, M as f64 * spacing, M as f64 * spacing, spacing, &mut |k, x, y| {
-            s.add_moving(k, x, y, -CONVERGE * (x - centre), -CONVERGE * (y - centre))
-        })
+        geometry::fluid_block(
+            0.0,
+            0.0,
+            M as f64 * spacing,
+            M as f64 * spacing,
+            spacing,
+            &mut |k, x, y| {
+                s.add_moving(k, x, y, -CONVERGE * (x - centre), -CONVERGE * (y - centre))
+            },
+        )
         .unwrap();
         s.prepare().unwrap();
         let inner_error = |s: &Solver| -> f64 {
@@ -419,9 +439,18 @@ fn ecs_relaxes_a_compressed_block_that_hs_leaves_compressed() {
     let (hs0, hs) = error_after(false);
     let (ecs0, ecs) = error_after(true);
     eprintln!("inner (n* - n0)/n0 after 1 and {STEPS} steps: HS {hs0:.4} -> {hs:.4}, HS + ECS {ecs0:.4} -> {ecs:.4}");
-    assert!(hs0 > 0.04 && ecs0 > 0.04, "the block starts compressed: {hs0}, {ecs0}");
-    assert!(hs > 0.4 * hs0, "HS alone keeps much of the error: {hs0} -> {hs}");
-    assert!(ecs > 0.0 && ecs < 0.7 * hs, "ECS removes more: {ecs} against HS's {hs}");
+    assert!(
+        hs0 > 0.04 && ecs0 > 0.04,
+        "the block starts compressed: {hs0}, {ecs0}"
+    );
+    assert!(
+        hs > 0.4 * hs0,
+        "HS alone keeps much of the error: {hs0} -> {hs}"
+    );
+    assert!(
+        ecs > 0.0 && ecs < 0.7 * hs,
+        "ECS removes more: {ecs} against HS's {hs}"
+    );
 }
 
 #[test]

@@ -27,6 +27,7 @@ mod noise;
 mod physics;
 mod ppe;
 mod solids;
+mod still_water;
 mod surface;
 mod surfaces_3d;
 mod three_d;

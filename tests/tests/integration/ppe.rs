@@ -172,14 +172,12 @@ impl DamBreakPpe {
                 factor,
                 n0: small.n0,
                 nd,
-                filled: false,
                 interior_only: None,
             };
             let mut touched = vec![0u32; m];
             let stored = assembly::assemble_upper(
                 &large,
                 &src,
-                None,
                 None,
                 pts,
                 &mut touched,

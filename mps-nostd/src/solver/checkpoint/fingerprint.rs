@@ -29,10 +29,8 @@ impl Params {
             beta,
             surface_count_ratio,
             spray_count,
-            space_potential,
             surface_scan,
             gc_surface,
-            fill_density,
             stabilization,
             density_interior,
             wall_divergence_normal,
@@ -131,15 +129,8 @@ impl Params {
             h.word(7);
             h.word(u64::from(c));
         }
-        // And a run with eq. (17)'s free surface hashes no space-potential word.
-        if space_potential {
-            h.word(9);
-        }
         if gc_surface {
             h.word(11);
-        }
-        if fill_density {
-            h.word(12);
         }
         if density_interior {
             h.word(14);
