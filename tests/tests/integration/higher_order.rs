@@ -231,14 +231,24 @@ fn ecs_is_zero_at_rest_and_pushes_apart_where_compressed() {
     });
 }
 
+/// The slopes `(a, b)` of [`linear_field`].
+const LINEAR: (f64, f64) = (3.5, -1.25);
+
+/// The field `a x + b y + 7` of [`LINEAR`] at every particle of `s`, and flags that make
+/// every particle interior.
+fn linear_field(s: &Solver<2>) -> (Vec<f64>, Vec<u32>) {
+    let (a, b) = LINEAR;
+    let phi = (0..s.len())
+        .map(|i| a * s.x()[i] + b * s.y()[i] + 7.0)
+        .collect();
+    (phi, vec![0u32; s.len()])
+}
+
 #[test]
 fn corrected_gradient_is_exact_for_a_linear_field_on_a_disordered_arrangement() {
     with_disordered_block(M, L0, 0.2, |s| {
-        let (a, b) = (3.5, -1.25);
-        let phi: Vec<f64> = (0..s.len())
-            .map(|i| a * s.x()[i] + b * s.y()[i] + 7.0)
-            .collect();
-        let interior = vec![0u32; s.len()];
+        let (a, b) = LINEAR;
+        let (phi, interior) = linear_field(s);
         let view = View {
             p: &phi,
             flags: &interior,
@@ -285,11 +295,8 @@ fn corrected_gradient_is_exact_for_a_linear_field_on_a_disordered_arrangement() 
 #[test]
 fn corrected_gradient_with_p_min_errs_on_a_linear_field() {
     with_disordered_block(M, L0, 0.2, |s| {
-        let (a, b) = (3.5, -1.25);
-        let phi: Vec<f64> = (0..s.len())
-            .map(|i| a * s.x()[i] + b * s.y()[i] + 7.0)
-            .collect();
-        let interior = vec![0u32; s.len()];
+        let (a, b) = LINEAR;
+        let (phi, interior) = linear_field(s);
         let view = View {
             p: &phi,
             flags: &interior,

@@ -62,22 +62,24 @@ fn still_water_fails_without_the_consistent_scheme() {
     dry.model.gc_surface = false;
     dry.model.stabilization = None;
     dry.model.density_relaxation_time = None;
-    dry.validate().unwrap();
-    let ((lo, hi), u, err) = extremes(&dry);
-    eprintln!("dam-break scheme: floor {lo:.4}..{hi:.4}, u_rms {u:.4}, {err:?}");
+    let ((lo, hi), _, _) = measured("dam-break scheme", dry);
     assert!(lo < 0.97 || hi > 1.03, "floor {lo}..{hi}");
 
     let mut unscanned = still_water(2e-3);
     unscanned.model.surface_scan = None;
-    unscanned.validate().unwrap();
-    let ((lo, hi), u, err) = extremes(&unscanned);
-    eprintln!("no scan test: floor {lo:.4}..{hi:.4}, u_rms {u:.4}, {err:?}");
+    let ((lo, hi), _, _) = measured("no scan test", unscanned);
     assert!(lo < 0.97 || hi > 1.03, "floor {lo}..{hi}");
 
     let mut unstable = still_water(2e-3);
     unstable.model.stabilization = None;
-    unstable.validate().unwrap();
-    let ((lo, hi), u, err) = extremes(&unstable);
-    eprintln!("no stabilisation: floor {lo:.4}..{hi:.4}, u_rms {u:.4}, {err:?}");
+    let (_, u, err) = measured("no stabilisation", unstable);
     assert!(err.is_some() || u > 0.01, "u_rms {u}");
+}
+
+/// [`extremes`] of `case` once it is checked, printed under `what`.
+fn measured(what: &str, case: Case) -> ((f64, f64), f64, Option<String>) {
+    case.validate().unwrap();
+    let ((lo, hi), u, err) = extremes(&case);
+    eprintln!("{what}: floor {lo:.4}..{hi:.4}, u_rms {u:.4}, {err:?}");
+    ((lo, hi), u, err)
 }
