@@ -218,6 +218,9 @@ impl Case {
             Source::Hs if m.ecs => "HS + ECS source".to_string(),
             Source::Hs => "HS source".to_string(),
         }];
+        if m.gradient == Gradient::Plain {
+            parts.push("plain gradient".into());
+        }
         if m.gradient_correction {
             parts.push("GC".into());
         }

@@ -118,7 +118,7 @@ impl Picture for Chart {
         let (y0, y1) = self.y_range();
         let inside = |&&(x, y): &&(f64, f64)| x.is_finite() && y.is_finite() && x >= x0 && x <= x1;
         let mut c = ChartBuilder::on(root)
-            .caption(&self.title, (FAMILY, 19))
+            .caption(&self.title, (FAMILY, caption_size(&self.title)))
             .margin(18)
             .x_label_area_size(50)
             .y_label_area_size(75)
@@ -162,5 +162,29 @@ impl Picture for Chart {
             .draw()
             .map_err(perr)?;
         Ok(())
+    }
+}
+
+/// The caption's font size (px): 19, smaller for a title of more than 95 characters so
+/// that it fits the chart's width (about 10 px a character at 19 px), never below 10.
+fn caption_size(title: &str) -> f64 {
+    let n = title.chars().count() as f64;
+    (19.0 * 95.0 / n).clamp(10.0, 19.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::caption_size;
+
+    #[test]
+    fn a_long_title_gets_a_smaller_caption_that_fits() {
+        assert_eq!(
+            caption_size("Surge front: dam_break_dry, l0 = 0.005 m"),
+            19.0
+        );
+        let long = "x".repeat(160);
+        let size = caption_size(&long);
+        assert!(size < 19.0 && 160.0 * size * 10.0 / 19.0 <= 960.0, "{size}");
+        assert_eq!(caption_size(&"x".repeat(400)), 10.0);
     }
 }
