@@ -163,8 +163,16 @@ struct Courant {
     number: f64,
 }
 
-/// The larger of the free-fall speed `sqrt(2 g H0)` and the gate's lift speed.
+/// The larger of the free-fall speed `sqrt(2 g H0)` and the gate's lift speed; 0 for
+/// water at rest ([`at_rest`]).
 fn courant_estimate(c: &Case) -> Courant {
+    if at_rest(c) {
+        return Courant {
+            speed: 0.0,
+            of: "water at rest: its columns fill the tank to one level",
+            number: 0.0,
+        };
+    }
     let fall = (2.0 * c.fluid.gravity * c.reference_height()).sqrt();
     let gate = c
         .geometry
@@ -181,6 +189,30 @@ fn courant_estimate(c: &Case) -> Courant {
         of,
         number: c.time.dt * speed / c.geometry.l0,
     }
+}
+
+/// Whether the case's water starts at rest with nothing to set it moving: no gate, bed or
+/// initial file, and every column standing on the floor across the tank's whole width
+/// (and depth) up to the same level.
+fn at_rest(c: &Case) -> bool {
+    let g = &c.geometry;
+    let level = g.columns.first().map(|col| col.y + col.height);
+    let spans = |col: &crate::case::ColumnSpec| {
+        let depth = match (g.tank_depth, col.depth) {
+            (Some(d), Some(cd)) => col.z.unwrap_or(0.0) <= 0.0 && col.z.unwrap_or(0.0) + cd >= d,
+            _ => col.z.unwrap_or(0.0) <= 0.0,
+        };
+        col.x <= 0.0
+            && col.x + col.width >= g.tank_width
+            && col.y <= 0.0
+            && depth
+            && Some(col.y + col.height) == level
+    };
+    g.gate.is_none()
+        && g.initial.is_none()
+        && g.bed_depth == 0.0
+        && !g.columns.is_empty()
+        && g.columns.iter().all(spans)
 }
 
 /// Arguments of `mps cases`.

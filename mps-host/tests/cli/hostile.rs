@@ -443,6 +443,18 @@ fn check_refuses_what_run_refuses_and_warns_on_the_courant_estimate() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+/// Water at rest (its columns fill the tank to one level) has no dam-break speed to
+/// estimate the Courant number at; the same water with a free face has.
+#[test]
+fn check_estimates_no_speed_for_water_at_rest() {
+    let o = run(&["check", "still_water", "--strict"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("water at rest"), "{}", stdout(&o));
+    let narrow = "geometry.columns=[{x=0.0,y=0.0,width=0.3,height=0.48}]";
+    let o = run(&["check", "still_water", "--strict", "--set", narrow]);
+    refused(&o, &["Courant estimate", "--strict"]);
+}
+
 #[test]
 fn empty_windows_are_errors() {
     refused(&run(&["bench", "--steps", "0"]), &["--steps"]);
