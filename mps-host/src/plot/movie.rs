@@ -14,7 +14,8 @@ const MOVIE_WIDTH: f64 = 640.0;
 
 /// Writes `path` (`.gif`) from the snapshot files `snaps` (path, time) at `fps` frames
 /// per second; `tag` names the run in every frame's title. The frame's extent holds
-/// every snapshot; the colour scale is the first snapshot's (the column at rest).
+/// every snapshot; the colour scale is the largest of the snapshots' own
+/// ([`Frame::union`]), so a first frame at rest does not saturate the others.
 pub fn write_gif(
     path: &Path,
     snaps: &[(PathBuf, Option<f64>)],

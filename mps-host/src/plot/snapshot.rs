@@ -112,11 +112,14 @@ impl Frame {
         })
     }
 
-    /// The smallest frame holding both; the colour scale of `self`.
+    /// The smallest frame holding both, on the larger of their colour scales: a movie's
+    /// frames share the scale of its most loaded snapshot, so a first frame at rest
+    /// (every pressure 0) does not saturate the rest.
     pub fn union(self, o: Frame) -> Frame {
         let (a, b) = (self.bounds, o.bounds);
         Frame {
             bounds: (a.0.min(b.0), a.1.max(b.1), a.2.min(b.2), a.3.max(b.3)),
+            pscale: self.pscale.max(o.pscale),
             ..self
         }
     }
@@ -268,6 +271,17 @@ fn draw_colour_bar<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, pscale: f6
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_union_of_frames_takes_the_larger_colour_scale() {
+        let at = |pscale| Frame {
+            bounds: (0.0, 1.0, 0.0, 1.0),
+            l0: 0.01,
+            pscale,
+        };
+        assert_eq!(at(1.0).union(at(2100.0)).pscale, 2100.0);
+        assert_eq!(at(3500.0).union(at(2100.0)).pscale, 3500.0);
+    }
 
     #[test]
     fn colormap_ends() {
