@@ -38,7 +38,7 @@ pub const ZHOU_WINDOW_S: f64 = 0.21;
 /// The first impact of one P2 signal, each figure from the signal's own rise (first
 /// crossing of [`ZHOU_RISE_PA`]): the peak of its 10 ms mean (a run's per-step signal;
 /// a digitised curve is its own 10 ms mean, so its samples) and of its 30 ms mean over
-/// `[rise, rise + ZHOU_PEAK_WINDOW_S]`, the mean and the impulse `integral p dt` over
+/// `[rise, rise + ZHOU_PEAK_WINDOW_S]`, the mean (and from it [`Impact::impulse`]) over
 /// `[rise, rise + ZHOU_WINDOW_S]`, and the plateau (`None` when the signal ends before
 /// its window does).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -51,13 +51,17 @@ pub struct Impact {
     pub peak_wide: f64,
     /// Mean over the impact window (Pa).
     pub window_mean: f64,
-    /// Impulse over the impact window (Pa s).
-    pub impulse: f64,
     /// Mean over the plateau window (Pa).
     pub plateau: Option<f64>,
 }
 
 impl Impact {
+    /// The impulse `integral p dt` over the impact window (Pa s): the window mean times
+    /// [`ZHOU_WINDOW_S`].
+    pub fn impulse(&self) -> f64 {
+        self.window_mean * ZHOU_WINDOW_S
+    }
+
     /// The figures of the signal `(ts, ys)`; `smooth` is its 10 ms mean when it is a
     /// per-step signal (a run), `None` for a digitised curve. `None` when it never
     /// rises or does not cover the impact window.
@@ -77,7 +81,6 @@ impl Impact {
                 rise + ZHOU_PEAK_WINDOW_S,
             ),
             window_mean,
-            impulse: window_mean * ZHOU_WINDOW_S,
             plateau: mean_in(ts, ten, rise + a, rise + b),
         })
     }
@@ -450,7 +453,12 @@ pub fn impact_table(c: &ZhouComparison) -> String {
         let plateau = i.plateau.map_or("-".to_string(), |p| format!("{p:.0}"));
         format!(
             "  {name:<32} {:>8.4} {:>8.0} {:>8.0} {:>8.0} {:>9.1} {:>8}\n",
-            i.rise, i.peak, i.peak_wide, i.window_mean, i.impulse, plateau
+            i.rise,
+            i.peak,
+            i.peak_wide,
+            i.window_mean,
+            i.impulse(),
+            plateau
         )
     };
     let Some(run) = c.impact else {
@@ -477,7 +485,7 @@ pub fn impact_table(c: &ZhouComparison) -> String {
             pct(run.peak, r.peak),
             pct(run.peak_wide, r.peak_wide),
             pct(run.window_mean, r.window_mean),
-            pct(run.impulse, r.impulse),
+            pct(run.impulse(), r.impulse()),
         );
     }
     s += &format!(

@@ -9,20 +9,19 @@ use crate::neighbours::NeighbourLists;
 use crate::particles::{dot, Vec3, View, FLUID, RETIRED};
 
 /// The displacement of fluid particle `i` that restores the distance `d` to every
-/// closer neighbour (`d_wall` from wall and dummy particles), from the positions as
-/// they are (every particle's displacement reads the same positions).
+/// closer neighbour, from the positions as they are (every particle's displacement reads
+/// the same positions).
 #[inline]
 pub fn displacement<const D: usize>(
     i: usize,
-    (d, d_wall): (f64, f64),
+    d: f64,
     view: &View<D>,
     lists: &NeighbourLists,
 ) -> Vec3 {
-    let reach = if d > d_wall { d } else { d_wall };
     let pts = view.points();
     let ri = pts.at(i);
     let mut s = [0.0; 3];
-    for &j in lists.within(i, reach) {
+    for &j in lists.within(i, d) {
         let j = j as usize;
         let kj = view.kind[j];
         if kj == RETIRED {
@@ -30,12 +29,12 @@ pub fn displacement<const D: usize>(
         }
         let o = pts.offset_from(&ri, j);
         let r2 = dot::<D>(&o, &o);
-        let (dist, share) = if kj == FLUID { (d, 0.5) } else { (d_wall, 1.0) };
-        if r2 >= dist * dist || r2 == 0.0 {
+        if r2 >= d * d || r2 == 0.0 {
             continue;
         }
+        let share = if kj == FLUID { 0.5 } else { 1.0 };
         let r = libm::sqrt(r2);
-        let f = share * (dist - r) / r;
+        let f = share * (d - r) / r;
         for (sk, ok) in s.iter_mut().zip(o).take(D) {
             *sk -= f * ok;
         }

@@ -36,7 +36,7 @@ impl<const D: usize> Solver<'_, D> {
             })
         });
         let corr = [&*self.vec.b, &*self.vec.r, &*self.vec.z];
-        let corr2 = add_correction::<D>(&mut self.f, n, dt, corr);
+        let corr2 = add_scaled::<D>(&mut self.f, n, (1.0, dt), corr);
         self.moved += dt * libm::sqrt(corr2);
         if let Some(s) = prm.stabilization {
             let view = view!(self.f, n);
@@ -45,11 +45,10 @@ impl<const D: usize> Solver<'_, D> {
             let out = [&mut v.b[..n], &mut v.r[..n], &mut v.z[..n]];
             let d = s * prm.l0;
             each_vector::<D>(exec, out, |i| {
-                (view.kind[i] == FLUID)
-                    .then(|| stabilization::displacement(i, (d, d), &view, lists))
+                (view.kind[i] == FLUID).then(|| stabilization::displacement(i, d, &view, lists))
             });
             let shift = [&*self.vec.b, &*self.vec.r, &*self.vec.z];
-            let moved2 = add_shift::<D>(&mut self.f, n, 1.0 / dt, shift);
+            let moved2 = add_scaled::<D>(&mut self.f, n, (1.0 / dt, 1.0), shift);
             self.moved += libm::sqrt(moved2);
         }
         let f = &mut self.f;
@@ -78,53 +77,29 @@ impl<const D: usize> Solver<'_, D> {
     }
 }
 
-/// `u += u'`, `r += dt u'` for every fluid particle (eqs. 13-15), `u'` in components
-/// `corr`; returns the largest `|u'|^2`.
-fn add_correction<const D: usize>(f: &mut Fields, n: usize, dt: f64, corr: [&[f64]; 3]) -> f64 {
-    let [cu, cv, cw] = corr;
+/// `u += a c`, `r += b c` for every fluid particle, `c` in components `c`; returns the
+/// largest `|c|^2`. The correction (eqs. 13-15) is `(a, b) = (1, dt)` with `c = u'`; the
+/// stabilisation's shift is `(1 / dt, 1)` with `c` the displacement. A factor of 1 is
+/// exact, so both keep the bits of adding `c` itself.
+fn add_scaled<const D: usize>(f: &mut Fields, n: usize, (a, b): (f64, f64), c: [&[f64]; 3]) -> f64 {
+    let [cx, cy, cz] = c;
     let mut most: f64 = 0.0;
     for i in 0..n {
         if f.kind[i] != FLUID {
             continue;
         }
-        f.u[i] += cu[i];
-        f.v[i] += cv[i];
-        f.x[i] += dt * cu[i];
-        f.y[i] += dt * cv[i];
-        let mut c2 = cu[i] * cu[i] + cv[i] * cv[i];
+        f.u[i] += a * cx[i];
+        f.v[i] += a * cy[i];
+        f.x[i] += b * cx[i];
+        f.y[i] += b * cy[i];
+        let mut c2 = cx[i] * cx[i] + cy[i] * cy[i];
         if D == 3 {
-            f.w[i] += cw[i];
-            f.z[i] += dt * cw[i];
-            c2 += cw[i] * cw[i];
+            f.w[i] += a * cz[i];
+            f.z[i] += b * cz[i];
+            c2 += cz[i] * cz[i];
         }
         if c2 > most {
             most = c2;
-        }
-    }
-    most
-}
-
-/// `r += s`, `u += s / dt` for every fluid particle, `s` in components `shift`; returns
-/// the largest `|s|^2`.
-fn add_shift<const D: usize>(f: &mut Fields, n: usize, kick: f64, shift: [&[f64]; 3]) -> f64 {
-    let [sx, sy, sz] = shift;
-    let mut most: f64 = 0.0;
-    for i in 0..n {
-        if f.kind[i] != FLUID {
-            continue;
-        }
-        f.x[i] += sx[i];
-        f.y[i] += sy[i];
-        f.u[i] += sx[i] * kick;
-        f.v[i] += sy[i] * kick;
-        let mut s2 = sx[i] * sx[i] + sy[i] * sy[i];
-        if D == 3 {
-            f.z[i] += sz[i];
-            f.w[i] += sz[i] * kick;
-            s2 += sz[i] * sz[i];
-        }
-        if s2 > most {
-            most = s2;
         }
     }
     most

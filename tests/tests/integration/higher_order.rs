@@ -7,6 +7,7 @@
 
 use mps_nostd::boundary::mirror::Walls;
 use mps_nostd::geometry;
+use mps_nostd::models::divergence;
 use mps_nostd::models::gradient::{self, GradientModel};
 use mps_nostd::models::number_density;
 use mps_nostd::particles::{Points, View};
@@ -529,4 +530,86 @@ fn extrapolated_wall_pressure_is_hydrostatic_and_never_pulls() {
             "checked {floor} floor and {side} side particles"
         );
     })
+}
+
+/// The divergence with fluid-solid pairs along the wall normal
+/// ([`divergence::at_with`], `model.wall_divergence_normal`): a wall sliding along its
+/// own face moves no volume. A disordered block of fluid in a smooth flow over three
+/// rows of wall particles; for every fluid particle that sees the wall, the divergence
+/// with the normal (0, 1) is the same whether the wall rests or slides along x at
+/// 1.7 m/s, and the plain divergence is not, at half of them at least.
+#[test]
+fn the_wall_normal_divergence_ignores_a_wall_sliding_along_its_face() {
+    let side = M as f64 * L0;
+    let mut p = Params::water(L0, 1e-4, [-side, -side], [2.0 * side, 2.0 * side]);
+    p.gravity = [0.0, 0.0];
+    let cap = Capacity::for_particles(M * M + 3 * (M + 6), &p);
+    let (mut fa, mut ua) = (vec![0.0; cap.f64_words()], vec![0; cap.u32_words()]);
+    let mut s = Solver::<2>::new(p, cap, &mut fa, &mut ua).unwrap();
+    let mut k = 0;
+    geometry::fluid_block(0.0, 0.0, side, side, L0, &mut |kind, x, y| {
+        k += 1;
+        s.add(
+            kind,
+            x + 0.2 * L0 * wobble(k, 1),
+            y + 0.2 * L0 * wobble(k, 2),
+        )
+    })
+    .unwrap();
+    for row in 1..=3 {
+        for c in 0..M + 6 {
+            let x = (c as f64 - 3.0 + 0.5) * L0;
+            s.add(Kind::Wall, x, -(row as f64 - 0.5) * L0).unwrap();
+        }
+    }
+    s.prepare().unwrap();
+    let n = s.len();
+    let (u, v): (Vec<f64>, Vec<f64>) = (0..n)
+        .map(|i| match s.kind(i) {
+            Kind::Fluid => swirl(s.x()[i], s.y()[i]),
+            _ => (0.0, 0.0),
+        })
+        .unzip();
+    let sliding: Vec<f64> = (0..n)
+        .map(|i| if s.kind(i) == Kind::Fluid { u[i] } else { 1.7 })
+        .collect();
+    let k = s.large_kernel();
+    let lists = s.neighbour_lists();
+    let normal = Some([0.0, 1.0, 0.0]);
+    let (at_rest, slides) = (
+        View {
+            u: &u,
+            v: &v,
+            ..s.view()
+        },
+        View {
+            u: &sliding,
+            v: &v,
+            ..s.view()
+        },
+    );
+    let (mut near, mut seen) = (0, 0);
+    for i in (0..n).filter(|&i| s.kind(i) == Kind::Fluid && s.y()[i] < k.re) {
+        near += 1;
+        let (a, b) = (
+            divergence::at_with(i, k, normal, &at_rest, lists),
+            divergence::at_with(i, k, normal, &slides, lists),
+        );
+        assert!(
+            (a - b).abs() <= 1e-9 * a.abs().max(1.0),
+            "particle {i}: {a} vs {b}"
+        );
+        let (a, b) = (
+            divergence::at(i, k, &at_rest, lists),
+            divergence::at(i, k, &slides, lists),
+        );
+        if (a - b).abs() > 1e-3 {
+            seen += 1;
+        }
+    }
+    assert!(near >= 2 * M, "{near} fluid particles near the wall");
+    assert!(
+        2 * seen >= near,
+        "the plain divergence sees the slide at only {seen} of {near}"
+    );
 }
