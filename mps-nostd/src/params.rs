@@ -56,6 +56,9 @@ pub struct Params {
     pub density_interior: bool,
     /// Fluid-solid pairs of the divergence along the wall normal.
     pub wall_divergence_normal: bool,
+    /// The PPE's Laplacian is the higher-order one of Khayyer & Gotoh (2010) instead of
+    /// eq. (9) ([`crate::pressure::laplacian`]).
+    pub higher_order_laplacian: bool,
     /// Time step.
     pub dt: f64,
     /// Largest Courant number `dt |u|max / l0` allowed at the start of a step.
@@ -156,6 +159,7 @@ impl Params {
             stabilization: None,
             density_interior: false,
             wall_divergence_normal: false,
+            higher_order_laplacian: false,
             dt,
             courant_max: 0.2,
             adaptive_dt: false,

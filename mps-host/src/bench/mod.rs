@@ -161,6 +161,11 @@ pub const SCHEMES: &[(&str, SchemeChange)] = &[
             m.density_interior = true;
         },
     ),
+    ("mixed + GC + higher-order Laplacian", |m| {
+        m.source = Source::Mixed;
+        m.gradient_correction = true;
+        m.higher_order_laplacian = true;
+    }),
     ("mixed + plain gradient + GC + scan + DS 0.95", |m| {
         m.source = Source::Mixed;
         m.gradient = Gradient::Plain;
@@ -198,6 +203,7 @@ pub fn plain_scheme(m: &mut ModelSpec) {
     m.gc_surface = false;
     m.density_interior = false;
     m.wall_divergence_normal = false;
+    m.higher_order_laplacian = false;
     m.stabilization = None;
     m.wall_pressure = WallPressureSpec::Solved;
     m.smagorinsky = None;

@@ -242,6 +242,9 @@ impl Case {
         if m.wall_divergence_normal {
             parts.push("wall-normal divergence".into());
         }
+        if m.higher_order_laplacian {
+            parts.push("higher-order Laplacian".into());
+        }
         if let Some(d) = m.stabilization {
             parts.push(format!("DS {d} l0"));
         }

@@ -229,6 +229,9 @@ pub struct ModelSpec {
     /// With the mixed source: the fluid-solid pairs of the divergence of `u*` along the
     /// wall normal only ([`mps_nostd::models::divergence::at_with`]).
     pub wall_divergence_normal: bool,
+    /// The PPE's Laplacian is the higher-order one of Khayyer & Gotoh (2010)
+    /// ([`mps_nostd::pressure::laplacian`]) instead of eq. (9).
+    pub higher_order_laplacian: bool,
     /// Gradient model.
     pub gradient: Gradient,
     /// Wall condition of the viscous term.
@@ -291,6 +294,7 @@ impl Default for ModelSpec {
             stabilization: p.stabilization,
             density_interior: p.density_interior,
             wall_divergence_normal: p.wall_divergence_normal,
+            higher_order_laplacian: p.higher_order_laplacian,
             gradient: p.gradient.into(),
             wall: p.wall.into(),
             smagorinsky: p.smagorinsky,

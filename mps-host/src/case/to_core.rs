@@ -131,6 +131,7 @@ impl Case {
         p.stabilization = m.stabilization;
         p.density_interior = m.density_interior;
         p.wall_divergence_normal = m.wall_divergence_normal;
+        p.higher_order_laplacian = m.higher_order_laplacian;
         p.smagorinsky = m.smagorinsky;
         p.courant_max = self.time.courant_max;
         p.adaptive_dt = self.time.adaptive_dt;

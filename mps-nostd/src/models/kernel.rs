@@ -14,6 +14,19 @@ pub fn weight(r: f64, re: f64) -> f64 {
     }
 }
 
+/// The higher-order Laplacian's weight `re / r^3` for `0 < r < re`, zero otherwise:
+/// the `r^-3` kernel of Khayyer & Gotoh (2010), whose eq. (9)-like sum
+/// `sum_j (phi_j - phi_i) re / r_ij^3` is their higher-order Laplacian up to its constant
+/// ([`KernelConstants::higher_order_coefficient`]).
+#[inline]
+pub fn higher_order_weight(r: f64, re: f64) -> f64 {
+    if r > 0.0 && r < re {
+        re / (r * r * r)
+    } else {
+        0.0
+    }
+}
+
 /// Constants of one kernel radius, computed on the initial square (2D) or cubic (3D)
 /// lattice.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -29,15 +42,19 @@ pub struct KernelConstants {
     /// Number of lattice neighbours strictly within `re` (`N0`; 12 at 2.1 l0 in 2D, 32
     /// in 3D).
     pub count0: u32,
+    /// `sum_j w_h(r_j) r_j^2` over the same lattice, with the higher-order weight
+    /// [`higher_order_weight`] (m^2 / m^2 = `sum_j re / r_j`).
+    pub higher_order_r2: f64,
 }
 
-/// The kernel weight and `w r^2` of the lattice offset `(i, j, k) l0`, with whether it
-/// lies strictly within `re`.
-fn lattice_term(ijk: [i64; 3], re: f64, l0: f64) -> (f64, f64, bool) {
+/// The kernel weight, `w r^2` and `w_h r^2` of the lattice offset `(i, j, k) l0`, with
+/// whether it lies strictly within `re`.
+fn lattice_term(ijk: [i64; 3], re: f64, l0: f64) -> (f64, f64, f64, bool) {
     let d = ijk.map(|c| c as f64 * l0);
     let r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-    let w = weight(libm::sqrt(r2), re);
-    (w, w * r2, r2 < re * re)
+    let r = libm::sqrt(r2);
+    let w = weight(r, re);
+    (w, w * r2, higher_order_weight(r, re) * r2, r2 < re * re)
 }
 
 impl KernelConstants {
@@ -53,14 +70,16 @@ impl KernelConstants {
         let mut n0 = 0.0;
         let mut wr2 = 0.0;
         let mut count0 = 0;
+        let mut higher_r2 = 0.0;
         for k in -depth..=depth {
             for i in -reach..=reach {
                 for j in -reach..=reach {
                     if i == 0 && j == 0 && k == 0 {
                         continue;
                     }
-                    let (w, w_r2, inside) = lattice_term([i, j, k], re, l0);
+                    let (w, w_r2, wh_r2, inside) = lattice_term([i, j, k], re, l0);
                     count0 += u32::from(inside);
+                    higher_r2 += wh_r2;
                     n0 += w;
                     wr2 += w_r2;
                 }
@@ -73,6 +92,7 @@ impl KernelConstants {
             n0,
             lambda,
             count0,
+            higher_order_r2: higher_r2,
         }
     }
 
@@ -80,6 +100,21 @@ impl KernelConstants {
     /// place of `n_i` so that the PPE matrix is symmetric.
     pub fn laplacian_coefficient(&self) -> f64 {
         2.0 * self.dimension / (self.lambda * self.n0)
+    }
+
+    /// Coefficient `2d / sum_j w_h r_j^2` of the higher-order Laplacian
+    /// `<lap phi>_i = c sum_j (phi_j - phi_i) w_h(r_ij)` (weight [`higher_order_weight`]):
+    /// exact for a quadratic field on the lattice, as eq. (9) with `lambda` is. Khayyer &
+    /// Gotoh (2010) write the 2D form as `(1 / n0) sum_j phi_ij 3 re / r_ij^3`, whose
+    /// constant reads the Laplacian of `r^2` as 6 instead of 4 in the continuum limit
+    /// (1.68x on the lattice at 4 l0); their 3D form `2 re / r^3` is consistent. This
+    /// coefficient makes both consistent on the lattice.
+    pub fn higher_order_coefficient(&self) -> f64 {
+        if self.higher_order_r2 > 0.0 {
+            2.0 * self.dimension / self.higher_order_r2
+        } else {
+            0.0
+        }
     }
 
     /// Coefficient `d / n0` of the gradient model, eq. (4).

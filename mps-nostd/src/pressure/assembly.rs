@@ -18,10 +18,10 @@
 
 use crate::boundary::mirror::{for_each_source, Walls};
 use crate::error::{Error, Resource, StateError};
-use crate::models::kernel::{weight, KernelConstants};
 use crate::neighbours::NeighbourLists;
 use crate::particles::flags::{TOUCHES, UNKNOWN};
 use crate::particles::{dot, offset, Points, View, DUMMY, RETIRED, WALL};
+use crate::pressure::laplacian::PpeLaplacian;
 use crate::pressure::walls::WallSide;
 
 /// The number-density part of the source of eq. (12):
@@ -61,7 +61,7 @@ const SOLID: u32 = u32::MAX - 1;
 /// `pos` of a retired particle.
 const GONE: u32 = u32::MAX;
 
-/// Fills `out` with the PPE of the unknowns (the Laplacian of radius `k.re`, the
+/// Fills `out` with the PPE of the unknowns (the Laplacian `k` of radius `k.re`, the
 /// density source `src` of particle `i = unknowns[k]` in `b_k`), visiting each pair of
 /// unknowns once: the weight of pair `(i, j)` is computed in the row of the
 /// lower-numbered one and added to both diagonals. `touched[k]` is set to 1 when
@@ -77,7 +77,7 @@ const GONE: u32 = u32::MAX;
 /// dummies are left out and wall particles are unknowns or `P = 0` like fluid ones.
 #[allow(clippy::too_many_arguments)]
 pub fn assemble_upper<const D: usize>(
-    k: &KernelConstants,
+    k: &PpeLaplacian,
     src: &DensitySource,
     neumann: Option<Neumann>,
     pts: &Points<D>,
@@ -95,7 +95,6 @@ pub fn assemble_upper<const D: usize>(
         interior_only,
     } = *src;
     let near2 = interior_only.map_or(-1.0, |r| r * r);
-    let c = k.laplacian_coefficient();
     let beyond = k.re * k.re * (1.0 + 1e-9);
     let m = unknowns.len();
     let solid = |kj: u32| kj == DUMMY || (kj == WALL && neumann.is_some());
@@ -129,7 +128,7 @@ pub fn assemble_upper<const D: usize>(
             }
             if pj == SOLID {
                 if let (Some(nw), Some(side)) = (neumann, side) {
-                    wall_rhs += nw.term(c, k.re, &side, i, j, x[j] - x[i], y[j] - y[i]);
+                    wall_rhs += nw.term(k, &side, i, j, x[j] - x[i], y[j] - y[i]);
                 }
                 continue;
             }
@@ -143,13 +142,13 @@ pub fn assemble_upper<const D: usize>(
             if r2 > beyond {
                 continue;
             }
-            let w = weight(libm::sqrt(r2), k.re);
-            if w == 0.0 {
+            let cw = k.at(libm::sqrt(r2));
+            if cw == 0.0 {
                 continue;
             }
             if !unknown {
                 // A free-surface neighbour: P_j = 0 moves to the diagonal only.
-                diag += c * w;
+                diag += cw;
                 touches = true;
                 near_surface |= r2 < near2;
                 continue;
@@ -164,10 +163,10 @@ pub fn assemble_upper<const D: usize>(
                     });
                 }
                 out.col[e] = pj as u32;
-                out.val[e] = -c * w;
+                out.val[e] = -cw;
                 e += 1;
-                diag += c * w;
-                out.diag[pj] += c * w;
+                diag += cw;
+                out.diag[pj] += cw;
             }
         }
         out.diag[q] += diag;
@@ -223,15 +222,14 @@ impl Neumann<'_> {
 
     /// `c w(r)` times the pressure jump to wall particle `j` at offset `(dx, dy)` from
     /// `i` (0 beyond the radius).
-    #[allow(clippy::too_many_arguments)]
     #[inline]
-    fn term(&self, c: f64, re: f64, side: &WallSide, i: usize, j: usize, dx: f64, dy: f64) -> f64 {
+    fn term(&self, k: &PpeLaplacian, side: &WallSide, i: usize, j: usize, dx: f64, dy: f64) -> f64 {
         let r2 = dx * dx + dy * dy;
-        if r2 >= re * re {
+        if r2 >= k.re * k.re {
             return 0.0;
         }
         let du = [self.u[i] - self.u[j], self.v[i] - self.v[j]];
-        c * weight(libm::sqrt(r2), re) * side.jump(du, dx, dy)
+        k.at(libm::sqrt(r2)) * side.jump(du, dx, dy)
     }
 }
 
@@ -246,7 +244,7 @@ impl Neumann<'_> {
 /// exists. A particle's own ghost changes only `b_i` (a Neumann wall). `pos` maps
 /// particles to unknowns (as `assemble_upper` left it). Nothing without walls.
 pub fn add_mirror_ghosts<const D: usize>(
-    k: &KernelConstants,
+    k: &PpeLaplacian,
     walls: &Walls,
     view: &View<D>,
     lists: &NeighbourLists,
@@ -258,7 +256,6 @@ pub fn add_mirror_ghosts<const D: usize>(
         return Ok(());
     }
     let (pts, flags) = (view.points(), view.flags);
-    let c = k.laplacian_coefficient();
     let mut missing = false;
     for (q, &i) in unknowns.iter().enumerate() {
         let i = i as usize;
@@ -274,12 +271,12 @@ pub fn add_mirror_ghosts<const D: usize>(
             let mut off = 0.0;
             walls.for_each_image::<D>(common, &xj, &[0.0; 3], |g, _| {
                 let d = offset::<D>(&g, &xi);
-                let wt = weight(libm::sqrt(dot::<D>(&d, &d)), k.re);
-                if wt == 0.0 {
+                let cw = k.at(libm::sqrt(dot::<D>(&d, &d)));
+                if cw == 0.0 {
                     return;
                 }
-                rhs += c * wt * walls.hydrostatic(&g, &xj);
-                off += c * wt;
+                rhs += cw * walls.hydrostatic(&g, &xj);
+                off += cw;
             });
             // Own ghost (slot None): A_ii += c w and the column of i -= c w cancel.
             if slot.is_some() && off != 0.0 {

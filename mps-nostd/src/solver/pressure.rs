@@ -12,6 +12,7 @@ use crate::models::number_density;
 use crate::parallel::{each_particle, each_particle2, Executor};
 use crate::particles::flags::{SURFACE, UNKNOWN};
 use crate::pressure::assembly::{self, Assembled, DensitySource, Neumann};
+use crate::pressure::laplacian::PpeLaplacian;
 use crate::pressure::source::{self, PpeSource, StartOfStep};
 use crate::pressure::walls::{self, WallPressure};
 use crate::pressure::{pinning, surface};
@@ -176,10 +177,11 @@ impl<const D: usize> Solver<'_, D> {
         });
         let touched = &mut ppe.queue[..m];
         let (large, lists) = (&self.large, &self.lists);
+        let lap = PpeLaplacian::new(large, prm.higher_order_laplacian);
         let mut assembled = Ok(0);
         let mut assemble = || {
             assembled = assembly::assemble_upper(
-                large, &src, neumann, &pts, touched, lists, unknowns, ppe.label, &mut sys,
+                &lap, &src, neumann, &pts, touched, lists, unknowns, ppe.label, &mut sys,
             );
         };
         let view = view!(self.f, n);
@@ -212,7 +214,7 @@ impl<const D: usize> Solver<'_, D> {
             prm.source
                 .add_velocity_part(rho, dt, large, walls, &view, lists, unknowns, start, terms);
         }
-        assembly::add_mirror_ghosts(large, walls, &view, lists, unknowns, ppe.label, &mut sys)?;
+        assembly::add_mirror_ghosts(&lap, walls, &view, lists, unknowns, ppe.label, &mut sys)?;
         let f = &mut self.f;
         assembly::mark_touches(unknowns, &ppe.queue[..m], f.flags);
         stats.pinned = pinning::pin_isolated_groups(

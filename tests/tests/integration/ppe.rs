@@ -176,7 +176,7 @@ impl DamBreakPpe {
             };
             let mut touched = vec![0u32; m];
             let stored = assembly::assemble_upper(
-                &large,
+                &mps_nostd::pressure::laplacian::PpeLaplacian::new(&large, false),
                 &src,
                 None,
                 pts,

@@ -34,6 +34,7 @@ impl Params {
             stabilization,
             density_interior,
             wall_divergence_normal,
+            higher_order_laplacian,
             dt,
             courant_max,
             adaptive_dt,
@@ -137,6 +138,9 @@ impl Params {
         }
         if wall_divergence_normal {
             h.word(15);
+        }
+        if higher_order_laplacian {
+            h.word(16);
         }
         if let Some(s) = stabilization {
             h.word(13);
