@@ -6,7 +6,7 @@
 //! | 0 | done |
 //! | 1 | any other failure (a bug: please report it) |
 //! | 2 | bad input: command line, case file, `.prof` file, a folder that is not a run's, a comparison that does not apply to the run |
-//! | 3 | the run failed: unstable, fluid escaped, no fluid left (its output so far is kept) |
+//! | 3 | the run failed: unstable, fluid escaped, less than half of the fluid in the tank (its output so far is kept) |
 //! | 4 | I/O trouble: a file that could not be read or written (disk full, permissions, a folder another run holds) |
 //!
 //! clap's own usage errors exit with 2 as well.

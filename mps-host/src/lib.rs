@@ -15,6 +15,7 @@
 //! | [`exit`] | the exit codes, one per kind of trouble |
 
 pub mod bench;
+pub mod bounded;
 pub mod case;
 pub mod cli;
 pub mod exit;

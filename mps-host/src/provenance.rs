@@ -61,7 +61,7 @@ impl Build {
 }
 
 /// One input file of a run and its hash.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Input {
     /// What it was to the run: `case`, `initial`, `polygon`, `checkpoint`.
     pub role: String,
@@ -84,11 +84,29 @@ impl Input {
         }
     }
 
-    /// The input file at `path`, read and hashed.
+    /// The input file at `path`, hashed as it is read (in blocks: the file is never held
+    /// whole); only a regular file is read ([`crate::bounded::open`]).
     pub fn of_file(role: &str, path: &Path) -> anyhow::Result<Self> {
-        let bytes = std::fs::read(path)
-            .map_err(|e| anyhow::anyhow!("reading {} to hash it: {e}", path.display()))?;
-        Ok(Self::of_bytes(role, &path.to_string_lossy(), &bytes))
+        use std::io::Read;
+        let what = format!("the {role} input");
+        let mut f = crate::bounded::open(path, crate::bounded::CHECKPOINT, &what)?;
+        let (mut h, mut n, mut block) = (Sha256::new(), 0u64, vec![0u8; 1 << 16]);
+        loop {
+            let k = f
+                .read(&mut block)
+                .map_err(|e| anyhow::anyhow!("reading {} to hash it: {e}", path.display()))?;
+            if k == 0 {
+                break;
+            }
+            h.update(&block[..k]);
+            n += k as u64;
+        }
+        Ok(Input {
+            role: role.into(),
+            path: path.to_string_lossy().into_owned(),
+            bytes: n,
+            sha256: hex(&h.finalize()),
+        })
     }
 }
 
@@ -129,10 +147,11 @@ pub fn case_files(case: &crate::case::Case) -> anyhow::Result<Vec<Input>> {
 
 /// SHA-256 of `bytes` as lower-case hex.
 pub fn sha256_hex(bytes: &[u8]) -> String {
-    Sha256::digest(bytes)
-        .iter()
-        .map(|b| format!("{b:02x}"))
-        .collect()
+    hex(&Sha256::digest(bytes))
+}
+
+fn hex(digest: &[u8]) -> String {
+    digest.iter().map(|b| format!("{b:02x}")).collect()
 }
 
 /// What a session of a run was started with (`summary.json`).

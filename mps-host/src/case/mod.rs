@@ -135,8 +135,7 @@ impl Case {
     pub fn load_at(spec: &str, sets: &[String], l0: Option<f64>) -> Result<Self> {
         let path = Path::new(spec);
         if path.is_file() {
-            let text = std::fs::read_to_string(path)
-                .with_context(|| format!("reading {}", path.display()))?;
+            let text = crate::bounded::text(path, crate::bounded::TEXT, "case file")?;
             let base = path.parent().unwrap_or(Path::new("."));
             let mut case = Case::from_toml_in(&text, sets, base, l0)
                 .with_context(|| format!("in case file {}", path.display()))?;

@@ -65,8 +65,8 @@ impl PolygonSpec {
         let path = std::path::absolute(base.join(&file))
             .with_context(|| format!("resolving `{key}.file` = {file}"))?;
         let read = || -> Result<Vec<[f64; 2]>> {
-            let mut text = std::fs::read_to_string(&path)
-                .with_context(|| format!("reading {}", path.display()))?;
+            let mut text =
+                crate::bounded::text(&path, crate::bounded::TEXT, &format!("`{key}.file`"))?;
             // A hand-written file may end without a newline: its last vertex counts.
             if !text.ends_with('\n') {
                 text.push('\n');

@@ -20,6 +20,31 @@ use std::path::{Path, PathBuf};
 
 /// Most triangles a surface may have.
 pub const MAX_TRIANGLES: usize = 1_000_000;
+/// The largest STL file read: [`MAX_TRIANGLES`] facets of 512 bytes of ASCII.
+pub const MAX_STL_BYTES: u64 = 84 + 512 * MAX_TRIANGLES as u64;
+
+/// Checks that `bytes`, not ASCII, are a binary STL: an 80-byte header, the facet count
+/// `N` (at most [`MAX_TRIANGLES`]) and exactly `N` facets of 50 bytes.
+fn binary_size(bytes: &[u8]) -> Result<()> {
+    let Some(count) = bytes.get(80..84) else {
+        bail!(
+            "{} bytes: neither an ASCII STL (`solid ...`) nor a binary one (at least 84 bytes)",
+            bytes.len()
+        );
+    };
+    let n = u32::from_le_bytes(count.try_into().expect("4 bytes")) as u64;
+    if n > MAX_TRIANGLES as u64 {
+        bail!("a binary STL of {n} facets; a surface has at most {MAX_TRIANGLES}");
+    }
+    if bytes.len() as u64 != 84 + 50 * n {
+        bail!(
+            "a binary STL whose header counts {n} facets ({} bytes) holds {} bytes",
+            84 + 50 * n,
+            bytes.len()
+        );
+    }
+    Ok(())
+}
 
 /// A triangle's corners (m).
 pub type Triangle = [Vec3; 3];
@@ -54,15 +79,29 @@ impl SurfaceSpec {
         let path = std::path::absolute(base.join(&self.file))
             .with_context(|| format!("resolving `{key}.file` = {}", self.file))?;
         let what = || format!("`{key}.file` = {}", self.file);
-        let mut f = std::fs::File::open(&path)
-            .with_context(|| format!("{}: reading {}", what(), path.display()))?;
-        let mesh = stl_io::read_stl(&mut f)
+        let bytes = crate::bounded::bytes(&path, MAX_STL_BYTES, &what())?;
+        if !bytes.trim_ascii_start().starts_with(b"solid") {
+            binary_size(&bytes).map_err(|e| anyhow!("{}: {e}", what()))?;
+        }
+        let mesh = stl_io::read_stl(&mut std::io::Cursor::new(&bytes))
             .map_err(|e| anyhow!("{}: not a readable STL file: {e}", what()))?;
         if mesh.faces.is_empty() || mesh.faces.len() > MAX_TRIANGLES {
             bail!(
                 "{}: {} facets; a surface needs 4 to {MAX_TRIANGLES}",
                 what(),
                 mesh.faces.len()
+            );
+        }
+        let finite = |v: &usize| (0..3).all(|c| mesh.vertices[*v][c].is_finite());
+        if let Some(k) = mesh
+            .faces
+            .iter()
+            .position(|t| !t.vertices.iter().all(finite))
+        {
+            bail!(
+                "{}: facet {} (counted from 1) has a vertex that is not a finite number",
+                what(),
+                k + 1
             );
         }
         mesh.validate().map_err(|e| {

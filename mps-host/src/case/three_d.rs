@@ -44,6 +44,24 @@ impl Case {
         lattice_count(self.tank_depth(), self.geometry.l0) as f64 * self.geometry.l0
     }
 
+    /// What the tank's lattice makes of `geometry.tank_depth` when the spacing does not
+    /// divide it (the depth the run has), or `None` when it does (and in 2D).
+    pub fn depth_note(&self) -> Option<String> {
+        let (d, l0) = (self.tank_depth(), self.geometry.l0);
+        let filled = self.tank_depth_on_lattice();
+        let off = (filled - d).abs() > 1e-9 * d.max(1.0);
+        (self.is_3d() && off).then(|| {
+            format!(
+                "`geometry.tank_depth` = {} m is {} l0 at l0 = {}: the tank's lattice makes it {} l0 = {} m deep (choose a spacing that divides it for the depth given)",
+                num(d),
+                num(d / l0),
+                num(l0),
+                lattice_count(d, l0),
+                num(filled)
+            )
+        })
+    }
+
     /// The z range `[z, z + depth]` of a column or obstacle with the optional keys
     /// `z` and `depth` (defaults: 0 and the rest of the tank's depth).
     pub fn z_range(&self, z: Option<f64>, depth: Option<f64>) -> [f64; 2] {

@@ -78,7 +78,8 @@ impl Case {
         let f = &self.fluid;
         positive("fluid.density", f.density, 1e6)?;
         within("fluid.viscosity", f.viscosity, 0.0, 1e3)?;
-        within("fluid.gravity", f.gravity, 0.0, 1e3)
+        // The front columns are scaled by sqrt(g H0): a run without gravity has no scale.
+        positive("fluid.gravity", f.gravity, 1e3)
     }
 
     fn validate_model(&self) -> Result<()> {

@@ -123,6 +123,12 @@ pub(super) fn check(a: CheckArgs) -> Result<()> {
             k.restitution
         );
     }
+    if let Some(note) = c.depth_note() {
+        if a.strict {
+            anyhow::bail!("{note} (--strict)");
+        }
+        println!("warning: {note}");
+    }
     let courant = courant_estimate(&c);
     println!(
         "dt = {:e} s, {} steps to t = {} s; Courant estimate at {:.2} m/s ({}): {:.3} (limit {}); diffusion number nu dt/l0^2 = {:.2e}",

@@ -115,6 +115,9 @@ fn check_every(s: f64) -> Result<()> {
 pub(super) fn run(a: RunArgs) -> Result<()> {
     check_every(a.shown.progress_every)?;
     let c = super::load(&a.case, a.l0, &a.sets)?;
+    if let (Some(note), false) = (c.depth_note(), a.shown.quiet) {
+        eprintln!("note: {note}");
+    }
     let out = a.out.unwrap_or_else(|| PathBuf::from("out").join(&c.name));
     let o = run::run(
         &c,

@@ -1,20 +1,24 @@
 //! Checkpoint files of a run: `DIR/checkpoint_NNNNNN.bin` (NNNNNN = step), written
 //! atomically every `time.checkpoint_every` steps, read by `mps resume DIR`.
 //!
-//! A file is self-contained: the case as run (TOML text), the host's loop state (the
-//! next output times, CG statistics, the byte lengths of `front.csv` and `digests.csv`
-//! at the checkpoint, the snapshots written so far) and the core's word stream of
-//! [`mps_nostd::Solver::save_state`]. Everything is little-endian `u64` words:
+//! A file is self-contained: the case as run (TOML text), the input files the run read
+//! with their hashes (a resume checks them and needs none that it does not read), the
+//! host's loop state (the next output times, CG statistics, the byte lengths of
+//! `front.csv` and `digests.csv` at the checkpoint, the snapshots written so far) and
+//! the core's word stream of [`mps_nostd::Solver::save_state`]. Everything is
+//! little-endian `u64` words:
 //!
 //! ```text
 //! MAGIC, VERSION, case text bytes L, ceil(L/8) words of text (zero-padded),
-//! host words (H, then H words, see `HostState`), core words (C, then C words),
-//! FNV-1a checksum of all the words before it
+//! inputs text bytes I, ceil(I/8) words (one line per input: role, bytes, SHA-256,
+//! path, tab-separated), host words (H, then H words, see `HostState`), core words (C,
+//! then C words), FNV-1a checksum of all the words before it
 //! ```
 //!
 //! The two newest checkpoints are kept; `mps resume` takes the newest that reads back
 //! whole (a damaged one is reported and skipped).
 
+use crate::provenance::Input;
 use anyhow::{bail, Context, Result};
 use mps_nostd::digest::Fnv1a;
 use std::path::{Path, PathBuf};
@@ -22,7 +26,7 @@ use std::path::{Path, PathBuf};
 /// First word of a checkpoint file: `"MPSRUN\0\0"` read as little-endian.
 pub const MAGIC: u64 = u64::from_le_bytes(*b"MPSRUN\0\0");
 /// Version of the host part of the file.
-pub const VERSION: u64 = 3;
+pub const VERSION: u64 = 4;
 /// Checkpoints kept in the output folder (older ones are deleted).
 pub const KEEP: usize = 2;
 
@@ -112,6 +116,8 @@ impl HostState {
 pub struct Checkpoint {
     /// The case as run, as TOML.
     pub case_text: String,
+    /// The files the run read besides its case and checkpoints, with their hashes.
+    pub inputs: Vec<Input>,
     /// The host's loop state.
     pub host: HostState,
     /// The core's stream ([`mps_nostd::Solver::save_state`]).
@@ -121,13 +127,14 @@ pub struct Checkpoint {
 impl Checkpoint {
     /// The file's bytes.
     pub fn encode(&self) -> Vec<u8> {
-        let text = self.case_text.as_bytes();
-        let mut w = vec![MAGIC, VERSION, text.len() as u64];
-        for chunk in text.chunks(8) {
-            let mut b = [0u8; 8];
-            b[..chunk.len()].copy_from_slice(chunk);
-            w.push(u64::from_le_bytes(b));
-        }
+        let mut w = vec![MAGIC, VERSION];
+        push_text(&mut w, &self.case_text);
+        let inputs: String = self
+            .inputs
+            .iter()
+            .map(|i| format!("{}\t{}\t{}\t{}\n", i.role, i.bytes, i.sha256, i.path))
+            .collect();
+        push_text(&mut w, &inputs);
         let host = self.host.words();
         w.push(host.len() as u64);
         w.extend(host);
@@ -171,13 +178,20 @@ impl Checkpoint {
             at += n;
             Ok(s)
         };
-        let text_len = take(1)?[0] as usize;
-        let mut text: Vec<u8> = take(text_len.div_ceil(8))?
-            .iter()
-            .flat_map(|x| x.to_le_bytes())
-            .collect();
-        text.truncate(text_len);
-        let case_text = String::from_utf8(text).context("case text is not UTF-8")?;
+        let mut text = |what: &str| -> Result<String> {
+            let len = take(1)?[0] as usize;
+            let mut t: Vec<u8> = take(len.div_ceil(8))?
+                .iter()
+                .flat_map(|x| x.to_le_bytes())
+                .collect();
+            t.truncate(len);
+            String::from_utf8(t).with_context(|| format!("{what} is not UTF-8"))
+        };
+        let case_text = text("case text")?;
+        let inputs = text("inputs text")?
+            .lines()
+            .map(input_of_line)
+            .collect::<Result<_>>()?;
         let nh = take(1)?[0] as usize;
         let host = HostState::from_words(take(nh)?)?;
         let nc = take(1)?[0] as usize;
@@ -187,10 +201,35 @@ impl Checkpoint {
         }
         Ok(Checkpoint {
             case_text,
+            inputs,
             host,
             core,
         })
     }
+}
+
+/// Appends the length of `text` in bytes and its bytes in words, zero-padded.
+fn push_text(w: &mut Vec<u64>, text: &str) {
+    let text = text.as_bytes();
+    w.push(text.len() as u64);
+    for chunk in text.chunks(8) {
+        let mut b = [0u8; 8];
+        b[..chunk.len()].copy_from_slice(chunk);
+        w.push(u64::from_le_bytes(b));
+    }
+}
+
+/// An input of the inputs text: `role, bytes, sha256, path`, tab-separated.
+fn input_of_line(line: &str) -> Result<Input> {
+    let mut f = line.splitn(4, '\t');
+    let mut next = || f.next().context("an input line with fewer than 4 fields");
+    let (role, bytes, sha256, path) = (next()?, next()?, next()?, next()?);
+    Ok(Input {
+        role: role.into(),
+        bytes: bytes.parse().context("an input's byte count")?,
+        sha256: sha256.into(),
+        path: path.into(),
+    })
 }
 
 /// The file name of the checkpoint after `step` steps.
@@ -230,7 +269,7 @@ pub fn write(dir: &Path, step: u64, c: &Checkpoint) -> Result<PathBuf> {
 
 /// Reads `path`.
 pub fn read(path: &Path) -> Result<Checkpoint> {
-    let bytes = std::fs::read(path).with_context(|| format!("reading {}", path.display()))?;
+    let bytes = crate::bounded::bytes(path, crate::bounded::CHECKPOINT, "checkpoint")?;
     Checkpoint::decode(&bytes).with_context(|| format!("in {}", path.display()))
 }
 
@@ -241,6 +280,7 @@ mod tests {
     fn sample() -> Checkpoint {
         Checkpoint {
             case_text: "name = \"x\"\n# odd length: 7\u{e9}".into(),
+            inputs: vec![Input::of_bytes("surface", "/a b/\u{e9}.stl", b"solid x")],
             host: HostState {
                 next_out: 0.1,
                 next_snap: f64::INFINITY,

@@ -21,8 +21,7 @@ pub struct Table {
 impl Table {
     /// Reads the file at `path`.
     pub fn read(path: &Path) -> Result<Self> {
-        let text =
-            std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+        let text = crate::bounded::text(path, crate::bounded::ROWS, "table")?;
         Table::parse(&text, &path.display().to_string())
     }
 

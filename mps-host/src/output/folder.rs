@@ -74,7 +74,9 @@ pub fn claim(dir: &Path) -> Result<Claim> {
     })
 }
 
-/// Whether `name` is a file an mps run, plot or export writes.
+/// Whether `name` is a file an mps run writes and an mps tool would read as the run's
+/// (pictures and `.prof` files, which a user makes too, are not: a new run removes
+/// those only when a manifest lists them).
 pub fn is_output(name: &str) -> bool {
     const FIXED: &[&str] = &[
         "front.csv",
@@ -84,22 +86,23 @@ pub fn is_output(name: &str) -> bool {
         "particles.pvd",
     ];
     FIXED.contains(&name)
-        || name.ends_with(".png")
         || name.ends_with(".mps-tmp")
-        || name.ends_with(".prof")
         || (name.starts_with("particles_") && (name.ends_with(".csv") || name.ends_with(".vtu")))
         || (name.starts_with("checkpoint_") && name.ends_with(".bin"))
 }
 
 /// Readies the claimed folder for a new run: removes the files the last run's manifest
-/// lists, refuses (or with `force` removes) output files no manifest lists, and starts
-/// a fresh manifest for this run. Files that are not mps outputs are left alone.
-pub fn start_new_run(claim: &Claim, force: bool) -> Result<()> {
+/// lists, refuses (or with `force` removes) output files no manifest lists
+/// ([`is_output`]), and starts a fresh manifest for this run. Files that are not mps
+/// outputs are left alone, and so is every file in `inputs` (the run's own inputs,
+/// compared as canonical paths), listed or not.
+pub fn start_new_run(claim: &Claim, force: bool, inputs: &[PathBuf]) -> Result<()> {
     let dir = &claim.dir;
     let manifest = dir.join(MANIFEST);
+    let read = |p: &Path| fs::canonicalize(p).is_ok_and(|c| inputs.contains(&c));
     for name in listed(&manifest)? {
         let p = dir.join(&name);
-        if p.is_file() {
+        if p.is_file() && !read(&p) {
             fs::remove_file(&p).with_context(|| format!("removing {}", p.display()))?;
         }
     }
@@ -107,7 +110,7 @@ pub fn start_new_run(claim: &Claim, force: bool) -> Result<()> {
     for entry in fs::read_dir(dir).with_context(|| format!("reading folder {}", dir.display()))? {
         let entry = entry?;
         let name = entry.file_name().to_string_lossy().into_owned();
-        if entry.file_type()?.is_file() && is_output(&name) {
+        if entry.file_type()?.is_file() && is_output(&name) && !read(&entry.path()) {
             foreign.push(name);
         }
     }
@@ -140,12 +143,11 @@ pub fn start_new_run(claim: &Claim, force: bool) -> Result<()> {
 }
 
 /// The file names a manifest lists (none when it does not exist).
-fn listed(manifest: &Path) -> Result<Vec<String>> {
-    let text = match fs::read_to_string(manifest) {
-        Ok(t) => t,
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(Vec::new()),
-        Err(e) => return Err(e).with_context(|| format!("reading {}", manifest.display())),
-    };
+pub fn listed(manifest: &Path) -> Result<Vec<String>> {
+    if fs::symlink_metadata(manifest).is_err() {
+        return Ok(Vec::new());
+    }
+    let text = crate::bounded::text(manifest, crate::bounded::TEXT, "the folder's manifest")?;
     Ok(text
         .lines()
         .map(str::trim)
@@ -217,26 +219,49 @@ mod tests {
     fn a_new_run_removes_what_the_manifest_lists_and_refuses_unlisted_outputs() {
         let d = scratch("manifest");
         let c = claim(&d).unwrap();
-        start_new_run(&c, false).unwrap();
+        start_new_run(&c, false, &[]).unwrap();
         super::super::files::write_atomic(&d.join("summary.json"), b"{}").unwrap();
         fs::write(d.join("notes.txt"), "mine").unwrap();
-        start_new_run(&c, false).unwrap();
+        start_new_run(&c, false, &[]).unwrap();
         assert!(!d.join("summary.json").exists(), "listed output removed");
         assert!(
             d.join("notes.txt").exists(),
             "a file that is not an output stays"
         );
         fs::write(d.join("front.csv"), "t\n").unwrap(); // not listed
-        let e = start_new_run(&c, false).unwrap_err().to_string();
+        let e = start_new_run(&c, false, &[]).unwrap_err().to_string();
         assert!(e.contains("front.csv") && e.contains("--force"), "{e}");
-        start_new_run(&c, true).unwrap();
+        start_new_run(&c, true, &[]).unwrap();
         assert!(!d.join("front.csv").exists());
         // A manifest naming a path outside the folder is not followed.
         fs::write(d.join(MANIFEST), "../outside.txt\n").unwrap();
         fs::write(d.parent().unwrap().join("outside.txt"), "keep").unwrap();
-        start_new_run(&c, false).unwrap();
+        start_new_run(&c, false, &[]).unwrap();
         assert!(d.parent().unwrap().join("outside.txt").exists());
         fs::remove_file(d.parent().unwrap().join("outside.txt")).unwrap();
+        fs::remove_dir_all(&d).unwrap();
+    }
+
+    #[test]
+    fn a_new_run_keeps_its_inputs_and_the_users_pictures() {
+        let d = scratch("inputs");
+        let c = claim(&d).unwrap();
+        start_new_run(&c, false, &[]).unwrap();
+        let prof = d.join("restart.prof");
+        super::super::files::write_atomic(&prof, b"0 1\n").unwrap(); // listed
+        fs::write(d.join("mine.png"), "picture").unwrap(); // not listed
+        fs::write(d.join("front.csv"), "t\n").unwrap(); // not listed
+        let inputs = [fs::canonicalize(&prof).unwrap()];
+        start_new_run(&c, true, &inputs).unwrap();
+        assert!(prof.exists(), "the run's own input stays");
+        assert!(
+            d.join("mine.png").exists(),
+            "an unlisted picture stays, even with force"
+        );
+        assert!(
+            !d.join("front.csv").exists(),
+            "an unlisted run output goes with force"
+        );
         fs::remove_dir_all(&d).unwrap();
     }
 }

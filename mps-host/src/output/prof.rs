@@ -152,6 +152,13 @@ pub fn parse(text: &str, dialect: Option<Dialect>) -> Result<Prof> {
             second.trim()
         )
     })?;
+    let most = crate::case::validate::MAX_PARTICLES;
+    if count > most {
+        bail!(
+            "line {}: {count} particles; a run takes at most {most}",
+            k + 1
+        );
+    }
     let mut rows: Vec<(usize, i32, [f64; 4])> = Vec::with_capacity(count.min(1 << 24));
     for (k, line) in lines {
         let f: Vec<&str> = line.split_whitespace().collect();
@@ -172,6 +179,16 @@ pub fn parse(text: &str, dialect: Option<Dialect>) -> Result<Prof> {
                 .with_context(|| format!("line {}: `{}` is not a number", k + 1, f[c]))?;
             if !slot.is_finite() {
                 bail!("line {}: value {} is not finite", k + 1, f[c]);
+            }
+        }
+        for (c, name) in [(3, "z"), (6, "w")] {
+            let zero = f[c].parse::<f64>().is_ok_and(|z| z == 0.0);
+            if !zero {
+                bail!(
+                    "line {}: {name} = `{}`: the particles of a 2D run lie in z = 0 and move in x-y",
+                    k + 1,
+                    f[c]
+                );
             }
         }
         rows.push((k + 1, code, v));
@@ -215,8 +232,7 @@ pub fn parse(text: &str, dialect: Option<Dialect>) -> Result<Prof> {
 
 /// Reads a `.prof` file (numbering recognised, see the module docs).
 pub fn read(path: &Path) -> Result<Prof> {
-    let text =
-        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    let text = crate::bounded::text(path, crate::bounded::PARTICLES, "particle file")?;
     parse(&text, None).with_context(|| format!("in {}", path.display()))
 }
 
@@ -288,5 +304,15 @@ mod tests {
         assert!(parse("0\n2\n-1 0 0 0 0 0 0\n1 0 0 0 0 0 0\n", None).is_err());
         assert!(parse("x\n0\n", None).is_err());
         assert!(parse("0\n-3\n", None).is_err());
+        let e = parse("0\n1\n0 0 0 0.5 0 0 0\n", None)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("line 3") && e.contains("z = `0.5`"), "{e}");
+        let e = parse("0\n1\n0 0 0 0 0 0 1e-3\n", None)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("w = `1e-3`"), "{e}");
+        let e = parse("0\n4000001\n", None).unwrap_err().to_string();
+        assert!(e.contains("line 2") && e.contains("at most 4000000"), "{e}");
     }
 }

@@ -2,7 +2,7 @@
 //! ParaView `.vtu`), read back by `mps plot` and `mps export-prof`.
 
 use super::csv::Table;
-use anyhow::{Context, Result};
+use anyhow::Result;
 use mps_nostd::{Kind, Solver};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -181,8 +181,7 @@ impl Snapshot {
 
     /// Reads a snapshot CSV.
     pub fn read_csv(path: &Path) -> Result<Self> {
-        let text =
-            std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+        let text = crate::bounded::text(path, crate::bounded::PARTICLES, "snapshot")?;
         Snapshot::parse_csv(&text, &path.display().to_string())
     }
 }

@@ -189,7 +189,7 @@ pub fn snapshot_time(path: &Path) -> Option<f64> {
     let dir = path.parent().unwrap_or(Path::new("."));
     let step = snapshot_step(path)?;
     let vtu_name = format!("particles_{step:06}.vtu");
-    if let Ok(text) = std::fs::read_to_string(dir.join(PVD_NAME)) {
+    if let Ok(text) = crate::bounded::text(&dir.join(PVD_NAME), crate::bounded::TEXT, PVD_NAME) {
         for line in text.lines() {
             if line.contains(&format!("file=\"{vtu_name}\"")) {
                 let t = line.split("timestep=\"").nth(1)?.split('"').next()?;
@@ -199,7 +199,8 @@ pub fn snapshot_time(path: &Path) -> Option<f64> {
             }
         }
     }
-    let text = std::fs::read_to_string(dir.join("summary.json")).ok()?;
+    let text =
+        crate::bounded::text(&dir.join("summary.json"), crate::bounded::TEXT, "summary").ok()?;
     let json: serde_json::Value = serde_json::from_str(&text).ok()?;
     let dt = json.pointer("/parameters/time/dt")?.as_f64()?;
     Some(step as f64 * dt)

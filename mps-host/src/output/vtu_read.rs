@@ -37,6 +37,12 @@ fn decode(text: &str, compressed: bool) -> Result<Vec<u8>> {
         .get(..b64_len(24))
         .context("array shorter than its header")?;
     let blocks = u64s(&B64.decode(first).context("bad base64")?)[0] as usize;
+    if blocks > text.len() / 8 {
+        bail!(
+            "a header of {blocks} blocks in an array of {} characters",
+            text.len()
+        );
+    }
     let head_len = b64_len(8 * (3 + blocks));
     let head = u64s(
         &B64.decode(
@@ -52,9 +58,17 @@ fn decode(text: &str, compressed: bool) -> Result<Vec<u8>> {
         let z = body
             .get(at..at + size as usize)
             .context("array shorter than its blocks")?;
-        flate2::read::ZlibDecoder::new(z)
+        // A block inflates to at most the header's block size: no zlib bomb.
+        let got = flate2::read::ZlibDecoder::new(z)
+            .take(head[1] + 1)
             .read_to_end(&mut raw)
             .context("bad zlib block")?;
+        if got as u64 > head[1] {
+            bail!(
+                "a zlib block inflates past the header's block size of {} bytes",
+                head[1]
+            );
+        }
         at += size as usize;
     }
     Ok(raw)
@@ -68,8 +82,7 @@ fn f64s(raw: &[u8]) -> Vec<f64> {
 
 /// The snapshot in the `.vtu` file at `path`.
 pub fn read_vtu(path: &Path) -> Result<Snapshot> {
-    let text =
-        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    let text = crate::bounded::text(path, crate::bounded::PARTICLES, "snapshot")?;
     parse(&text).with_context(|| format!("reading {}", path.display()))
 }
 

@@ -19,7 +19,7 @@ use crate::measure::monitor::{Monitor, Samples};
 use crate::output::files::RowFile;
 use crate::output::{checkpoint, folder};
 use crate::provenance::{self, Input, Provenance};
-use anyhow::{Context, Result};
+use anyhow::{bail, Context, Result};
 use mps_nostd::{Capacity, Solver};
 use session::{Session, Setup};
 use std::path::{Path, PathBuf};
@@ -103,16 +103,21 @@ fn run_in<const D: usize>(case: Case, opts: &RunOptions, arenas: &mut Arenas) ->
         Some(dir) => Some(folder::claim(dir).map_err(|e| tag(Exit::Io, e))?),
         None => None,
     };
+    // The inputs are hashed before the folder is cleaned, and none of them is removed.
+    let mut inputs = opts.inputs.clone();
+    inputs.extend(provenance::case_files(&case)?);
     let (front_file, digests) = match &claim {
         Some(c) => {
-            folder::start_new_run(c, opts.force).map_err(|e| tag(Exit::Io, e))?;
+            let read: Vec<_> = inputs
+                .iter()
+                .filter_map(|i| std::fs::canonicalize(&i.path).ok())
+                .collect();
+            folder::start_new_run(c, opts.force, &read).map_err(|e| tag(Exit::Io, e))?;
             write_case(&c.dir, &case)?;
             open_outputs(&c.dir, opts.digest_every, &s)?
         }
         None => (None, None),
     };
-    let mut inputs = opts.inputs.clone();
-    inputs.extend(provenance::case_files(&case)?);
     let setup = Setup {
         provenance: Provenance::now(inputs),
         threads: threads::Threads::for_run(opts.threads, s.len())?,
@@ -225,9 +230,8 @@ pub fn resume(dir: &Path, opts: &ResumeOptions) -> Result<Outcome> {
             anyhow::anyhow!("{} is not a folder", dir.display()),
         ));
     }
-    let _claim = folder::claim(dir).map_err(|e| tag(Exit::Io, e))?;
-    let list = checkpoint::list(dir)?;
-    if list.is_empty() {
+    // A folder without checkpoints is not claimed: no lock file is left in it.
+    if checkpoint::list(dir)?.is_empty() {
         return Err(tag(
             Exit::BadInput,
             anyhow::anyhow!(
@@ -236,6 +240,8 @@ pub fn resume(dir: &Path, opts: &ResumeOptions) -> Result<Outcome> {
         ),
         ));
     }
+    let _claim = folder::claim(dir).map_err(|e| tag(Exit::Io, e))?;
+    let list = checkpoint::list(dir)?;
     let mut refused = Vec::new();
     for (step, path) in &list {
         let ck = match checkpoint::read(path) {
@@ -245,6 +251,11 @@ pub fn resume(dir: &Path, opts: &ResumeOptions) -> Result<Outcome> {
                 continue;
             }
         };
+        if let Err(why) = belongs_to(dir, &ck) {
+            refused.push(format!("{}: {why}", path.display()));
+            continue;
+        }
+        unchanged_inputs(&ck.inputs).map_err(|e| tag(Exit::BadInput, e))?;
         // A checkpoint whose case no longer passes the checks (a newer mps, a forged
         // file) is skipped like a damaged one; an older one may still serve.
         let case = match Case::from_toml(&ck.case_text) {
@@ -285,6 +296,62 @@ pub fn resume(dir: &Path, opts: &ResumeOptions) -> Result<Outcome> {
     ))
 }
 
+/// Whether the checkpoint `ck` is of the run in `dir`: its case is the one that run
+/// wrote into `dir/case.toml` (after its comment lines); else the reason, naming both.
+fn belongs_to(dir: &Path, ck: &checkpoint::Checkpoint) -> Result<(), String> {
+    let p = dir.join("case.toml");
+    let text = crate::bounded::text(&p, crate::bounded::TEXT, "the folder's case")
+        .map_err(|e| format!("{e:#} (a checkpoint resumes only in the folder of its run)"))?;
+    if text.ends_with(&ck.case_text) {
+        return Ok(());
+    }
+    let name = |t: &str| {
+        t.parse::<toml::Table>()
+            .ok()
+            .and_then(|t| t.get("name").and_then(|v| v.as_str()).map(String::from))
+            .unwrap_or_else(|| "?".into())
+    };
+    Err(format!(
+        "a checkpoint of another run: its case (`{}`) is not the one in {} (`{}`), the run of this folder",
+        name(&ck.case_text),
+        p.display(),
+        name(&text)
+    ))
+}
+
+/// Checks the files the run read (`inputs`, from its checkpoint) before it resumes:
+/// one that changed is refused, naming it and both hashes; a surface or polygon file
+/// that is gone is refused (the case reads it again); a `geometry.initial` file may be
+/// gone (the state is in the checkpoint).
+fn unchanged_inputs(inputs: &[Input]) -> Result<()> {
+    for i in inputs.iter().filter(|i| i.role != "case") {
+        let p = Path::new(&i.path);
+        if std::fs::symlink_metadata(p).is_err() {
+            if i.role == "initial" {
+                continue;
+            }
+            bail!(
+                "the run's {} file {} is gone: resuming reads it again (it had {} bytes, SHA-256 {}); put it back",
+                i.role,
+                i.path,
+                i.bytes,
+                i.sha256
+            );
+        }
+        let now = Input::of_file(&i.role, p)?;
+        if now.sha256 != i.sha256 {
+            bail!(
+                "the run's {} file {} changed since the run started (SHA-256 {} then, {} now): a resume would mix two inputs; restore it or start a new run",
+                i.role,
+                i.path,
+                i.sha256,
+                now.sha256
+            );
+        }
+    }
+    Ok(())
+}
+
 /// Resumes the run in `dir` from the checkpoint `ck` (step `step`, read from `path`) in
 /// `D` dimensions; `Err` with the reason when the core refuses its state (the caller
 /// tries an older checkpoint), else the outcome of the resumed run.
@@ -314,7 +381,7 @@ fn resume_in<const D: usize>(
     }
     Ok((|| {
         let mut inputs = vec![Input::of_file("checkpoint", path)?];
-        inputs.extend(provenance::case_files(&case)?);
+        inputs.extend(ck.inputs.iter().cloned());
         let setup = Setup {
             provenance: Provenance::now(inputs),
             threads: threads::Threads::for_run(opts.threads, s.len())?,

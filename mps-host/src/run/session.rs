@@ -9,6 +9,7 @@ use crate::measure::monitor::Monitor;
 use crate::measure::{census, front, rest};
 use crate::output::checkpoint::{self, Checkpoint, HostState};
 use crate::output::files::{write_atomic, RowFile};
+use crate::output::folder;
 use crate::output::rows::{digest_row, FrontRow};
 use crate::output::snapshot::Snapshot;
 use crate::output::vtk::{self, Collection};
@@ -213,6 +214,10 @@ impl Session {
         s.save_state(&mut |w| core.push(w));
         let c = Checkpoint {
             case_text: self.case_text.clone(),
+            inputs: (self.provenance.inputs.iter())
+                .filter(|i| i.role != "checkpoint")
+                .cloned()
+                .collect(),
             host: HostState {
                 next_out: self.next_out,
                 next_snap: self.next_snap,
@@ -425,14 +430,22 @@ fn rate(num: f64, den: f64) -> f64 {
     }
 }
 
-/// Why a run cannot go on measuring water: every fluid particle retired, or none left in
-/// the tank (a step so long that the fluid left the domain at once).
+/// The least share of the fluid that must stay in the tank for a run to go on: below it
+/// the run no longer models its case (a step so long that the water left at once).
+pub const LEAST_IN_TANK: f64 = 0.5;
+
+/// Why a run cannot go on measuring water: less than [`LEAST_IN_TANK`] of its fluid in
+/// the tank.
 fn no_fluid_left<const D: usize>(s: &Solver<D>, case: &Case) -> Option<String> {
     let c = census::census(s, case.geometry.tank_width, case.tank_depth_on_lattice());
-    (c.in_tank == 0).then(|| {
+    let all = c.in_tank + c.outside_tank + c.retired;
+    ((c.in_tank as f64) < LEAST_IN_TANK * all as f64).then(|| {
         format!(
-            "no fluid left in the tank ({} fluid particles left the domain, {} are outside the tank)",
-            c.retired, c.outside_tank
+            "only {} of {all} fluid particles remain in the tank, less than {:.0} % ({} left the domain, {} are outside the tank)",
+            c.in_tank,
+            100.0 * LEAST_IN_TANK,
+            c.retired,
+            c.outside_tank
         )
     })
 }
@@ -451,12 +464,21 @@ fn note_retired<const D: usize>(s: &Solver<D>, new: usize) {
     );
 }
 
-/// Deletes the snapshots after `step` (the resumed session writes them again) and the
+/// Deletes the snapshots after `step` that the run's manifest lists (the resumed session
+/// writes them again; a file of that name the run did not write stays) and the
 /// temporary files of interrupted atomic writes (`*.mps-tmp`; nothing else).
 fn remove_later_snapshots(dir: &Path, step: u64) -> Result<()> {
+    let ours: std::collections::BTreeSet<String> = folder::listed(&dir.join(folder::MANIFEST))?
+        .into_iter()
+        .collect();
     for entry in fs::read_dir(dir).with_context(|| format!("reading folder {}", dir.display()))? {
         let p = entry?.path();
-        let later = vtk::snapshot_step(&p).is_some_and(|k| k > step)
+        let listed = p
+            .file_name()
+            .and_then(|n| n.to_str())
+            .is_some_and(|n| ours.contains(n));
+        let later = listed
+            && vtk::snapshot_step(&p).is_some_and(|k| k > step)
             && p.extension().is_some_and(|e| e == "csv" || e == "vtu");
         let ours = p
             .file_name()

@@ -59,7 +59,8 @@ pub struct Summary {
 
 /// The case the run in `dir` ran, from its `summary.json`, if it can be read.
 pub fn case_in(dir: &std::path::Path) -> Option<Case> {
-    let text = std::fs::read_to_string(dir.join("summary.json")).ok()?;
+    let text =
+        crate::bounded::text(&dir.join("summary.json"), crate::bounded::TEXT, "summary").ok()?;
     let v: serde_json::Value = serde_json::from_str(&text).ok()?;
     serde_json::from_value(v["parameters"].clone()).ok()
 }

@@ -95,8 +95,12 @@ fn a_run_that_loses_all_its_fluid_fails_and_writes_no_infinity() {
         "--set",
         "time.snapshot_interval=0",
     ]);
-    failed(&o, RUN_FAILED, &["no fluid left in the tank"]);
-    assert!(summary(&out).contains("\"status\": \"failed: no fluid left"));
+    failed(
+        &o,
+        RUN_FAILED,
+        &["only 0 of 1800 fluid particles remain in the tank"],
+    );
+    assert!(summary(&out).contains("\"status\": \"failed: only 0 of"));
     for f in ["front.csv", "summary.json"] {
         let text = std::fs::read_to_string(out.join(f)).unwrap().to_lowercase();
         assert!(
@@ -528,7 +532,7 @@ fn checkpointed_run(name: &str) -> (PathBuf, PathBuf, String) {
 }
 
 #[test]
-fn a_checkpoint_whose_case_no_longer_validates_falls_back_to_the_older_one() {
+fn a_checkpoint_whose_case_is_not_the_folders_falls_back_to_the_older_one() {
     let (dir, out, digest) = checkpointed_run("ck-case");
     let newest = out.join("checkpoint_000600.bin");
     assert!(
@@ -541,7 +545,7 @@ fn a_checkpoint_whose_case_no_longer_validates_falls_back_to_the_older_one() {
     std::fs::write(&newest, ck.encode()).unwrap(); // a valid checksum
     let o = run(&["resume", p(&out)]);
     assert!(o.status.success(), "{}", stderr(&o));
-    assert!(stderr(&o).contains("model.beta"), "{}", stderr(&o));
+    assert!(stderr(&o).contains("another run"), "{}", stderr(&o));
     assert_eq!(super::digest_of(&summary(&out)), digest);
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -3,6 +3,7 @@
 
 mod hostile;
 mod outputs;
+mod runs_own;
 
 use std::path::PathBuf;
 use std::process::Command;

@@ -114,6 +114,59 @@ fn with_surface(dir: &Path, case: &Case, file: &str) -> Result<Case, String> {
     Case::load(path.to_str().unwrap()).map_err(|e| format!("{e:#}"))
 }
 
+/// The binary STL bytes of `facets`, its count word set to `count`.
+fn binary_stl(facets: &[[[f64; 3]; 3]], count: u32) -> Vec<u8> {
+    let mut b = vec![b'x'; 80];
+    b.extend(count.to_le_bytes());
+    for f in facets {
+        b.extend([0u8; 12]);
+        for v in f {
+            for c in v {
+                b.extend((*c as f32).to_le_bytes());
+            }
+        }
+        b.extend([0u8; 2]);
+    }
+    b
+}
+
+#[test]
+fn a_device_a_miscounted_binary_stl_and_a_nan_vertex_are_refused_by_key() {
+    let dir = std::env::temp_dir().join(format!("mps-3d-stl-hostile-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (lo, hi) = ([0.06, 0.0, 0.03], [0.12, 0.05, 0.07]);
+    let facets = box_triangles(lo, hi);
+    std::fs::write(dir.join("box.stl"), binary_stl(&facets, 12)).unwrap();
+    std::fs::write(dir.join("count.stl"), binary_stl(&facets, 40_000_000)).unwrap();
+    let mut nan = facets.clone();
+    nan[4][1][2] = f64::NAN;
+    std::fs::write(dir.join("nan.stl"), binary_stl(&nan, 12)).unwrap();
+    let mut boxed = resting_water_3d(0.0, 0.01);
+    boxed.probes.clear();
+    let with = |file: &str| with_surface(&dir, &boxed, file);
+    assert_eq!(
+        points_of(&with("box.stl").unwrap()),
+        points_of(&boxed),
+        "binary reads"
+    );
+    let e = with("/dev/zero").unwrap_err();
+    assert!(
+        e.contains("geometry.surfaces[0].file") && e.contains("not a regular file"),
+        "{e}"
+    );
+    let e = with("count.stl").unwrap_err();
+    assert!(
+        e.contains("geometry.surfaces[0].file") && e.contains("40000000"),
+        "{e}"
+    );
+    let e = with("nan.stl").unwrap_err();
+    assert!(
+        e.contains("geometry.surfaces[0].file") && e.contains("facet 5"),
+        "{e}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
 #[test]
 fn wall_probes_on_an_stl_box_read_what_they_read_on_the_same_obstacle() {
     let dir = std::env::temp_dir().join(format!("mps-3d-stl-probes-{}", std::process::id()));
