@@ -9,6 +9,7 @@ use crate::models::collision::{Collision, WallContact};
 use crate::models::gradient::GradientVariant;
 use crate::models::laplacian::WallCondition;
 use crate::neighbours::Grid;
+use crate::particles::geometry::TankLayers;
 use crate::pressure::source::PpeSource;
 use crate::pressure::walls::WallPressure;
 
@@ -188,6 +189,59 @@ impl Params {
             motions: [None; MAX_MOTIONS],
             planes: [None; MAX_PLANES],
         }
+    }
+
+    /// The scheme of the bundled 2D dam breaks, what `mps run dam_break_dry` runs:
+    /// [`Params::water`] with the mixed source of Tanaka & Masunaga (2010) (`gamma` =
+    /// 0.01), the gradient correction of Khayyer & Gotoh (2011), adaptive time steps
+    /// and a CG cap of 3000 iterations. The paper's own eq. (12) scheme is
+    /// [`Params::water`].
+    ///
+    /// ```
+    /// use mps_nostd::{geometry, Capacity, Params, Solver};
+    /// // A column 0.05 m x 0.1 m in a tank 0.2 m x 0.15 m, l0 = 0.01 m.
+    /// let (l0, tank) = (0.01, [0.2, 0.15]);
+    /// let layers = geometry::TankLayers::filling(2, 4.0 * l0, l0);
+    /// let (lo, hi) = Params::tank_domain(l0, tank, layers);
+    /// let params = Params::bundled(l0, 5.0e-4, lo, hi);
+    /// // Count the particles, size the arenas, add the particles, step.
+    /// let mut n = 0;
+    /// geometry::dam_break(0.05, 0.1, tank[0], tank[1], l0, layers, &mut |_, _, _| {
+    ///     n += 1;
+    ///     Ok(())
+    /// })?;
+    /// let capacity = Capacity::for_particles(n, &params);
+    /// let mut f64s = vec![0.0; capacity.f64_words()];
+    /// let mut u32s = vec![0; capacity.u32_words()];
+    /// let mut s = Solver::<2>::new(params, capacity, &mut f64s, &mut u32s)?;
+    /// geometry::dam_break(0.05, 0.1, tank[0], tank[1], l0, layers, &mut |k, x, y| s.add(k, x, y))?;
+    /// s.prepare()?;
+    /// for _ in 0..5 {
+    ///     s.step()?;
+    /// }
+    /// assert!(s.time() > 0.0 && s.digest() != 0);
+    /// # Ok::<(), mps_nostd::Error>(())
+    /// ```
+    pub fn bundled(l0: f64, dt: f64, domain_min: [f64; 2], domain_max: [f64; 2]) -> Self {
+        let mut p = Params::water(l0, dt, domain_min, domain_max);
+        p.source = PpeSource::Mixed { gamma: 0.01 };
+        p.gradient_correction = true;
+        p.adaptive_dt = true;
+        p.cg_max_iterations = 3000;
+        p
+    }
+
+    /// The grid domain `(domain_min, domain_max)` of a tank `[0, width] x [0, height]`
+    /// walled by `layers`, as the CLI sizes it: one spacing beyond the outermost layer
+    /// at the sides and the floor, `4 l0` above the rim (a particle leaving it is
+    /// retired).
+    pub fn tank_domain(
+        l0: f64,
+        [width, height]: [f64; 2],
+        layers: TankLayers,
+    ) -> ([f64; 2], [f64; 2]) {
+        let depth = (layers.total() as f64 + 1.0) * l0;
+        ([-depth, -depth], [width + depth, height + 4.0 * l0])
     }
 
     /// Small kernel radius `re` (m).

@@ -107,12 +107,8 @@ impl Case {
             (Some(gate), Some(h)) => g.tank_height.max(h + gate.lift),
             _ => g.tank_height,
         };
-        let mut p = Params::water(
-            g.l0,
-            self.time.dt,
-            [-depth, -depth],
-            [g.tank_width + depth, top + 4.0 * g.l0],
-        );
+        let (lo, hi) = Params::tank_domain(g.l0, [g.tank_width, top], self.layers());
+        let mut p = Params::water(g.l0, self.time.dt, lo, hi);
         if self.is_3d() {
             p.depth = Some([-depth, self.tank_depth() + depth]);
         }

@@ -33,6 +33,10 @@ pub struct PlotArgs {
     /// File format of the charts and snapshot pictures.
     #[arg(long, value_enum, default_value_t = Format::Png)]
     format: Format,
+    /// The pressure colour scale `LO,HI` in Pa of every picture and movie frame (by
+    /// default the pictures of one call share the largest of their 98th percentiles).
+    #[arg(long, value_name = "LO,HI", allow_hyphen_values = true)]
+    range: Option<String>,
 }
 
 /// Arguments of `mps export-prof`.
@@ -58,6 +62,12 @@ pub(super) fn plot(a: PlotArgs) -> Result<()> {
         times: a.times,
         movie_fps: a.movie.then_some(a.fps),
         format: a.format,
+        range: a
+            .range
+            .as_deref()
+            .map(plot::snapshot::parse_range)
+            .transpose()
+            .map_err(|e| crate::exit::tag(crate::exit::Exit::BadInput, e))?,
     };
     for f in plot::run(&a.dir, &opts)? {
         println!("{}", f.display());

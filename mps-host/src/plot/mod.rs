@@ -31,6 +31,8 @@ pub struct PlotOptions {
     pub movie_fps: Option<u32>,
     /// PNG or SVG (the movie is a GIF either way).
     pub format: Format,
+    /// The pressure colour scale `(lo, hi)` (Pa) of every picture (`--range`).
+    pub range: Option<(f64, f64)>,
 }
 
 /// The snapshots to draw: all, or the closest to each of `times`.
@@ -120,14 +122,18 @@ pub fn run(dir: &Path, opts: &PlotOptions) -> Result<Vec<PathBuf>> {
     let l0 = data.case.as_ref().map(|c| c.geometry.l0);
     let name = figures::run_tag(data.case.as_ref());
     if opts.snapshots || opts.times.is_some() {
-        for (file, t) in choose(files.clone(), opts.times.as_deref())? {
+        let chosen = choose(files.clone(), opts.times.as_deref())?;
+        let paths: Vec<PathBuf> = chosen.iter().map(|(p, _)| p.clone()).collect();
+        // One extent and colour scale for the pictures of one call.
+        let frame = snapshot::frame_of_all(&paths, l0, opts.range)?;
+        for (file, t) in chosen {
             let snap = crate::output::read_snapshot(&file)?;
             let title = match t {
                 Some(t) => format!("t = {t:.4} s: {name}"),
                 None => name.clone(),
             };
             let pic = snapshot::SnapshotPicture {
-                frame: snapshot::Frame::of(&snap, l0)?,
+                frame,
                 snap: &snap,
                 title,
                 plot_width: 900.0,
@@ -140,7 +146,7 @@ pub fn run(dir: &Path, opts: &PlotOptions) -> Result<Vec<PathBuf>> {
     }
     if let Some(fps) = opts.movie_fps {
         let all = choose(files, None)?;
-        let gif = movie::write_gif(&dir.join("movie.gif"), &all, &name, l0, fps)?;
+        let gif = movie::write_gif(&dir.join("movie.gif"), &all, &name, l0, (fps, opts.range))?;
         written.push(gif);
     }
     Ok(written)

@@ -3,7 +3,7 @@
 //! stamped with its time.
 
 use super::canvas::{rgb, Picture};
-use super::snapshot::{Frame, SnapshotPicture};
+use super::snapshot::{frame_of_all, SnapshotPicture};
 use crate::output::files::write_atomic;
 use crate::output::snapshot::Snapshot;
 use anyhow::{bail, Context, Result};
@@ -14,14 +14,15 @@ const MOVIE_WIDTH: f64 = 640.0;
 
 /// Writes `path` (`.gif`) from the snapshot files `snaps` (path, time) at `fps` frames
 /// per second; `tag` names the run in every frame's title. The frame's extent holds
-/// every snapshot; the colour scale is the largest of the snapshots' own
-/// ([`Frame::union`]), so a first frame at rest does not saturate the others.
+/// every snapshot; the colour scale is `range` or the largest of the snapshots' own
+/// ([`super::snapshot::frame_of_all`]), so a first frame at rest does not saturate the
+/// others.
 pub fn write_gif(
     path: &Path,
     snaps: &[(PathBuf, Option<f64>)],
     tag: &str,
     l0: Option<f64>,
-    fps: u32,
+    (fps, range): (u32, Option<(f64, f64)>),
 ) -> Result<PathBuf> {
     if snaps.is_empty() {
         bail!("no snapshots to make a movie of");
@@ -29,13 +30,8 @@ pub fn write_gif(
     if !(1..=100).contains(&fps) {
         bail!("--fps {fps}: allowed 1 to 100 frames per second");
     }
-    let mut frame: Option<Frame> = None;
-    for (p, _) in snaps {
-        let f = Frame::of(&crate::output::read_snapshot(p)?, l0)
-            .with_context(|| format!("framing {}", p.display()))?;
-        frame = Some(frame.map_or(f, |a| a.union(f)));
-    }
-    let frame = frame.context("no frame")?;
+    let paths: Vec<PathBuf> = snaps.iter().map(|(p, _)| p.clone()).collect();
+    let frame = frame_of_all(&paths, l0, range)?;
     let empty = Snapshot::default();
     let (w, h) = SnapshotPicture {
         snap: &empty,

@@ -3,49 +3,44 @@
 
 use super::canvas::{perr, Picture, FAMILY};
 use crate::output::snapshot::Snapshot;
-use anyhow::{bail, Result};
+use anyhow::{bail, Context, Result};
 use mps_nostd::Kind;
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use std::path::PathBuf;
 
-/// Viridis, from five control points.
+/// Viridis (plotters' `ViridisRGB`, matplotlib's default map) at `s` in [0, 1]; values
+/// beyond take the end colours, a non-finite one the bottom colour.
 pub fn colormap(s: f64) -> RGBColor {
-    const C: [(f64, f64, f64); 5] = [
-        (68.0, 1.0, 84.0),
-        (59.0, 82.0, 139.0),
-        (33.0, 145.0, 140.0),
-        (94.0, 201.0, 98.0),
-        (253.0, 231.0, 37.0),
-    ];
     let s = if s.is_finite() {
         s.clamp(0.0, 1.0)
     } else {
         0.0
-    } * 4.0;
-    let k = (s.floor() as usize).min(3);
-    let f = s - k as f64;
-    let mix = |a: f64, b: f64| (a + (b - a) * f).round() as u8;
-    RGBColor(
-        mix(C[k].0, C[k + 1].0),
-        mix(C[k].1, C[k + 1].1),
-        mix(C[k].2, C[k + 1].2),
-    )
+    };
+    ViridisRGB::get_color(s)
 }
 
-/// The extent, spacing and colour scale of a snapshot picture (one movie keeps one).
+/// The extent, spacing and colour scale of a snapshot picture (the pictures of one
+/// `mps plot` call and a movie keep one).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Frame {
     /// `(x0, x1, y0, y1)`, one spacing beyond the particles.
     pub bounds: (f64, f64, f64, f64),
     /// Particle spacing (m).
     pub l0: f64,
-    /// The pressure of the top colour: the 98th percentile of the fluid pressures.
+    /// The pressure of the bottom colour (Pa): 0, or the low end of `--range`.
+    pub plow: f64,
+    /// The pressure of the top colour (Pa): the 98th percentile of the fluid pressures,
+    /// or the high end of `--range`.
     pub pscale: f64,
+    /// Of a 3D snapshot, the z range of the slab drawn.
+    pub slab: Option<(f64, f64)>,
 }
 
 /// The particles drawn: not retired, at a finite position; of a 3D snapshot, those
-/// within `l0 / 2` of the middle plane of its z range (the tank's centre section; one or
-/// two lattice layers), so that the side walls do not cover the picture.
+/// within `l0` of the middle plane of its z range (the tank's centre section, a slab two
+/// spacings thick: at least two lattice layers, and the water that left them), so that
+/// the side walls do not cover the picture.
 fn live(snap: &Snapshot, l0: f64) -> impl Iterator<Item = usize> + '_ {
     let slab = middle_slab(snap, l0);
     (0..snap.len()).filter(move |&i| {
@@ -55,7 +50,7 @@ fn live(snap: &Snapshot, l0: f64) -> impl Iterator<Item = usize> + '_ {
 }
 
 /// Of a 3D snapshot, the middle plane of the z range of its particles and the slab's
-/// half width `l0 / 2` (a hair more, for the layers on its faces); `None` in 2D.
+/// half width `l0` (a hair more, for the layers on its faces); `None` in 2D.
 fn middle_slab(snap: &Snapshot, l0: f64) -> Option<(f64, f64)> {
     if snap.z.is_empty() {
         return None;
@@ -64,7 +59,7 @@ fn middle_slab(snap: &Snapshot, l0: f64) -> Option<(f64, f64)> {
         .filter(|&i| snap.kind[i] != Kind::Retired && snap.z[i].is_finite())
         .map(|i| snap.z[i]);
     let (lo, hi) = zs.fold((f64::MAX, f64::MIN), |(a, b), z| (a.min(z), b.max(z)));
-    Some((0.5 * (lo + hi), 0.5 * l0 * (1.0 + 1e-6)))
+    Some((0.5 * (lo + hi), l0 * (1.0 + 1e-6)))
 }
 
 impl Frame {
@@ -108,13 +103,15 @@ impl Frame {
         Ok(Frame {
             bounds: (x0 - l0, x1 + l0, y0 - l0, y1 + l0),
             l0,
+            plow: 0.0,
             pscale: if pmax > 0.0 { pmax } else { 1.0 },
+            slab: middle_slab(snap, l0).map(|(zc, half)| (zc - half, zc + half)),
         })
     }
 
-    /// The smallest frame holding both, on the larger of their colour scales: a movie's
-    /// frames share the scale of its most loaded snapshot, so a first frame at rest
-    /// (every pressure 0) does not saturate the rest.
+    /// The smallest frame holding both, on the larger of their colour scales: the
+    /// pictures of one call share the scale of its most loaded snapshot, so a first
+    /// frame at rest (every pressure 0) does not saturate the rest.
     pub fn union(self, o: Frame) -> Frame {
         let (a, b) = (self.bounds, o.bounds);
         Frame {
@@ -122,6 +119,50 @@ impl Frame {
             pscale: self.pscale.max(o.pscale),
             ..self
         }
+    }
+
+    /// The frame on the colour scale `[lo, hi]` (Pa) instead of its own (`--range`).
+    pub fn with_range(self, (lo, hi): (f64, f64)) -> Frame {
+        Frame {
+            plow: lo,
+            pscale: hi,
+            ..self
+        }
+    }
+
+    /// Where `p` lies on the colour scale, 0 at `plow` and 1 at `pscale`.
+    fn level(&self, p: f64) -> f64 {
+        (p - self.plow) / (self.pscale - self.plow)
+    }
+}
+
+/// The frame of the snapshot files `files` together: every one's extent, the largest
+/// colour scale, or `range` when given.
+pub fn frame_of_all(
+    files: &[PathBuf],
+    l0: Option<f64>,
+    range: Option<(f64, f64)>,
+) -> Result<Frame> {
+    let mut frame: Option<Frame> = None;
+    for p in files {
+        let f = Frame::of(&crate::output::read_snapshot(p)?, l0)
+            .with_context(|| format!("framing {}", p.display()))?;
+        frame = Some(frame.map_or(f, |a| a.union(f)));
+    }
+    let frame = frame.context("no snapshot to frame")?;
+    Ok(range.map_or(frame, |r| frame.with_range(r)))
+}
+
+/// The `--range LO,HI` of a colour scale (Pa), checked: two finite numbers, LO < HI.
+pub fn parse_range(text: &str) -> Result<(f64, f64)> {
+    let v: Vec<f64> = text
+        .split(',')
+        .map(|t| t.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| anyhow::anyhow!("--range {text}: give two numbers LO,HI (Pa)"))?;
+    match v[..] {
+        [lo, hi] if lo.is_finite() && hi.is_finite() && lo < hi => Ok((lo, hi)),
+        _ => bail!("--range {text}: give two finite numbers LO,HI (Pa) with LO < HI"),
     }
 }
 
@@ -170,12 +211,12 @@ impl Picture for SnapshotPicture<'_> {
     }
 
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()> {
-        let (w, _) = self.size();
-        let (x0, x1, _, _) = self.frame.bounds;
-        let radius = ((0.5 * self.frame.l0 * self.plot_width / (x1 - x0)).round() as i32).max(1);
-        let (main, bar) = root.split_horizontally(w - MARGINS.0);
-        draw_particles(&main, self, radius)?;
-        draw_colour_bar(&bar, self.frame.pscale)
+        let (w, h) = self.size();
+        let (main, side) = root.split_horizontally(w - MARGINS.0);
+        draw_particles(&main, self)?;
+        let (bar, legend) = side.split_vertically(h.saturating_sub(LEGEND_HEIGHT));
+        draw_colour_bar(&bar, &self.frame)?;
+        draw_legend(&legend, self.frame.slab)
     }
 }
 
@@ -184,10 +225,21 @@ pub const WALL_GREY: RGBColor = RGBColor(110, 110, 110);
 /// The grey of dummy particles.
 pub const DUMMY_GREY: RGBColor = RGBColor(205, 205, 205);
 
+/// Height of the legend under the colour bar (px).
+const LEGEND_HEIGHT: u32 = 120;
+
+/// The marker of a particle: a disc of radius `l0 / sqrt(2)` (the circle through the
+/// corners of its lattice cell), `px` pixels to the metre, rounded up: a lattice of
+/// spacing `l0` is covered without gaps (no white grid lines across the water, whatever
+/// the picture's scale), and a disordered flow shows its real gaps only.
+fn marker(x: f64, y: f64, l0: f64, px: f64, col: RGBColor) -> Circle<(f64, f64), i32> {
+    let r = (l0 * std::f64::consts::FRAC_1_SQRT_2 * px).ceil().max(1.0) as i32;
+    Circle::new((x, y), r, col.filled())
+}
+
 fn draw_particles<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     pic: &SnapshotPicture,
-    radius: i32,
 ) -> Result<()> {
     let (snap, frame) = (pic.snap, &pic.frame);
     let (x0, x1, y0, y1) = frame.bounds;
@@ -209,48 +261,75 @@ fn draw_particles<DB: DrawingBackend>(
         .axis_desc_style((FAMILY, 17))
         .draw()
         .map_err(perr)?;
-    for (kind, col, label) in [
-        (Kind::Wall, WALL_GREY, "wall particles"),
-        (Kind::Dummy, DUMMY_GREY, "dummy particles"),
-    ] {
-        let of_kind = live(snap, frame.l0).filter(|&i| snap.kind[i] == kind);
-        c.draw_series(of_kind.map(|i| Circle::new((snap.x[i], snap.y[i]), radius, col.filled())))
-            .map_err(perr)?
-            .label(label)
-            .legend(move |(x, y)| Circle::new((x + 8, y), 5, col.filled()));
+    let l0 = frame.l0;
+    let px = pic.plot_width / (x1 - x0);
+    for (kind, col) in [(Kind::Wall, WALL_GREY), (Kind::Dummy, DUMMY_GREY)] {
+        let of_kind = live(snap, l0).filter(|&i| snap.kind[i] == kind);
+        c.draw_series(of_kind.map(|i| marker(snap.x[i], snap.y[i], l0, px, col)))
+            .map_err(perr)?;
     }
-    let fluid = live(snap, frame.l0).filter(|&i| snap.kind[i] == Kind::Fluid);
+    let fluid = live(snap, l0).filter(|&i| snap.kind[i] == Kind::Fluid);
     c.draw_series(fluid.map(|i| {
-        let col = colormap(snap.p[i] / frame.pscale);
-        Circle::new((snap.x[i], snap.y[i]), radius, col.filled())
+        let col = colormap(frame.level(snap.p[i]));
+        marker(snap.x[i], snap.y[i], l0, px, col)
     }))
-    .map_err(perr)?
-    .label("fluid, coloured by pressure")
-    .legend(|(x, y)| Circle::new((x + 8, y), 5, colormap(0.6).filled()));
-    c.configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .label_font((FAMILY, 14))
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .draw()
-        .map_err(perr)?;
+    .map_err(perr)?;
     Ok(())
 }
 
-fn draw_colour_bar<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, pscale: f64) -> Result<()> {
-    let (_, _, bottom, top) = MARGINS;
+/// The legend beside the plot, under the colour bar (it covers no particle): the three
+/// kinds and, of a 3D snapshot, the slab drawn.
+fn draw_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    slab: Option<(f64, f64)>,
+) -> Result<()> {
+    let style = (FAMILY, 13).into_font().color(&BLACK);
+    let rows = [
+        (colormap(0.6), "fluid (by pressure)"),
+        (WALL_GREY, "wall particles"),
+        (DUMMY_GREY, "dummy particles"),
+    ];
+    for (k, (col, label)) in rows.iter().enumerate() {
+        let y = 8 + 20 * k as i32;
+        area.draw(&Rectangle::new([(6, y), (18, y + 12)], col.filled()))
+            .map_err(perr)?;
+        area.draw(&Text::new(*label, (24, y), style.clone()))
+            .map_err(perr)?;
+    }
+    if let Some((z0, z1)) = slab {
+        let text = format!("slab: z {z0:.3} to {z1:.3} m");
+        area.draw(&Text::new(text, (6, 8 + 20 * 3), style))
+            .map_err(perr)?;
+    }
+    Ok(())
+}
+
+/// Decimals that tell apart ten ticks over `span`: none for a span of 10 or more.
+fn tick_decimals(span: f64) -> usize {
+    let step = span / 10.0;
+    if step >= 1.0 || step <= 0.0 || !step.is_finite() {
+        0
+    } else {
+        ((-step.log10()).ceil() as usize).min(6)
+    }
+}
+
+fn draw_colour_bar<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, frame: &Frame) -> Result<()> {
+    let (_, _, _, top) = MARGINS;
+    let (lo, hi) = (frame.plow, frame.pscale);
+    let decimals = tick_decimals(hi - lo);
     let mut b = ChartBuilder::on(area)
         .margin_top(top as i32)
-        .margin_bottom(bottom as i32)
+        .margin_bottom(10)
         .margin_right(10)
         .y_label_area_size(75)
-        .build_cartesian_2d(0f64..1f64, 0f64..pscale)
+        .build_cartesian_2d(0f64..1f64, lo..hi)
         .map_err(perr)?;
     b.configure_mesh()
         .disable_mesh()
         .disable_x_axis()
-        .y_desc("pressure (Pa), top: 98th percentile and above")
-        .y_label_formatter(&|v| format!("{v:.0}"))
+        .y_desc("pressure (Pa)")
+        .y_label_formatter(&|v| format!("{v:.decimals$}"))
         .label_style((FAMILY, 14))
         .axis_desc_style((FAMILY, 15))
         .draw()
@@ -260,7 +339,7 @@ fn draw_colour_bar<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, pscale: f6
         let a = k as f64 / steps as f64;
         let z = (k + 1) as f64 / steps as f64;
         Rectangle::new(
-            [(0.0, a * pscale), (1.0, z * pscale)],
+            [(0.0, lo + a * (hi - lo)), (1.0, lo + z * (hi - lo))],
             colormap(0.5 * (a + z)).filled(),
         )
     }))
@@ -277,16 +356,82 @@ mod tests {
         let at = |pscale| Frame {
             bounds: (0.0, 1.0, 0.0, 1.0),
             l0: 0.01,
+            plow: 0.0,
             pscale,
+            slab: None,
         };
         assert_eq!(at(1.0).union(at(2100.0)).pscale, 2100.0);
         assert_eq!(at(3500.0).union(at(2100.0)).pscale, 3500.0);
     }
 
     #[test]
+    fn ticks_read_at_any_span_and_a_range_is_checked() {
+        assert_eq!(tick_decimals(3500.0), 0);
+        assert_eq!(tick_decimals(1.0), 1);
+        assert_eq!(tick_decimals(0.05), 3);
+        let labels: Vec<String> = (0..=10)
+            .map(|k| format!("{:.*}", tick_decimals(1.0), k as f64 * 0.1))
+            .collect();
+        let distinct: std::collections::BTreeSet<_> = labels.iter().collect();
+        assert_eq!(distinct.len(), 11, "{labels:?}");
+        assert_eq!(parse_range("0,4000").unwrap(), (0.0, 4000.0));
+        assert_eq!(parse_range("-500, 2e3").unwrap(), (-500.0, 2000.0));
+        for bad in ["4000", "5,1", "0,nan", "a,b", "1,2,3"] {
+            assert!(parse_range(bad).is_err(), "{bad}");
+        }
+    }
+
+    #[test]
+    fn a_3d_picture_draws_every_particle_within_a_spacing_of_the_middle_plane() {
+        // Six lattice layers across 0.06 m (l0 = 0.01 m), each particle moved off its
+        // layer by up to 0.45 l0 in z, as a flow moves them.
+        let l0 = 0.01;
+        let mut snap = Snapshot::default();
+        for k in 0..6 {
+            for i in 0..50 {
+                let jitter = 0.45 * l0 * (((i * 7 + k * 3) % 11) as f64 / 5.0 - 1.0);
+                snap.kind.push(Kind::Fluid);
+                snap.x.push(i as f64 * l0);
+                snap.y.push(0.0);
+                snap.z.push((k as f64 + 0.5) * l0 + jitter);
+                for v in [
+                    &mut snap.u,
+                    &mut snap.v,
+                    &mut snap.w,
+                    &mut snap.p,
+                    &mut snap.n,
+                ] {
+                    v.push(0.0);
+                }
+                snap.surface.push(false);
+            }
+        }
+        let drawn: Vec<usize> = live(&snap, l0).collect();
+        let (lo, hi) = snap
+            .z
+            .iter()
+            .fold((f64::MAX, f64::MIN), |(a, b), &z| (a.min(z), b.max(z)));
+        let mid = 0.5 * (lo + hi);
+        // The two middle layers (k = 2, 3) are drawn whole; the slab is stated.
+        for i in 100..200 {
+            assert!(
+                drawn.contains(&i),
+                "particle {i} at z = {} dropped",
+                snap.z[i]
+            );
+        }
+        assert!(drawn
+            .iter()
+            .all(|&i| (snap.z[i] - mid).abs() <= l0 * (1.0 + 1e-6)));
+        let slab = Frame::of(&snap, Some(l0)).unwrap().slab.unwrap();
+        assert!((slab.1 - slab.0 - 2.0 * l0).abs() < 1e-6, "{slab:?}");
+    }
+
+    #[test]
     fn colormap_ends() {
         assert_eq!(colormap(0.0), RGBColor(68, 1, 84));
-        assert_eq!(colormap(1.0), RGBColor(253, 231, 37));
+        assert_eq!(colormap(1.0), RGBColor(254, 232, 37));
+        assert_eq!(colormap(7.0), RGBColor(254, 232, 37));
         assert_eq!(colormap(f64::NAN), RGBColor(68, 1, 84));
     }
 }

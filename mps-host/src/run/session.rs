@@ -346,7 +346,9 @@ impl Session {
                 self.next_out += out_dt;
             }
         }
-        if snap_dt > 0.0 && t >= self.next_snap - eps {
+        // The final state is a snapshot too, whether or not the end time falls on the
+        // snapshot interval.
+        if snap_dt > 0.0 && (t >= self.next_snap - eps || t >= end - eps) {
             self.snapshot(s)?;
             while self.next_snap <= t + eps {
                 self.next_snap += snap_dt;

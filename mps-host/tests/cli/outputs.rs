@@ -358,6 +358,33 @@ fn plots_of_a_dry_run_draw_its_references_in_png_and_svg_with_a_movie() {
             white < f.buffer.len() / 4 * 98 / 100,
             "frame {frames} is blank"
         );
+        // The water of every frame after the first (at rest, P = 0) shows a field: many
+        // colours, few of them the top one (one scale for the whole movie).
+        let fluid: Vec<[u8; 3]> = f
+            .buffer
+            .chunks_exact(4)
+            .enumerate()
+            .filter(|(k, _)| (*k as u16 % w) < w - 180)
+            .map(|(_, c)| [c[0], c[1], c[2]])
+            .filter(|c| c[0].abs_diff(c[1]) > 12 || c[1].abs_diff(c[2]) > 12)
+            .collect();
+        let distinct: std::collections::BTreeSet<_> = fluid.iter().collect();
+        let top = fluid
+            .iter()
+            .filter(|c| c[0] > 200 && c[1] > 200 && c[2] < 90)
+            .count();
+        assert!(
+            top * 5 < fluid.len().max(1),
+            "frame {frames} saturated: {top} of {}",
+            fluid.len()
+        );
+        if frames > 0 {
+            assert!(
+                distinct.len() >= 8,
+                "frame {frames}: {} colours",
+                distinct.len()
+            );
+        }
         frames += 1;
     }
     assert_eq!(frames, snapshots);

@@ -15,13 +15,15 @@
 //!   still water, a box obstacle and the dam break; [`three_d_cases`]: 3D case files,
 //!   their sensors and bundled cases; [`surfaces_3d`]: solids from STL surfaces and
 //!   the probes on their faces; [`mirror_3d`]: mirror planes across the depth;
-//! - [`bad_cases`]: the corpus of bad case files and random mutations of a good one.
+//! - [`bad_cases`]: the corpus of bad case files and random mutations of a good one;
+//! - [`library`]: the core's documented starting point against the CLI.
 
 mod bad_cases;
 mod digests;
 mod gate_and_mirror;
 mod golden;
 mod higher_order;
+mod library;
 mod mirror_3d;
 mod noise;
 mod physics;
