@@ -80,8 +80,8 @@ mod tests {
                 // 2D: lap phi = 3 (the z term is absent); 3D: 3 + 2.
                 let l2 = lattice_laplacian::<2>(&PpeLaplacian::new(&k2, higher), l0);
                 let l3 = lattice_laplacian::<3>(&PpeLaplacian::new(&k3, higher), l0);
-                assert!((l2 - 3.0).abs() < 1e-9, "2D {ratio} {higher}: {l2}");
-                assert!((l3 - 5.0).abs() < 1e-9, "3D {ratio} {higher}: {l3}");
+                assert!(libm::fabs(l2 - 3.0) < 1e-9, "2D {ratio} {higher}: {l2}");
+                assert!(libm::fabs(l3 - 5.0) < 1e-9, "3D {ratio} {higher}: {l3}");
             }
         }
     }
@@ -91,11 +91,11 @@ mod tests {
         let k = KernelConstants::on_lattice::<2>(0.04, 0.01);
         let lap = PpeLaplacian::new(&k, true);
         let ratio = lap.at(0.01) / lap.at(0.02);
-        assert!((ratio - 8.0).abs() < 1e-12, "{ratio}");
+        assert!(libm::fabs(ratio - 8.0) < 1e-12, "{ratio}");
         assert_eq!(lap.at(0.04), 0.0);
         assert_eq!(lap.at(0.0), 0.0);
         // Khayyer & Gotoh's 2D constant 3 / n0 reads the quadratic 1.68x too high here.
         let published = 3.0 / k.n0 * (lap.at(0.01) / lap.c);
-        assert!((published / lap.at(0.01) - 1.0).abs() > 0.5);
+        assert!(libm::fabs(published / lap.at(0.01) - 1.0) > 0.5);
     }
 }
