@@ -25,3 +25,4 @@ pub mod plot;
 pub mod provenance;
 pub mod reference;
 pub mod run;
+pub mod sweep;

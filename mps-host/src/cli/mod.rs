@@ -5,6 +5,7 @@ mod compare;
 mod export;
 mod inspect;
 mod run;
+mod sweep;
 
 use anyhow::Result;
 use clap::{Parser, Subcommand};
@@ -42,6 +43,9 @@ pub enum Command {
     CompareZhou(compare::ZhouArgs),
     /// Draw `front.png` and `height.png` of a run's output folder, with reference data.
     Plot(export::PlotArgs),
+    /// Run a case at several spacings (`--l0 a,b,c`) and write the convergence table of
+    /// its comparison measures (`sweep.csv`, with the observed order) and their charts.
+    Sweep(sweep::SweepArgs),
     /// Convert a `particles_NNNNNN.csv` snapshot into a textbook `.prof` file.
     ExportProf(export::ExportProfArgs),
     /// Print a shell completion script: `mps completions bash > ~/.local/share/bash-completion/completions/mps`.
@@ -66,6 +70,7 @@ pub fn execute(cli: Cli) -> Result<()> {
         Command::CompareZhou(a) => compare::zhou(a),
         Command::Plot(a) => export::plot(a),
         Command::ExportProf(a) => export::export_prof(a),
+        Command::Sweep(a) => sweep::sweep(a),
         Command::Completions { shell } => {
             let mut cmd = <Cli as clap::CommandFactory>::command();
             clap_complete::generate(shell, &mut cmd, "mps", &mut std::io::stdout());

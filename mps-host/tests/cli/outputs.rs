@@ -490,3 +490,56 @@ fn exit_codes_tell_bad_input_from_a_failed_run_and_completions_are_printed() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_sweep_writes_the_convergence_table_and_its_charts() {
+    let dir = scratch("sweep");
+    let out = dir.join("s");
+    let o = run(&[
+        "sweep",
+        "dam_break_dry",
+        "--quiet",
+        "--l0",
+        "0.01,0.02",
+        "--out",
+        p(&out),
+    ]);
+    let text = ok(&o);
+    let csv = std::fs::read_to_string(out.join("sweep.csv")).unwrap();
+    assert_eq!(
+        text.lines().next(),
+        csv.lines().next(),
+        "the table is printed"
+    );
+    let lines: Vec<&str> = csv.lines().collect();
+    assert!(lines[0].contains("max |Z - Z_KO1996|") && lines[0].contains("Martin & Moyce"));
+    assert!(
+        lines[1].starts_with("0.02,456,") && lines[2].starts_with("0.01,"),
+        "{csv}"
+    );
+    assert!(
+        lines[3].starts_with("order,"),
+        "two spacings give no order: {csv}"
+    );
+    let front_error: f64 = lines[1].split(',').nth(4).unwrap().parse().unwrap();
+    assert!(front_error > 0.0 && front_error < 0.15, "{csv}");
+    for k in 1..=3 {
+        drawn(&out.join(format!("sweep_{k}.png")), (900, 600));
+    }
+    assert!(out.join("l0_0.01").join("summary.json").is_file());
+    let bad = run(&[
+        "sweep",
+        "dam_break_dry",
+        "--l0",
+        "0.01,-1",
+        "--out",
+        p(&out),
+    ]);
+    assert_eq!(
+        bad.status.code(),
+        Some(2),
+        "{}",
+        String::from_utf8_lossy(&bad.stderr)
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
