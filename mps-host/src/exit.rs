@@ -54,6 +54,23 @@ pub fn bad_input<T>(r: anyhow::Result<T>) -> anyhow::Result<T> {
     r.map_err(|e| tag(Exit::BadInput, e))
 }
 
+/// Tags the error of a command that reads a user's files as bad input (exit 2), unless
+/// it carries a tag or an I/O error other than a missing or malformed file (a full disk,
+/// permissions: exit 4). For commands whose every untagged failure is in what they were
+/// given: `plot`, `compare`, `diverge`, `export-prof`, `bench`.
+pub fn input_or_io<T>(r: anyhow::Result<T>) -> anyhow::Result<T> {
+    use std::io::ErrorKind::{InvalidData, InvalidInput, NotFound, UnexpectedEof};
+    r.map_err(|e| {
+        let io = e.chain().find_map(|c| c.downcast_ref::<std::io::Error>());
+        match io.map(std::io::Error::kind) {
+            Some(k) if ![NotFound, InvalidData, InvalidInput, UnexpectedEof].contains(&k) => {
+                tag(Exit::Io, e)
+            }
+            _ => tag(Exit::BadInput, e),
+        }
+    })
+}
+
 /// The exit code of an error: its tag, else 4 when an I/O error is in its chain, else 1.
 pub fn code(error: &anyhow::Error) -> u8 {
     if let Some(t) = error.chain().find_map(|c| c.downcast_ref::<Tagged>()) {
@@ -78,6 +95,17 @@ mod tests {
         let bad = tag(Exit::BadInput, io).context("loading the case");
         assert_eq!(code(&bad), 2);
         assert_eq!(format!("{bad:#}"), "loading the case: writing x.csv: full");
+        let missing = std::io::Error::new(std::io::ErrorKind::NotFound, "gone");
+        let r: anyhow::Result<()> = Err(anyhow::Error::new(missing).context("front.csv"));
+        assert_eq!(code(&input_or_io(r).unwrap_err()), 2);
+        let full = anyhow::Error::new(std::io::Error::other("full")).context("writing a.png");
+        assert_eq!(code(&input_or_io::<()>(Err(full)).unwrap_err()), 4);
+        assert_eq!(
+            code(&input_or_io::<()>(Err(anyhow::anyhow!("nan"))).unwrap_err()),
+            2
+        );
+        let failed = tag(Exit::RunFailed, anyhow::anyhow!("unstable"));
+        assert_eq!(code(&input_or_io::<()>(Err(failed)).unwrap_err()), 3);
         let again = tag(Exit::RunFailed, bad);
         assert_eq!(code(&again), 2, "the first tag stays");
     }

@@ -59,6 +59,22 @@ impl Quantity {
     }
 }
 
+/// A number in a message: plain between 1e-4 and 1e6 (and 0), else in exponent form, so
+/// that `1e-300` does not print as three hundred digits.
+struct Num(f64);
+
+impl fmt::Display for Num {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let v = self.0;
+        let a = if v < 0.0 { -v } else { v };
+        if v == 0.0 || !v.is_finite() || (1e-4..1e6).contains(&a) {
+            write!(f, "{v}")
+        } else {
+            write!(f, "{v:e}")
+        }
+    }
+}
+
 /// Declares a field-less enum whose variants each carry the text of their messages.
 macro_rules! named {
     ($(#[$m:meta])* $name:ident { $($(#[$vm:meta])* $v:ident => $text:literal,)* }) => {
@@ -336,8 +352,11 @@ impl fmt::Display for Error {
                 max,
             } => write!(
                 f,
-                "parameter `{}` = {value} is outside the allowed range [{min}, {max}]",
-                name.name()
+                "parameter `{}` = {} is outside the allowed range [{}, {}]",
+                name.name(),
+                Num(value),
+                Num(min),
+                Num(max)
             ),
             Error::Courant {
                 step,

@@ -77,6 +77,12 @@ pub(super) fn plot(a: PlotArgs) -> Result<()> {
 
 pub(super) fn export_prof(a: ExportProfArgs) -> Result<()> {
     let snap = crate::output::read_snapshot(&a.snapshot)?;
+    if snap.is_empty() {
+        anyhow::bail!(
+            "{} holds no particles: nothing to export",
+            a.snapshot.display()
+        );
+    }
     if !snap.z.is_empty() {
         return Err(crate::exit::tag(
             crate::exit::Exit::BadInput,

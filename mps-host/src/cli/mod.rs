@@ -61,15 +61,15 @@ pub fn execute(cli: Cli) -> Result<()> {
     match cli.command {
         Command::Run(a) => run::run(a),
         Command::Resume(a) => run::resume(a),
-        Command::Diverge(a) => inspect::diverge(a),
+        Command::Diverge(a) => crate::exit::input_or_io(inspect::diverge(a)),
         // Everything `check` refuses is the input's fault.
         Command::Check(a) => crate::exit::bad_input(inspect::check(a)),
         Command::Cases(a) => inspect::cases(a),
-        Command::Bench(a) => inspect::bench(a),
-        Command::Compare(a) => compare::compare(a),
-        Command::CompareZhou(a) => compare::zhou(a),
-        Command::Plot(a) => export::plot(a),
-        Command::ExportProf(a) => export::export_prof(a),
+        Command::Bench(a) => crate::exit::input_or_io(inspect::bench(a)),
+        Command::Compare(a) => crate::exit::input_or_io(compare::compare(a)),
+        Command::CompareZhou(a) => crate::exit::input_or_io(compare::zhou(a)),
+        Command::Plot(a) => crate::exit::input_or_io(export::plot(a)),
+        Command::ExportProf(a) => crate::exit::input_or_io(export::export_prof(a)),
         Command::Sweep(a) => sweep::sweep(a),
         Command::Completions { shell } => {
             let mut cmd = <Cli as clap::CommandFactory>::command();

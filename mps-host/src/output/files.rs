@@ -1,7 +1,7 @@
 //! The two ways the host writes a file: whole and atomically, or row by row.
 
 use super::durable;
-use anyhow::{bail, Context, Result};
+use anyhow::{Context, Result};
 use std::fs::{File, OpenOptions};
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -48,10 +48,13 @@ impl RowFile {
             .with_context(|| format!("opening {}", path.display()))?;
         let have = file.metadata()?.len();
         if have < len {
-            bail!(
-                "{} has {have} bytes, fewer than the {len} it had at the checkpoint",
-                path.display()
-            );
+            return Err(crate::exit::tag(
+                crate::exit::Exit::BadInput,
+                anyhow::anyhow!(
+                    "{} has {have} bytes, fewer than the {len} it had at the checkpoint: the folder was changed since",
+                    path.display()
+                ),
+            ));
         }
         file.set_len(len)
             .with_context(|| format!("truncating {}", path.display()))?;

@@ -237,3 +237,41 @@ fn a_prof_start_past_the_particle_cap_is_refused_before_it_is_read() {
     failed(&o, 2, &["big.prof", "4100000 particles", "at most 4000000"]);
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn bad_input_to_the_reading_commands_exits_2_naming_it() {
+    let (dir, case) = scratch("exit-codes", |c| c.replace("end = 0.3", "end = 0.02"));
+    let (r, plain, junk, bare) = (
+        dir.join("r"),
+        dir.join("plain"),
+        dir.join("junk"),
+        dir.join("bare"),
+    );
+    ok(&run(&["run", "--quiet", "--out", p(&r), p(&case)]));
+    for d in [&plain, &junk, &bare] {
+        std::fs::create_dir_all(d).unwrap();
+    }
+    std::fs::write(junk.join("front.csv"), "t_s,T,Z_over_L\nx,y,z\n").unwrap();
+    let (empty_snap, prof) = (bare.join("particles_000000.csv"), dir.join("x.prof"));
+    std::fs::write(&empty_snap, "id,kind,x,y,u,v,p,n,surface\n").unwrap();
+    let vtu = std::fs::read(r.join("particles_000000.vtu")).unwrap();
+    std::fs::write(plain.join("particles_000010.vtu"), &vtu[..vtu.len() / 2]).unwrap();
+    let cases: [(&[&str], &str); 11] = [
+        (&["bench", "--l0", "-0.01"], "l0"),
+        (&["bench", "--tolerance", "nan"], "tolerance"),
+        (&["plot", p(&r), "--times", "nan"], "--times"),
+        (&["plot", p(&r), "--movie", "--fps", "0"], "--fps"),
+        (&["plot", p(&r), "--snapshots", "--range", "5,1"], "--range"),
+        (&["plot", p(&bare), "--snapshots"], "particles_000000.csv"),
+        (&["plot", p(&plain), "--snapshots"], "particles_000010.vtu"),
+        (&["export-prof", p(&empty_snap), p(&prof)], "no particles"),
+        (&["compare", p(&junk)], "front.csv"),
+        (&["compare", p(&plain)], "front.csv"),
+        (&["diverge", p(&plain), p(&r)], "digests.csv"),
+    ];
+    for (args, needle) in cases {
+        failed(&run(args), 2, &[needle]);
+    }
+    failed(&run(&["compare-zhou", p(&plain)]), 2, &["probes.csv"]);
+    std::fs::remove_dir_all(&dir).unwrap();
+}

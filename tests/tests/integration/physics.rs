@@ -317,6 +317,29 @@ fn bad_parameters_are_errors_naming_the_parameter() {
         }) => {}
         other => panic!("{:?}", other.err()),
     }
+    // Tiny and huge numbers print in exponent form, ordinary ones plainly.
+    let e = Error::Parameter {
+        name: mps_nostd::Param::Dt,
+        value: 1e-300,
+        min: 0.0,
+        max: 2.5e7,
+    };
+    assert_eq!(
+        e.to_string(),
+        "parameter `dt` = 1e-300 is outside the allowed range [0, 2.5e7]"
+    );
+    let plain = Error::Parameter {
+        name: mps_nostd::Param::Beta,
+        value: 1.5,
+        min: 1e-6,
+        max: 0.999999999,
+    };
+    assert!(
+        plain
+            .to_string()
+            .contains("= 1.5 is outside the allowed range [1e-6, 0.999999999]"),
+        "{plain}"
+    );
 }
 
 #[test]
