@@ -23,6 +23,64 @@ pub const MAX_TRIANGLES: usize = 1_000_000;
 /// The largest STL file read: [`MAX_TRIANGLES`] facets of 512 bytes of ASCII.
 pub const MAX_STL_BYTES: u64 = 84 + 512 * MAX_TRIANGLES as u64;
 
+/// Checks that `mesh` is closed and consistently oriented, every edge met once each way
+/// by two facets, and that no facet has zero area: an area below 1e-12 of the square of
+/// the mesh's extent (its bounding-box diagonal), so that a fine mesh of a small body
+/// passes and a degenerate facet of any mesh does not.
+fn watertight(mesh: &stl_io::IndexedMesh) -> Result<()> {
+    let v = |k: usize| {
+        let p = mesh.vertices[k];
+        [f64::from(p[0]), f64::from(p[1]), f64::from(p[2])]
+    };
+    let (mut lo, mut hi) = ([f64::MAX; 3], [f64::MIN; 3]);
+    for k in 0..mesh.vertices.len() {
+        let p = v(k);
+        for c in 0..3 {
+            lo[c] = lo[c].min(p[c]);
+            hi[c] = hi[c].max(p[c]);
+        }
+    }
+    let extent2: f64 = (0..3).map(|c| (hi[c] - lo[c]).powi(2)).sum();
+    let mut open = std::collections::BTreeMap::new();
+    for (f, t) in mesh.faces.iter().enumerate() {
+        let [a, b, c] = t.vertices.map(v);
+        let (e1, e2) = (
+            [0, 1, 2].map(|k| b[k] - a[k]),
+            [0, 1, 2].map(|k| c[k] - a[k]),
+        );
+        let n = [
+            e1[1] * e2[2] - e1[2] * e2[1],
+            e1[2] * e2[0] - e1[0] * e2[2],
+            e1[0] * e2[1] - e1[1] * e2[0],
+        ];
+        let area = 0.5 * (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+        let degenerate = area.is_nan() || area <= 1e-12 * extent2;
+        if degenerate {
+            bail!(
+                "facet {} has zero area ({area:e} m^2 in a mesh {:e} m across)",
+                f + 1,
+                extent2.sqrt()
+            );
+        }
+        for i in 0..3 {
+            let (u, w) = (t.vertices[i], t.vertices[(i + 1) % 3]);
+            if open.remove(&(w, u)).is_none() && open.insert((u, w), f).is_some() {
+                bail!(
+                    "facet {} repeats an edge another facet runs the same way",
+                    f + 1
+                );
+            }
+        }
+    }
+    match open.values().next() {
+        Some(f) => bail!(
+            "facet {} has an edge no facet meets the other way (a hole)",
+            f + 1
+        ),
+        None => Ok(()),
+    }
+}
+
 /// Checks that `bytes`, not ASCII, are a binary STL: an 80-byte header, the facet count
 /// `N` (at most [`MAX_TRIANGLES`]) and exactly `N` facets of 50 bytes.
 fn binary_size(bytes: &[u8]) -> Result<()> {
@@ -104,7 +162,7 @@ impl SurfaceSpec {
                 k + 1
             );
         }
-        mesh.validate().map_err(|e| {
+        watertight(&mesh).map_err(|e| {
             anyhow!("{}: the surface is not closed and consistently oriented (watertight, no zero-area facets): {e}", what())
         })?;
         let off = self.offset;
@@ -414,6 +472,57 @@ pub fn ranges_of(b: [Vec3; 2], l0: f64) -> [[i64; 2]; 3] {
 
 #[cfg(test)]
 mod tests {
+
+    /// An octahedron of radius `r` about the origin, its facets turned outwards.
+    fn octahedron(r: f32) -> stl_io::IndexedMesh {
+        let p = [
+            [r, 0.0, 0.0],
+            [-r, 0.0, 0.0],
+            [0.0, r, 0.0],
+            [0.0, -r, 0.0],
+            [0.0, 0.0, r],
+            [0.0, 0.0, -r],
+        ];
+        let faces = [
+            [0, 2, 4],
+            [2, 1, 4],
+            [1, 3, 4],
+            [3, 0, 4],
+            [2, 0, 5],
+            [1, 2, 5],
+            [3, 1, 5],
+            [0, 3, 5],
+        ];
+        stl_io::IndexedMesh {
+            vertices: p.iter().map(|&v| stl_io::Vector::new(v)).collect(),
+            faces: faces
+                .iter()
+                .map(|&vertices| stl_io::IndexedTriangle {
+                    normal: stl_io::Vector::new([0.0; 3]),
+                    vertices,
+                })
+                .collect(),
+        }
+    }
+
+    #[test]
+    fn a_small_closed_surface_passes_and_holes_and_degenerate_facets_do_not() {
+        // Facets of 1e-10 m^2: below f32::EPSILON, which an absolute threshold refuses.
+        let tiny = octahedron(1e-5);
+        assert!(
+            tiny.validate().is_err(),
+            "stl_io's absolute threshold refuses it"
+        );
+        watertight(&tiny).unwrap();
+        watertight(&octahedron(1.0)).unwrap();
+        let mut open = octahedron(1.0);
+        open.faces.pop();
+        assert!(watertight(&open).unwrap_err().to_string().contains("hole"));
+        let mut flat = octahedron(1.0);
+        flat.vertices[4] = stl_io::Vector::new([0.5, 0.5, 0.0]); // on the plane of 0 and 2
+        let e = watertight(&flat).unwrap_err().to_string();
+        assert!(e.contains("facet 1 has zero area"), "{e}");
+    }
     use super::*;
 
     fn surface(triangles: Vec<Triangle>) -> SurfaceSpec {
