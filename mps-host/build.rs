@@ -39,7 +39,7 @@ fn main() {
         "src",
         "build.rs",
         "../mps-nostd/src",
-        "../cases",
+        "cases",
         "../Cargo.toml",
     ] {
         println!("cargo:rerun-if-changed={p}");

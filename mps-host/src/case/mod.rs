@@ -29,45 +29,42 @@ use surfaces::FacetsNear;
 pub const BUNDLED: &[(&str, &str)] = &[
     (
         "dam_break_dry",
-        include_str!("../../../cases/dam_break_dry.toml"),
+        include_str!("../../cases/dam_break_dry.toml"),
     ),
     (
         "dam_break_dry_3d",
-        include_str!("../../../cases/dam_break_dry_3d.toml"),
+        include_str!("../../cases/dam_break_dry_3d.toml"),
     ),
     (
         "dam_break_dry_mirror",
-        include_str!("../../../cases/dam_break_dry_mirror.toml"),
+        include_str!("../../cases/dam_break_dry_mirror.toml"),
     ),
     (
         "dam_break_dry_gate",
-        include_str!("../../../cases/dam_break_dry_gate.toml"),
+        include_str!("../../cases/dam_break_dry_gate.toml"),
     ),
     (
         "dam_break_wet",
-        include_str!("../../../cases/dam_break_wet.toml"),
+        include_str!("../../cases/dam_break_wet.toml"),
     ),
     (
         "dam_break_wet_janosi",
-        include_str!("../../../cases/dam_break_wet_janosi.toml"),
+        include_str!("../../cases/dam_break_wet_janosi.toml"),
     ),
-    ("zhou_1999", include_str!("../../../cases/zhou_1999.toml")),
+    ("zhou_1999", include_str!("../../cases/zhou_1999.toml")),
     (
         "kleefsman_2005",
-        include_str!("../../../cases/kleefsman_2005.toml"),
+        include_str!("../../cases/kleefsman_2005.toml"),
     ),
     (
         "kleefsman_2005_half",
-        include_str!("../../../cases/kleefsman_2005_half.toml"),
+        include_str!("../../cases/kleefsman_2005_half.toml"),
     ),
     (
         "kleefsman_2005_2d",
-        include_str!("../../../cases/kleefsman_2005_2d.toml"),
+        include_str!("../../cases/kleefsman_2005_2d.toml"),
     ),
-    (
-        "still_water",
-        include_str!("../../../cases/still_water.toml"),
-    ),
+    ("still_water", include_str!("../../cases/still_water.toml")),
 ];
 
 impl Case {

@@ -11,16 +11,16 @@ pub mod zhou;
 
 use crate::output::csv::Table;
 
-const MARTIN_MOYCE: &str = include_str!("../../../cases/data/martin_moyce_n2.csv");
-const MARTIN_MOYCE_HEIGHT: &str = include_str!("../../../cases/data/martin_moyce_n2_height.csv");
-const KOSHIZUKA_OKA: &str = include_str!("../../../cases/data/koshizuka_oka_1996_front.csv");
-const ZHOU_P2: &str = include_str!("../../../cases/data/zhou_1999_p2.csv");
-const ZHOU_H1: &str = include_str!("../../../cases/data/zhou_1999_h1.csv");
-const ZHOU_H2: &str = include_str!("../../../cases/data/zhou_1999_h2.csv");
-const ABDOLMALEKI_P2: &str = include_str!("../../../cases/data/abdolmaleki_2004_p2.csv");
-const KLEEFSMAN: &str = include_str!("../../../cases/data/kleefsman_2005_heights.csv");
-const MARRONE_P1: &str = include_str!("../../../cases/data/marrone_2011_delta_sph_P1.csv");
-const MARRONE_P2: &str = include_str!("../../../cases/data/marrone_2011_delta_sph_P2.csv");
+const MARTIN_MOYCE: &str = include_str!("../../cases/data/martin_moyce_n2.csv");
+const MARTIN_MOYCE_HEIGHT: &str = include_str!("../../cases/data/martin_moyce_n2_height.csv");
+const KOSHIZUKA_OKA: &str = include_str!("../../cases/data/koshizuka_oka_1996_front.csv");
+const ZHOU_P2: &str = include_str!("../../cases/data/zhou_1999_p2.csv");
+const ZHOU_H1: &str = include_str!("../../cases/data/zhou_1999_h1.csv");
+const ZHOU_H2: &str = include_str!("../../cases/data/zhou_1999_h2.csv");
+const ABDOLMALEKI_P2: &str = include_str!("../../cases/data/abdolmaleki_2004_p2.csv");
+const KLEEFSMAN: &str = include_str!("../../cases/data/kleefsman_2005_heights.csv");
+const MARRONE_P1: &str = include_str!("../../cases/data/marrone_2011_delta_sph_P1.csv");
+const MARRONE_P2: &str = include_str!("../../cases/data/marrone_2011_delta_sph_P2.csv");
 
 /// Every bundled data file, `(file name, text)`, for the provenance checks.
 pub const FILES: &[(&str, &str)] = &[

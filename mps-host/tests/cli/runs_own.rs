@@ -91,17 +91,19 @@ fn a_checkpoint_resumes_only_in_the_folder_of_its_run() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+/// Runs `case` for 0.05 s into `out` and exports its snapshot at step 100 as `prof`.
+fn run_and_export(case: &Path, out: &Path, prof: &Path) {
+    ok(&run(&["run", "--quiet", "--out", p(out), p(case)]));
+    let snap = out.join("particles_000100.csv");
+    ok(&run(&["export-prof", p(&snap), p(prof)]));
+}
+
 #[test]
 fn a_run_keeps_its_own_inputs_and_a_users_pictures_in_its_folder() {
     let (dir, case) = scratch("keeps-inputs", |c| c.replace("end = 0.3", "end = 0.05"));
     let out = dir.join("r");
-    ok(&run(&["run", "--quiet", "--out", p(&out), p(&case)]));
     let prof = out.join("restart.prof");
-    ok(&run(&[
-        "export-prof",
-        p(&out.join("particles_000100.csv")),
-        p(&prof),
-    ]));
+    run_and_export(&case, &out, &prof);
     let prof_bytes = std::fs::read(&prof).unwrap();
     let args = ["run", "--quiet", "--end-time", "0.01", "--out", p(&out)];
     ok(&run(
@@ -129,14 +131,8 @@ fn a_run_keeps_its_own_inputs_and_a_users_pictures_in_its_folder() {
 #[test]
 fn a_resume_needs_no_initial_file_and_refuses_a_changed_one() {
     let (dir, case) = scratch("resume-inputs", |c| c.replace("end = 0.3", "end = 0.05"));
-    let first = dir.join("first");
-    ok(&run(&["run", "--quiet", "--out", p(&first), p(&case)]));
     let prof = dir.join("start.prof");
-    ok(&run(&[
-        "export-prof",
-        p(&first.join("particles_000100.csv")),
-        p(&prof),
-    ]));
+    run_and_export(&case, &dir.join("first"), &prof);
     let (out, moved) = (dir.join("o"), dir.join("moved.prof"));
     let args = [
         "run",
