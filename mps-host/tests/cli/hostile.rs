@@ -264,14 +264,14 @@ fn keys_bounded_by_the_spacing_are_checked_at_the_spacing_of_l0() {
 
 #[test]
 fn the_relaxation_time_scales_with_l0_and_an_empty_set_value_removes_it() {
-    // `--l0` doubles the step and T together: the weight stays 0.0025, and check says so.
+    // `--l0` doubles the step and T together: the weight stays 0.0050, and check says so.
     let o = run(&["check", "zhou_1999", "--l0", "0.02"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let said = stdout(&o);
     assert!(
         said.contains("relaxation time 0.08 s")
             && said.contains("SPS C_s 0.12")
-            && said.contains("density weight dt / T = 0.0025 at dt"),
+            && said.contains("density weight dt / T = 0.0050 at dt"),
         "{said}"
     );
     // The Zhou case weighs its mixed source by a relaxation time; another source refuses
