@@ -3,6 +3,7 @@
 //! core parameters ([`to_core`]) and the particles a case starts from ([`particles`]).
 
 pub mod bodies;
+pub mod core_keys;
 pub mod output;
 pub mod particles;
 pub mod range;

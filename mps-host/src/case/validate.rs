@@ -28,7 +28,9 @@ impl Case {
             );
         }
         self.validate_time()?;
-        self.params().validate()?;
+        self.params()
+            .validate()
+            .map_err(super::core_keys::of_case)?;
         self.validate_probes()
     }
 

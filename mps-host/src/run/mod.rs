@@ -146,7 +146,8 @@ pub fn arenas_for(case: &Case) -> Result<Arenas> {
 /// the case's dimension ([`Case::dimension`]); the core refuses another.
 pub fn start<'a, const D: usize>(case: &Case, arenas: &'a mut Arenas) -> Result<Solver<'a, D>> {
     let capacity = arenas.capacity;
-    let mut s = Solver::<D>::new(case.params(), capacity, &mut arenas.f64s, &mut arenas.u32s)?;
+    let mut s = Solver::<D>::new(case.params(), capacity, &mut arenas.f64s, &mut arenas.u32s)
+        .map_err(crate::case::core_keys::of_case)?;
     if case.geometry.initial.is_some() {
         for (i, p) in case.particles()?.iter().enumerate() {
             s.add_at(p.kind, [p.x, p.y, 0.0], [p.u, p.v, 0.0])

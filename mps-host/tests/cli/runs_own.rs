@@ -271,3 +271,19 @@ fn bad_input_to_the_reading_commands_exits_2_naming_it() {
     failed(&run(&["compare-zhou", p(&plain)]), 2, &["probes.csv"]);
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_core_parameter_out_of_range_names_the_case_key_in_readable_numbers() {
+    let o = run(&["check", "dam_break_dry", "--set", "time.settle=1e-300"]);
+    failed(
+        &o,
+        2,
+        &[
+            "`time.settle",
+            "damping.time_constant = 5e-302",
+            "[1e-9, 1e9]",
+        ],
+    );
+    let o = run(&["check", "dam_break_dry", "--set", "time.dt=1e-300"]);
+    failed(&o, 2, &["`time.dt` gives dt = 1e-300"]);
+}
