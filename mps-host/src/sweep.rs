@@ -56,11 +56,7 @@ pub fn measures(case: &Case, dir: &Path) -> Result<Vec<(String, f64)>> {
             100.0 * c.mean_lead_vs_mm,
         ));
     } else if ap.stoker.is_ok() {
-        let (h, bed) = (case.reference_height(), case.geometry.bed_depth);
-        let st = front::stoker(h, bed, case.fluid.gravity);
-        let end = rows.last().map_or(0.0, |r| r.t);
-        let w = front::stoker_window(case, &st, end);
-        let (speed, _) = front::front_speed(&rows, case.reference_width(), w.from, w.to);
+        let (st, _, speed, _) = front::bore_against_stoker(case, &rows);
         m.push(("bore speed / Stoker".into(), speed / st.bore_speed));
     } else if ap.zhou.is_ok() {
         let samples = Samples::read(&dir.join("probes.csv"))?;

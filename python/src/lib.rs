@@ -204,21 +204,11 @@ impl Solver {
         let c = load(case, l0, &sets).map_err(py_err)?;
         let mut arenas = mps_host::exit::bad_input(run::arenas_for(&c)).map_err(py_err)?;
         let mut state = Vec::new();
-        let mut save = |a: &mut Arenas| -> anyhow::Result<_> {
-            match c.dimension() {
-                3 => {
-                    let s = mps_host::exit::bad_input(run::start::<3>(&c, a))?;
-                    s.save_state(&mut |w| state.push(w));
-                    Ok((Snapshot::from_solver(&s), s.time(), s.steps(), s.digest()))
-                }
-                _ => {
-                    let s = mps_host::exit::bad_input(run::start::<2>(&c, a))?;
-                    s.save_state(&mut |w| state.push(w));
-                    Ok((Snapshot::from_solver(&s), s.time(), s.steps(), s.digest()))
-                }
-            }
+        let started = match c.dimension() {
+            3 => start_saved::<3>(&c, &mut arenas, &mut state),
+            _ => start_saved::<2>(&c, &mut arenas, &mut state),
         };
-        let (snapshot, time, steps, digest) = save(&mut arenas).map_err(py_err)?;
+        let (snapshot, time, steps, digest) = started.map_err(py_err)?;
         Ok(Solver {
             case: c,
             arenas,
@@ -235,16 +225,9 @@ impl Solver {
     #[pyo3(signature = (n=1))]
     fn step(&mut self, py: Python<'_>, n: u64) -> PyResult<Vec<usize>> {
         let (case, arenas, state) = (&self.case, &mut self.arenas, &mut self.state);
-        let steps = |s: &mut dyn FnMut() -> Result<usize, mps_nostd::Error>| {
-            (0..n).map(|_| s()).collect::<Result<Vec<_>, _>>()
-        };
         let done = py.allow_threads(|| match case.dimension() {
-            3 => with_solver::<3, _>(case, arenas, state, |s| {
-                steps(&mut || s.step().map(|st| st.cg_iterations)).map_err(|e| run_failed(e.into()))
-            }),
-            _ => with_solver::<2, _>(case, arenas, state, |s| {
-                steps(&mut || s.step().map(|st| st.cg_iterations)).map_err(|e| run_failed(e.into()))
-            }),
+            3 => with_solver::<3, _>(case, arenas, state, |s| take_steps(s, n)),
+            _ => with_solver::<2, _>(case, arenas, state, |s| take_steps(s, n)),
         });
         let (iters, snap, time, k, digest) = done.map_err(py_err)?;
         (self.snapshot, self.time, self.steps, self.digest) = (snap, time, k, digest);
@@ -286,6 +269,26 @@ impl Solver {
     fn dt(&self) -> f64 {
         self.case.time.dt
     }
+}
+
+/// The solver `mps run` starts from, built in `arenas`, its state saved into `state`;
+/// its fields, time, steps and digest.
+fn start_saved<const D: usize>(
+    case: &Case,
+    arenas: &mut Arenas,
+    state: &mut Vec<u64>,
+) -> anyhow::Result<(Snapshot, f64, u64, u64)> {
+    let s = mps_host::exit::bad_input(run::start::<D>(case, arenas))?;
+    s.save_state(&mut |w| state.push(w));
+    Ok((Snapshot::from_solver(&s), s.time(), s.steps(), s.digest()))
+}
+
+/// `n` steps of `s`: the CG iterations of each, or the failed run.
+fn take_steps<const D: usize>(s: &mut Core<D>, n: u64) -> anyhow::Result<Vec<usize>> {
+    (0..n)
+        .map(|_| s.step().map(|st| st.cg_iterations))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|e| run_failed(e.into()))
 }
 
 /// A core error of a step, as a failed run.

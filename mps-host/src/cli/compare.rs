@@ -155,9 +155,7 @@ fn pressure_field(rows: &[FrontRow]) {
 /// solution holds for the case's reservoir.
 fn bore(case: &Case, rows: &[FrontRow]) -> Result<()> {
     let (h, bed) = (case.reference_height(), case.geometry.bed_depth);
-    let st = front::stoker(h, bed, case.fluid.gravity);
-    let end = rows.last().map_or(0.0, |r| r.t);
-    let w = front::stoker_window(case, &st, end);
+    let (st, w, speed, n) = front::bore_against_stoker(case, rows);
     println!(
         "Stoker (1957) for H = {h} m over a {bed} m bed: bore {:.3} m/s, depth behind it {:.4} m; \
          it holds on t in [{:.2}, {:.2}] s ({} then)",
@@ -168,7 +166,6 @@ fn bore(case: &Case, rows: &[FrontRow]) -> Result<()> {
             "no valid window: the bore cannot be compared with Stoker in this run".into(),
         ));
     }
-    let (speed, n) = front::front_speed(rows, case.reference_width(), w.from, w.to);
     if n < 2 || !speed.is_finite() {
         return Err(refuse(format!(
             "only {n} rows in the window: no bore speed"

@@ -136,6 +136,21 @@ pub struct StokerWindow {
     pub ends: &'static str,
 }
 
+/// A wet-bed run's bore against Stoker (1957): his solution for the case's reservoir
+/// and bed, the window where it holds for the run's `rows`, and the run's bore speed over
+/// that window with the rows it took ([`front_speed`]).
+pub fn bore_against_stoker(
+    case: &crate::case::Case,
+    rows: &[FrontRow],
+) -> (Stoker, StokerWindow, f64, usize) {
+    let (h, bed) = (case.reference_height(), case.geometry.bed_depth);
+    let st = stoker(h, bed, case.fluid.gravity);
+    let end = rows.last().map_or(0.0, |r| r.t);
+    let w = stoker_window(case, &st, end);
+    let (speed, n) = front_speed(rows, case.reference_width(), w.from, w.to);
+    (st, w, speed, n)
+}
+
 /// The valid window of the bore comparison of `case` run to `end` (s), from the Stoker
 /// solution `st` for its reservoir (the first column: depth H0, length its width).
 pub fn stoker_window(case: &crate::case::Case, st: &Stoker, end: f64) -> StokerWindow {
