@@ -301,11 +301,12 @@ fn closest_on_triangle(t: &Triangle, p: Vec3) -> Vec3 {
     [0, 1, 2].map(|k| a[k] + v * ab[k] + w * ac[k])
 }
 
-/// The lattice index range `[first, last]` of the nodes in `[lo, hi]` along one axis.
+/// The lattice index range `[first, last]` of the nodes in `[lo, hi]` along one axis;
+/// a node within rounding (1e-9 l0) of either end is in it.
 fn node_range(lo: f64, hi: f64, l0: f64) -> [i64; 2] {
     [
-        (lo / l0 - 0.5).ceil() as i64,
-        (hi / l0 - 0.5).floor() as i64,
+        (lo / l0 - 0.5 - 1e-9).ceil() as i64,
+        (hi / l0 - 0.5 + 1e-9).floor() as i64,
     ]
 }
 
@@ -321,21 +322,68 @@ pub(super) fn crossing(t: &Triangle, y: f64, z: f64) -> Option<f64> {
     (u >= 0.0 && v >= 0.0 && u + v <= 1.0).then(|| a[0] + u * (b[0] - a[0]) + v * (c[0] - a[0]))
 }
 
+/// Within this fraction of `l0` of a lattice node plane a vertex coordinate is taken
+/// as on it: the `f32` coordinates of a binary STL (0.0500000007 for 0.05) then give
+/// the particles of the same box as a `[[geometry.obstacles]]` entry.
+const ON_NODE_PLANE: f64 = 1e-4;
+
+/// `c` moved onto the node plane `(i + 1/2) l0` it lies within [`ON_NODE_PLANE`] of.
+fn snapped(c: f64, l0: f64) -> f64 {
+    let s = c / l0 - 0.5;
+    let r = s.round();
+    if (s - r).abs() < ON_NODE_PLANE {
+        (r + 0.5) * l0
+    } else {
+        c
+    }
+}
+
 /// The lattice nodes `(i, j, k)` (at `(i + 1/2) l0`, ...) inside the closed surface
-/// `triangles` with bounds `b`, by the even-odd rule along +x.
+/// `triangles` with bounds `b`, by the even-odd rule along +x, with a box's rule on
+/// its faces: a node on the surface is inside. Vertices within [`ON_NODE_PLANE`] of a
+/// node plane are moved onto it; along x a crossing on a node keeps the node, and
+/// across x each row of nodes is cast four times, a hair to either side in y and in
+/// z, a node inside by any of them being inside. Each row tests only the facets whose
+/// extent in y and z reaches it.
 pub fn inside_nodes(triangles: &[Triangle], b: [Vec3; 2], l0: f64) -> HashSet<[i64; 3]> {
-    let r = [0, 1, 2].map(|c| node_range(b[0][c], b[1][c], l0));
+    let snap = |t: &Triangle| t.map(|v| v.map(|c| snapped(c, l0)));
+    let b = b.map(|v| v.map(|c| snapped(c, l0)));
+    let hair = [1.3e-7 * l0, 0.7e-7 * l0];
+    let r = [0, 1, 2].map(|c| node_range(b[0][c] - hair[0], b[1][c] + hair[0], l0));
+    let rows = |c: usize| (r[c][1] - r[c][0] + 1).max(0) as usize;
+    let (nj, nk) = (rows(1), rows(2));
+    let mut bins: Vec<Vec<u32>> = vec![Vec::new(); nj * nk];
+    for (f, t) in triangles.iter().map(snap).enumerate() {
+        let span = |c: usize| {
+            let lo = t.iter().map(|v| v[c]).fold(f64::INFINITY, f64::min);
+            let hi = t.iter().map(|v| v[c]).fold(f64::NEG_INFINITY, f64::max);
+            let [a, z] = node_range(lo - hair[0], hi + hair[0], l0);
+            (a.max(r[c][0]), z.min(r[c][1]))
+        };
+        let ((j0, j1), (k0, k1)) = (span(1), span(2));
+        for k in k0..=k1 {
+            for j in j0..=j1 {
+                let at = (j - r[1][0]) as usize + nj * (k - r[2][0]) as usize;
+                bins[at].push(f as u32);
+            }
+        }
+    }
     let mut inside = HashSet::new();
     let mut xs = Vec::new();
     for k in r[2][0]..=r[2][1] {
         for j in r[1][0]..=r[1][1] {
-            let (y, z) = (node(j, l0) + 1.3e-7 * l0, node(k, l0) + 0.7e-7 * l0);
-            xs.clear();
-            xs.extend(triangles.iter().filter_map(|t| crossing(t, y, z)));
-            xs.sort_by(f64::total_cmp);
-            for pair in xs.chunks_exact(2) {
-                let [i0, i1] = node_range(pair[0], pair[1], l0);
-                inside.extend((i0..=i1).map(|i| [i, j, k]));
+            let bin = &bins[(j - r[1][0]) as usize + nj * (k - r[2][0]) as usize];
+            for (sy, sz) in [(1.0, 1.0), (-1.0, 1.0), (1.0, -1.0), (-1.0, -1.0)] {
+                let (y, z) = (node(j, l0) + sy * hair[0], node(k, l0) + sz * hair[1]);
+                xs.clear();
+                xs.extend(
+                    (bin.iter()).filter_map(|&f| crossing(&snap(&triangles[f as usize]), y, z)),
+                );
+                xs.sort_by(f64::total_cmp);
+                for pair in xs.chunks_exact(2) {
+                    let [i0, i1] = node_range(pair[0], pair[1], l0);
+                    inside.extend((i0..=i1).map(|i| [i, j, k]));
+                }
             }
         }
     }
@@ -467,6 +515,7 @@ impl Solids3 {
 
 /// The node index ranges of a surface's bounds.
 pub fn ranges_of(b: [Vec3; 2], l0: f64) -> [[i64; 2]; 3] {
+    let b = b.map(|v| v.map(|c| snapped(c, l0)));
     [0, 1, 2].map(|c| node_range(b[0][c], b[1][c], l0))
 }
 

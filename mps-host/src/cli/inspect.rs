@@ -97,11 +97,25 @@ pub(super) fn check(a: CheckArgs) -> Result<()> {
         bytes / n.total.max(1) as u64,
         crate::run::arenas::gigabytes(c.memory_limit())
     );
-    // What `run` does before its first step: particles into the solver, lists, n*.
-    let mut arenas = crate::run::arenas_for(&c)?;
-    match c.dimension() {
-        3 => crate::run::start::<3>(&c, &mut arenas).map(|_| ())?,
-        _ => crate::run::start::<2>(&c, &mut arenas).map(|_| ())?,
+    if bytes <= REHEARSE_BYTES {
+        // What `run` does before its first step: particles into the solver, lists, n*.
+        let mut arenas = crate::run::arenas_for(&c)?;
+        match c.dimension() {
+            3 => crate::run::start::<3>(&c, &mut arenas).map(|_| ())?,
+            _ => crate::run::start::<2>(&c, &mut arenas).map(|_| ())?,
+        }
+        println!("start: rehearsed (particles placed, neighbour lists built, n* computed)");
+    } else {
+        match c.dimension() {
+            3 => start_without_arenas::<3>(&p, &cap)?,
+            _ => start_without_arenas::<2>(&p, &cap)?,
+        }
+        println!(
+            "start: not rehearsed, as the arenas are above the {} that check allocates; \
+             the core's parameters and capacities are checked, and `mps run` places the \
+             particles before its first step",
+            crate::run::arenas::gigabytes(REHEARSE_BYTES)
+        );
     }
     let weight = match c.model.density_relaxation_time {
         Some(_) => format!(
@@ -155,6 +169,27 @@ pub(super) fn check(a: CheckArgs) -> Result<()> {
             anyhow::bail!("{msg} (--strict)");
         }
         println!("warning: {msg}");
+    }
+    Ok(())
+}
+
+/// The largest arenas `mps check` allocates to rehearse a run's start; above it, it
+/// computes what it can without them ([`start_without_arenas`]), so that check itself
+/// stays a small process for any case.
+const REHEARSE_BYTES: u64 = 24_000_000;
+
+/// What the core's `Solver::new` checks before it touches its arenas: the parameters,
+/// the preconditioner's coarse space and the grid's cells against the capacity.
+fn start_without_arenas<const D: usize>(p: &mps_nostd::Params, cap: &Capacity) -> Result<()> {
+    p.validate().map_err(crate::case::core_keys::of_case)?;
+    cap.check_preconditioner::<D>(p)
+        .map_err(crate::case::core_keys::of_case)?;
+    let cells = p.grid().cells();
+    if cells > cap.cells {
+        anyhow::bail!(
+            "the grid needs {cells} cells, the capacity holds {}",
+            cap.cells
+        );
     }
     Ok(())
 }

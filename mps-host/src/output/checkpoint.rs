@@ -21,6 +21,7 @@
 use crate::provenance::Input;
 use anyhow::{bail, Context, Result};
 use mps_nostd::digest::Fnv1a;
+use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 
 /// First word of a checkpoint file: `"MPSRUN\0\0"` read as little-endian.
@@ -124,40 +125,126 @@ pub struct Checkpoint {
     pub core: Vec<u64>,
 }
 
-impl Checkpoint {
-    /// The file's bytes.
-    pub fn encode(&self) -> Vec<u8> {
-        let mut w = vec![MAGIC, VERSION];
-        push_text(&mut w, &self.case_text);
-        let inputs: String = self
-            .inputs
-            .iter()
-            .map(|i| format!("{}\t{}\t{}\t{}\n", i.role, i.bytes, i.sha256, i.path))
-            .collect();
-        push_text(&mut w, &inputs);
-        let host = self.host.words();
-        w.push(host.len() as u64);
-        w.extend(host);
-        w.push(self.core.len() as u64);
-        w.extend_from_slice(&self.core);
-        let mut h = Fnv1a::default();
-        for &x in &w {
-            h.word(x);
+/// What a checkpoint holds besides the core's words, borrowed from the run that writes
+/// it.
+#[derive(Clone, Copy, Debug)]
+pub struct Head<'a> {
+    /// The case as run, as TOML.
+    pub case_text: &'a str,
+    /// The files the run read besides its case and checkpoints.
+    pub inputs: &'a [Input],
+    /// The host's loop state.
+    pub host: &'a HostState,
+}
+
+/// Little-endian words into a writer, summed as they go; the first write error is kept.
+struct Encoder<'w> {
+    out: &'w mut dyn Write,
+    sum: Fnv1a,
+    error: Option<std::io::Error>,
+}
+
+impl Encoder<'_> {
+    fn word(&mut self, x: u64) {
+        self.sum.word(x);
+        if self.error.is_none() {
+            if let Err(e) = self.out.write_all(&x.to_le_bytes()) {
+                self.error = Some(e);
+            }
         }
-        w.push(h.0);
-        w.iter().flat_map(|x| x.to_le_bytes()).collect()
+    }
+
+    /// The length of `text` in bytes and its bytes in words, zero-padded.
+    fn text(&mut self, text: &str) {
+        let text = text.as_bytes();
+        self.word(text.len() as u64);
+        for chunk in text.chunks(8) {
+            let mut b = [0u8; 8];
+            b[..chunk.len()].copy_from_slice(chunk);
+            self.word(u64::from_le_bytes(b));
+        }
+    }
+}
+
+/// Streams a checkpoint into `out` word by word (nothing of the size of the core's
+/// state is built in memory): the head, `core_len`, then the `core_len` words that
+/// `core` passes to its sink, then the checksum. A `core` that passes another number
+/// of words is an error.
+pub fn encode_to(
+    head: &Head,
+    core_len: usize,
+    core: impl FnOnce(&mut dyn FnMut(u64)),
+    out: &mut dyn Write,
+) -> std::io::Result<()> {
+    let mut e = Encoder {
+        out,
+        sum: Fnv1a::default(),
+        error: None,
+    };
+    e.word(MAGIC);
+    e.word(VERSION);
+    e.text(head.case_text);
+    let inputs: String = (head.inputs.iter())
+        .map(|i| format!("{}\t{}\t{}\t{}\n", i.role, i.bytes, i.sha256, i.path))
+        .collect();
+    e.text(&inputs);
+    let host = head.host.words();
+    e.word(host.len() as u64);
+    host.iter().for_each(|&x| e.word(x));
+    e.word(core_len as u64);
+    let mut passed = 0usize;
+    core(&mut |x| {
+        passed += 1;
+        e.word(x);
+    });
+    if passed != core_len {
+        return Err(std::io::Error::other(format!(
+            "the core passed {passed} words where {core_len} were announced"
+        )));
+    }
+    let sum = e.sum.0;
+    e.word(sum);
+    e.error.map_or(Ok(()), Err)
+}
+
+impl Checkpoint {
+    /// The part besides the core's words.
+    pub fn head(&self) -> Head<'_> {
+        Head {
+            case_text: &self.case_text,
+            inputs: &self.inputs,
+            host: &self.host,
+        }
+    }
+
+    /// The file's bytes ([`encode_to`] into memory).
+    pub fn encode(&self) -> Vec<u8> {
+        let mut bytes = Vec::new();
+        let core = |sink: &mut dyn FnMut(u64)| self.core.iter().for_each(|&w| sink(w));
+        encode_to(&self.head(), self.core.len(), core, &mut bytes)
+            .expect("writing into memory does not fail");
+        bytes
     }
 
     /// Reads the bytes of a file written by [`Checkpoint::encode`]; a truncated or
     /// damaged file is an error.
     pub fn decode(bytes: &[u8]) -> Result<Self> {
-        if bytes.len() % 8 != 0 || bytes.len() < 8 * 6 {
+        if bytes.len() % 8 != 0 {
             bail!("{} bytes: not a whole checkpoint", bytes.len());
         }
         let w: Vec<u64> = bytes
             .chunks(8)
             .map(|c| u64::from_le_bytes(c.try_into().expect("chunks of 8")))
             .collect();
+        Self::decode_words(w)
+    }
+
+    /// [`Checkpoint::decode`] of the file's words; the core's words are moved out of
+    /// `w`, not copied.
+    fn decode_words(mut w: Vec<u64>) -> Result<Self> {
+        if w.len() < 6 {
+            bail!("{} bytes: not a whole checkpoint", 8 * w.len());
+        }
         let (body, sum) = w.split_at(w.len() - 1);
         let mut h = Fnv1a::default();
         for &x in body {
@@ -195,27 +282,18 @@ impl Checkpoint {
         let nh = take(1)?[0] as usize;
         let host = HostState::from_words(take(nh)?)?;
         let nc = take(1)?[0] as usize;
-        let core = take(nc)?.to_vec();
+        take(nc)?;
         if at != body.len() {
             bail!("{} words after the core section", body.len() - at);
         }
+        w.truncate(at);
+        w.drain(..at - nc);
         Ok(Checkpoint {
             case_text,
             inputs,
             host,
-            core,
+            core: w,
         })
-    }
-}
-
-/// Appends the length of `text` in bytes and its bytes in words, zero-padded.
-fn push_text(w: &mut Vec<u64>, text: &str) {
-    let text = text.as_bytes();
-    w.push(text.len() as u64);
-    for chunk in text.chunks(8) {
-        let mut b = [0u8; 8];
-        b[..chunk.len()].copy_from_slice(chunk);
-        w.push(u64::from_le_bytes(b));
     }
 }
 
@@ -256,21 +334,46 @@ pub fn list(dir: &Path) -> Result<Vec<(u64, PathBuf)>> {
     Ok(v)
 }
 
-/// Writes the checkpoint after `step` steps into `dir` atomically, then deletes all but
-/// the [`KEEP`] newest.
-pub fn write(dir: &Path, step: u64, c: &Checkpoint) -> Result<PathBuf> {
+/// Writes the checkpoint after `step` steps into `dir` atomically, streamed
+/// ([`encode_to`]: the core's `core_len` words go from `core` to the file without a
+/// copy in memory), then deletes all but the [`KEEP`] newest.
+pub fn write(
+    dir: &Path,
+    step: u64,
+    head: &Head,
+    core_len: usize,
+    core: impl FnOnce(&mut dyn FnMut(u64)),
+) -> Result<PathBuf> {
     let path = dir.join(file_name(step));
-    super::files::write_atomic(&path, &c.encode())?;
+    super::files::write_atomic_with(&path, |out| encode_to(head, core_len, core, out))?;
     for (_, old) in list(dir)?.into_iter().skip(KEEP) {
         std::fs::remove_file(&old).with_context(|| format!("removing {}", old.display()))?;
     }
     Ok(path)
 }
 
-/// Reads `path`.
+/// Reads `path` word by word (the file's bytes are not held beside its words).
 pub fn read(path: &Path) -> Result<Checkpoint> {
-    let bytes = crate::bounded::bytes(path, crate::bounded::CHECKPOINT, "checkpoint")?;
-    Checkpoint::decode(&bytes).with_context(|| format!("in {}", path.display()))
+    let f = crate::bounded::open(path, crate::bounded::CHECKPOINT, "checkpoint")?;
+    let len = f
+        .metadata()
+        .with_context(|| format!("reading {}", path.display()))?
+        .len();
+    if len % 8 != 0 {
+        bail!("{}: {len} bytes: not a whole checkpoint", path.display());
+    }
+    let mut words = Vec::new();
+    words
+        .try_reserve_exact((len / 8) as usize)
+        .map_err(|_| anyhow::anyhow!("{}: {len} bytes do not fit in memory", path.display()))?;
+    let mut r = std::io::BufReader::with_capacity(1 << 16, f);
+    let mut b = [0u8; 8];
+    for _ in 0..len / 8 {
+        r.read_exact(&mut b)
+            .with_context(|| format!("reading {}", path.display()))?;
+        words.push(u64::from_le_bytes(b));
+    }
+    Checkpoint::decode_words(words).with_context(|| format!("in {}", path.display()))
 }
 
 #[cfg(test)]

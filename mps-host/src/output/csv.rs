@@ -102,19 +102,33 @@ impl Table {
         self.rows.iter().map(move |(_, r)| &r[col])
     }
 
-    /// The values of column `col` as numbers; an error names the line and the text.
+    /// The values of column `col` as numbers; an error names the line and the text. A
+    /// value that is not finite (`NaN`, `inf`, `1e999`) is an error too: no file mps
+    /// writes or bundles holds one.
     pub fn numbers(&self, col: usize) -> Result<Vec<f64>> {
         self.rows
             .iter()
             .map(|(line, r)| {
-                r[col].parse::<f64>().with_context(|| {
+                let at = || {
                     format!(
-                        "{} line {line}: `{}` in column {} is not a number",
+                        "{} line {line}: `{}` in column {}",
                         self.source, &r[col], self.columns[col]
                     )
-                })
+                };
+                let v = r[col]
+                    .parse::<f64>()
+                    .with_context(|| format!("{} is not a number", at()))?;
+                if !v.is_finite() {
+                    bail!("{} is not a finite number", at());
+                }
+                Ok(v)
             })
             .collect()
+    }
+
+    /// The line of the file that row `row` was read from (1 is the first line).
+    pub fn line(&self, row: usize) -> u64 {
+        self.rows[row].0
     }
 
     /// The column named one of `names`, as numbers.

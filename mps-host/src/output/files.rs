@@ -14,6 +14,15 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     durable::replace(path, bytes)
 }
 
+/// [`write_atomic`] with the bytes streamed by `write` ([`durable::replace_with`]).
+pub fn write_atomic_with(
+    path: &Path,
+    write: impl FnOnce(&mut dyn std::io::Write) -> std::io::Result<()>,
+) -> Result<()> {
+    super::folder::own(path)?;
+    durable::replace_with(path, write)
+}
+
 /// A CSV file that grows by whole rows: each row goes to the file in one `write` call
 /// (no buffering across rows), so a kill leaves only whole rows (readers drop a last row
 /// without its newline), and the byte length after each row is known (checkpoints

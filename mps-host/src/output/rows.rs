@@ -80,6 +80,17 @@ impl FrontRow {
         let (time, t_star) = (t.numbers_of(&["t_s", "t"])?, t.numbers_of(&["T"])?);
         let (z, h) = (t.numbers_of(&["Z_over_L"])?, t.numbers_of(&["H_over_H0"])?);
         let cg = t.numbers_of(&["cg_iters"])?;
+        // The series' measures interpolate in time: a repeated or earlier row (two runs'
+        // rows in one file) would change them silently.
+        if let Some(k) = (1..time.len()).find(|&k| time[k] <= time[k - 1]) {
+            anyhow::bail!(
+                "{} line {}: t = {} s does not follow the row before it (t = {} s): a repeated or out-of-order row",
+                path.display(),
+                t.line(k),
+                time[k],
+                time[k - 1]
+            );
+        }
         let optional = |name: &str| t.numbers_of(&[name]).unwrap_or_else(|_| vec![0.0; t.len()]);
         let (tip, u, floor, p0) = (
             optional("Z_tip_over_L"),

@@ -15,6 +15,11 @@ pub const HEADER: &str = "id,kind,x_m,y_m,u_m_s,v_m_s,p_Pa,n,surface";
 /// and `v`.
 pub const HEADER_3D: &str = "id,kind,x_m,y_m,z_m,u_m_s,v_m_s,w_m_s,p_Pa,n,surface";
 
+/// The largest coordinate (m) a snapshot may hold: [`Snapshot::checked`].
+pub const LARGEST_POSITION: f64 = 1e6;
+/// The largest velocity component (m/s) a snapshot may hold: [`Snapshot::checked`].
+pub const LARGEST_SPEED: f64 = 1e6;
+
 /// The particle columns of one snapshot.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Snapshot {
@@ -179,10 +184,42 @@ impl Snapshot {
         })
     }
 
-    /// Reads a snapshot CSV.
+    /// Reads a snapshot CSV; a file cut short (its last line without a newline: mps
+    /// writes every snapshot whole) is refused, and so is what [`Snapshot::checked`]
+    /// refuses.
     pub fn read_csv(path: &Path) -> Result<Self> {
         let text = crate::bounded::text(path, crate::bounded::PARTICLES, "snapshot")?;
-        Snapshot::parse_csv(&text, &path.display().to_string())
+        let source = path.display().to_string();
+        if !text.is_empty() && !text.ends_with('\n') {
+            anyhow::bail!("{source}: the last line has no newline: the file is cut short");
+        }
+        Snapshot::parse_csv(&text, &source)?.checked(&source)
+    }
+
+    /// `self` when every value is one a run writes: finite, positions within
+    /// [`LARGEST_POSITION`] and speeds within [`LARGEST_SPEED`] (a run retires a
+    /// particle that leaves its domain and stops when its step cannot hold the
+    /// flow); otherwise an error naming `source`, the particle and the field.
+    pub fn checked(self, source: &str) -> Result<Self> {
+        let fields: [(&str, &[f64], f64); 8] = [
+            ("x", &self.x, LARGEST_POSITION),
+            ("y", &self.y, LARGEST_POSITION),
+            ("z", &self.z, LARGEST_POSITION),
+            ("u", &self.u, LARGEST_SPEED),
+            ("v", &self.v, LARGEST_SPEED),
+            ("w", &self.w, LARGEST_SPEED),
+            ("p", &self.p, f64::MAX),
+            ("n", &self.n, f64::MAX),
+        ];
+        for (name, values, largest) in fields {
+            if let Some(i) = values.iter().position(|v| !v.is_finite() || v.abs() > largest) {
+                anyhow::bail!(
+                    "{source}: particle {i}: {name} = {} is not a value a run writes (finite, at most {largest:e} in size)",
+                    crate::case::range::num(values[i])
+                );
+            }
+        }
+        Ok(self)
     }
 }
 

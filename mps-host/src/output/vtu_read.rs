@@ -83,7 +83,9 @@ fn f64s(raw: &[u8]) -> Vec<f64> {
 /// The snapshot in the `.vtu` file at `path`.
 pub fn read_vtu(path: &Path) -> Result<Snapshot> {
     let text = crate::bounded::text(path, crate::bounded::PARTICLES, "snapshot")?;
-    parse(&text).with_context(|| format!("reading {}", path.display()))
+    parse(&text)
+        .with_context(|| format!("reading {}", path.display()))?
+        .checked(&path.display().to_string())
 }
 
 /// The snapshot in the `.vtu` text `text`.

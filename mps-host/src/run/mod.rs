@@ -106,26 +106,38 @@ fn run_in<const D: usize>(case: Case, opts: &RunOptions, arenas: &mut Arenas) ->
     // The inputs are hashed before the folder is cleaned, and none of them is removed.
     let mut inputs = opts.inputs.clone();
     inputs.extend(provenance::case_files(&case)?);
-    let (front_file, digests) = match &claim {
-        Some(c) => {
-            let read: Vec<_> = inputs
-                .iter()
-                .filter_map(|i| std::fs::canonicalize(&i.path).ok())
-                .collect();
-            folder::start_new_run(c, opts.force, &read).map_err(|e| tag(Exit::Io, e))?;
-            write_case(&c.dir, &case)?;
-            open_outputs(&c.dir, opts.digest_every, &s)?
-        }
-        None => (None, None),
-    };
+    if let Some(c) = &claim {
+        let read: Vec<_> = inputs
+            .iter()
+            .filter_map(|i| std::fs::canonicalize(&i.path).ok())
+            .collect();
+        folder::start_new_run(c, opts.force, &read).map_err(|e| tag(Exit::Io, e))?;
+    }
     let setup = Setup {
         provenance: Provenance::now(inputs),
         threads: threads::Threads::for_run(opts.threads, s.len())?,
     };
-    let mut session = Session::start(case, opts, capacity, &s, (front_file, digests), setup)?;
-    session.monitor = Monitor::new(&session.case, opts.out.as_deref())?;
-    session.first_rows(&s)?;
+    let mut session = Session::start(case, opts, capacity, &s, (None, None), setup)?;
+    // From here on a failed write leaves a summary that names it, as it does mid-run.
+    if let Err(e) = first_files(&mut session, claim.as_ref().map(|c| c.dir.as_path()), &s) {
+        return session.stopped_before_first_step(&s, &e);
+    }
     session.drive(&mut s)
+}
+
+/// The files a new run writes before its first step: `case.toml`, the row files, the
+/// probes' file and the initial rows and snapshot.
+fn first_files<const D: usize>(
+    session: &mut Session,
+    dir: Option<&Path>,
+    s: &Solver<D>,
+) -> Result<()> {
+    if let Some(dir) = dir {
+        write_case(dir, &session.case)?;
+        (session.front_file, session.digests) = open_outputs(dir, session.digest_every, s)?;
+    }
+    session.monitor = Monitor::new(&session.case, dir)?;
+    session.first_rows(s)
 }
 
 /// The arenas a run of `case` needs (its particles, from the case or its `.prof` file),

@@ -29,11 +29,11 @@ pub struct Session {
     out: Option<PathBuf>,
     quiet: bool,
     progress_every: f64,
-    digest_every: u64,
+    pub(super) digest_every: u64,
     counts: Counts,
     capacity: Capacity,
-    front_file: Option<RowFile>,
-    digests: Option<RowFile>,
+    pub(super) front_file: Option<RowFile>,
+    pub(super) digests: Option<RowFile>,
     front: Vec<FrontRow>,
     snapshots: Vec<(f64, u64)>,
     next_out: f64,
@@ -210,34 +210,38 @@ impl Session {
         if let Some(m) = &self.monitor {
             m.sync()?;
         }
-        let mut core = Vec::new();
-        s.save_state(&mut |w| core.push(w));
-        let c = Checkpoint {
-            case_text: self.case_text.clone(),
-            inputs: (self.provenance.inputs.iter())
-                .filter(|i| i.role != "checkpoint")
-                .cloned()
-                .collect(),
-            host: HostState {
-                next_out: self.next_out,
-                next_snap: self.next_snap,
-                cg_sum: self.cg_sum,
-                cg_max: self.cg_max,
-                coarse_fallbacks: self.coarse_fallbacks,
-                wall_seconds: self.wall_before + wall,
-                front_len: self.front_file.as_ref().map_or(0, RowFile::len),
-                digests_len: self.digests.as_ref().map_or(0, RowFile::len),
-                digest_every: self.digest_every,
-                snapshots: self.snapshots.clone(),
-                probes_len: self.monitor.as_ref().map_or(0, Monitor::bytes),
-                impulses: self
-                    .monitor
-                    .as_ref()
-                    .map_or(Vec::new(), |m| m.impulses().to_vec()),
-            },
-            core,
+        let inputs: Vec<_> = (self.provenance.inputs.iter())
+            .filter(|i| i.role != "checkpoint")
+            .cloned()
+            .collect();
+        let host = HostState {
+            next_out: self.next_out,
+            next_snap: self.next_snap,
+            cg_sum: self.cg_sum,
+            cg_max: self.cg_max,
+            coarse_fallbacks: self.coarse_fallbacks,
+            wall_seconds: self.wall_before + wall,
+            front_len: self.front_file.as_ref().map_or(0, RowFile::len),
+            digests_len: self.digests.as_ref().map_or(0, RowFile::len),
+            digest_every: self.digest_every,
+            snapshots: self.snapshots.clone(),
+            probes_len: self.monitor.as_ref().map_or(0, Monitor::bytes),
+            impulses: self
+                .monitor
+                .as_ref()
+                .map_or(Vec::new(), |m| m.impulses().to_vec()),
         };
-        checkpoint::write(dir, s.steps(), &c)?;
+        let head = checkpoint::Head {
+            case_text: &self.case_text,
+            inputs: &inputs,
+            host: &host,
+        };
+        // Counted first, then streamed to the file: the state is not copied in memory.
+        let mut core_len = 0usize;
+        s.save_state(&mut |_| core_len += 1);
+        checkpoint::write(dir, s.steps(), &head, core_len, |sink| {
+            s.save_state(&mut |w| sink(w));
+        })?;
         Ok(())
     }
 
@@ -358,6 +362,18 @@ impl Session {
             self.checkpoint(s, wall)?;
         }
         Ok(())
+    }
+
+    /// The outcome of a run whose files could not be written before its first step
+    /// (`error`): the summary says so, as for a write that fails mid-run.
+    pub(super) fn stopped_before_first_step<const D: usize>(
+        self,
+        s: &Solver<D>,
+        error: &anyhow::Error,
+    ) -> Result<Outcome> {
+        let mut o = self.finish(s, 0.0, Some(format!("{error:#} before step 1")))?;
+        o.stopped_by_output = true;
+        Ok(o)
     }
 
     /// The summary of the run (written as `summary.json` when there is an output

@@ -479,6 +479,61 @@ fn empty_windows_are_errors() {
 }
 
 #[test]
+fn compare_and_the_movie_refuse_rows_and_snapshots_a_run_does_not_write() {
+    let (dir, case) = scratch("read-silently", str::to_string);
+    let out = dir.join("o");
+    assert!(run(&["run", "--quiet", "--out", p(&out), p(&case)])
+        .status
+        .success());
+    let front = out.join("front.csv");
+    let good = std::fs::read_to_string(&front).unwrap();
+    let lines: Vec<&str> = good.lines().collect();
+    // A row repeated (two runs' rows in one file).
+    let mut twice = lines.clone();
+    twice.insert(6, lines[5]);
+    std::fs::write(&front, twice.join("\n") + "\n").unwrap();
+    let e = refused(
+        &run(&["compare", p(&out)]),
+        &["front.csv line 7", "repeated"],
+    );
+    assert!(!e.contains("panicked"), "{e}");
+    // A value that is not finite.
+    let mut nan = lines.clone();
+    let bad = lines[5].replacen(',', ",NaN,", 1);
+    let bad = bad
+        .split(',')
+        .take(lines[0].split(',').count())
+        .collect::<Vec<_>>()
+        .join(",");
+    nan[5] = &bad;
+    std::fs::write(&front, nan.join("\n") + "\n").unwrap();
+    refused(
+        &run(&["compare", p(&out)]),
+        &["front.csv line 6", "NaN", "not a finite number"],
+    );
+    std::fs::write(&front, &good).unwrap();
+    assert!(run(&["compare", p(&out)]).status.success());
+    // A snapshot with a particle at 1e300 m, then one cut short: the movie names each.
+    let snap = out.join("particles_000100.csv");
+    let text = std::fs::read_to_string(&snap).unwrap();
+    let mut rows: Vec<String> = text.lines().map(String::from).collect();
+    let mut f: Vec<String> = rows[3].split(',').map(String::from).collect();
+    f[2] = "1e300".into();
+    rows[3] = f.join(",");
+    std::fs::write(&snap, rows.join("\n") + "\n").unwrap();
+    refused(
+        &run(&["plot", p(&out), "--movie"]),
+        &["particles_000100.csv", "particle 2", "x = 1e300"],
+    );
+    std::fs::write(&snap, &text[..text.len() - 9]).unwrap();
+    refused(
+        &run(&["plot", p(&out), "--movie"]),
+        &["particles_000100.csv", "cut short"],
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
 fn a_full_disk_mid_run_names_the_file_and_still_writes_the_summary() {
     if !Path::new("/dev/full").exists() {
         eprintln!("no /dev/full here: skipped");
@@ -509,6 +564,32 @@ fn a_full_disk_mid_run_names_the_file_and_still_writes_the_summary() {
         s.contains("\"status\": \"failed: ") && s.contains("No space left"),
         "{s}"
     );
+    // The failed write leaves no temporary file behind.
+    assert!(std::fs::symlink_metadata(&tmp).is_err(), "{tmp:?} left");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_write_that_fails_before_the_first_step_still_writes_the_summary() {
+    if !Path::new("/dev/full").exists() {
+        eprintln!("no /dev/full here: skipped");
+        return;
+    }
+    let (dir, case) = scratch("full-disk-start", str::to_string);
+    let out = dir.join("o");
+    std::fs::create_dir_all(&out).unwrap();
+    // The snapshot of step 0 goes through this temporary name: onto a full device.
+    let tmp = out.join("particles_000000.vtu.mps-tmp");
+    std::os::unix::fs::symlink("/dev/full", &tmp).unwrap();
+    let o = run(&["run", "--quiet", "--out", p(&out), p(&case)]);
+    failed(&o, IO, &["particles_000000.vtu.mps-tmp", "before step 1"]);
+    let s = summary(&out);
+    assert!(
+        s.contains("\"status\": \"failed: ") && s.contains("before step 1"),
+        "{s}"
+    );
+    assert!(s.contains("\"steps\": 0"), "{s}");
+    assert!(std::fs::symlink_metadata(&tmp).is_err(), "{tmp:?} left");
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

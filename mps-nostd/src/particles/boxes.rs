@@ -133,9 +133,15 @@ pub struct BoxSolid {
 }
 
 impl BoxSolid {
-    /// Whether `p` lies in the box (faces included).
+    /// Whether `p` lies in the box (faces included): within a slack of `1e-9` of the
+    /// box's largest extent of a face counts as on it, so that a lattice node on a face
+    /// stays inside however the corner was summed (`x + width` rounds either way).
     pub fn contains(&self, p: Vec3) -> bool {
-        (0..3).all(|c| p[c] >= self.min[c] && p[c] <= self.max[c])
+        let extent = (0..3)
+            .map(|c| self.max[c] - self.min[c])
+            .fold(0.0, f64::max);
+        let slack = 1e-9 * extent;
+        (0..3).all(|c| p[c] >= self.min[c] - slack && p[c] <= self.max[c] + slack)
     }
 
     /// The lattice cells `[first, last]` along each axis that hold its nodes (a

@@ -131,6 +131,27 @@ fn binary_stl(facets: &[[[f64; 3]; 3]], count: u32) -> Vec<u8> {
 }
 
 #[test]
+fn a_binary_stl_box_with_faces_on_node_planes_is_the_same_obstacle() {
+    let dir = std::env::temp_dir().join(format!("mps-3d-stl-planes-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    // Every face on a plane of lattice nodes ((i + 1/2) l0), which f32 moves off it
+    // (0.055 reads 0.0549999997, 0.115 reads 0.1150000021).
+    let (lo, hi) = ([0.055, 0.0, 0.025], [0.115, 0.045, 0.065]);
+    std::fs::write(dir.join("box.stl"), binary_stl(&box_triangles(lo, hi), 12)).unwrap();
+    let mut boxed = resting_water_3d(0.0, 0.01);
+    boxed.probes.clear();
+    let o = &mut boxed.geometry.obstacles[0];
+    (o.x, o.y, o.width, o.height) = (0.055, 0.0, 0.06, 0.045);
+    (o.z, o.depth) = (Some(0.025), Some(0.04));
+    let boxed = Case::from_toml(&toml::to_string(&boxed).unwrap()).unwrap();
+    let surfaced = with_surface(&dir, &boxed, "box.stl").unwrap();
+    let (a, b) = (points_of(&surfaced), points_of(&boxed));
+    assert_eq!(a.len(), b.len(), "as many particles");
+    assert_eq!(a, b, "the same particles in the same order");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
 fn a_device_a_miscounted_binary_stl_and_a_nan_vertex_are_refused_by_key() {
     let dir = std::env::temp_dir().join(format!("mps-3d-stl-hostile-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
