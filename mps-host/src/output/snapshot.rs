@@ -4,7 +4,6 @@
 use super::csv::Table;
 use anyhow::Result;
 use mps_nostd::{Kind, Solver};
-use std::fmt::Write as _;
 use std::path::Path;
 
 /// The header of a snapshot CSV.
@@ -97,55 +96,40 @@ impl Snapshot {
         }
     }
 
-    /// The CSV text of the state of `s` (header [`HEADER`], one row per particle; in 3D
-    /// [`HEADER_3D`]).
+    /// The CSV text of the state of `s` ([`Snapshot::write_csv`] into a string).
     pub fn csv_of<const D: usize>(s: &Solver<D>) -> String {
-        let mut out = String::with_capacity(s.len() * 96);
-        if D == 3 {
-            return Self::csv_of_3d(s, out);
-        }
-        out.push_str(HEADER);
-        out.push('\n');
-        for i in 0..s.len() {
-            let _ = writeln!(
-                out,
-                "{},{},{:e},{:e},{:e},{:e},{:e},{:e},{}",
-                i,
-                s.kind(i).code(),
-                s.x()[i],
-                s.y()[i],
-                s.u()[i],
-                s.v()[i],
-                s.pressure()[i],
-                s.number_density()[i],
-                u8::from(s.is_surface(i))
-            );
-        }
-        out
+        let mut bytes = Vec::with_capacity(s.len() * 96);
+        Self::write_csv(s, &mut bytes).expect("writing into memory does not fail");
+        String::from_utf8(bytes).expect("the CSV text is ASCII")
     }
 
-    /// The rows of a 3D snapshot CSV after `out`.
-    fn csv_of_3d<const D: usize>(s: &Solver<D>, mut out: String) -> String {
-        out.push_str(HEADER_3D);
-        out.push('\n');
+    /// Writes the CSV of the state of `s` into `out`, row by row (header [`HEADER`],
+    /// one row per particle; in 3D [`HEADER_3D`]).
+    pub fn write_csv<const D: usize>(
+        s: &Solver<D>,
+        out: &mut dyn std::io::Write,
+    ) -> std::io::Result<()> {
+        let (x, y, z) = (s.x(), s.y(), s.z());
+        let (u, v, w) = (s.u(), s.v(), s.w());
+        let (p, n) = (s.pressure(), s.number_density());
+        writeln!(out, "{}", if D == 3 { HEADER_3D } else { HEADER })?;
         for i in 0..s.len() {
-            let _ = writeln!(
-                out,
-                "{},{},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{}",
-                i,
-                s.kind(i).code(),
-                s.x()[i],
-                s.y()[i],
-                s.z()[i],
-                s.u()[i],
-                s.v()[i],
-                s.w()[i],
-                s.pressure()[i],
-                s.number_density()[i],
-                u8::from(s.is_surface(i))
-            );
+            let (k, f) = (s.kind(i).code(), u8::from(s.is_surface(i)));
+            if D == 3 {
+                writeln!(
+                    out,
+                    "{i},{k},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{f}",
+                    x[i], y[i], z[i], u[i], v[i], w[i], p[i], n[i]
+                )?;
+            } else {
+                writeln!(
+                    out,
+                    "{i},{k},{:e},{:e},{:e},{:e},{:e},{:e},{f}",
+                    x[i], y[i], u[i], v[i], p[i], n[i]
+                )?;
+            }
         }
-        out
+        Ok(())
     }
 
     /// Parses the text of a snapshot CSV (columns found by name; `z` and `w` when the
@@ -212,7 +196,10 @@ impl Snapshot {
             ("n", &self.n, f64::MAX),
         ];
         for (name, values, largest) in fields {
-            if let Some(i) = values.iter().position(|v| !v.is_finite() || v.abs() > largest) {
+            if let Some(i) = values
+                .iter()
+                .position(|v| !v.is_finite() || v.abs() > largest)
+            {
                 anyhow::bail!(
                     "{source}: particle {i}: {name} = {} is not a value a run writes (finite, at most {largest:e} in size)",
                     crate::case::range::num(values[i])

@@ -6,6 +6,7 @@ use super::files::write_atomic;
 use super::snapshot::Snapshot;
 use anyhow::{Context, Result};
 use std::fmt::Write as _;
+use std::io;
 use std::path::{Path, PathBuf};
 
 /// Bytes per zlib block of a compressed array (VTK's own default).
@@ -51,17 +52,22 @@ fn zlib(bytes: &[u8]) -> Vec<u8> {
 }
 
 /// One `<DataArray format="binary">` of `raw` little-endian values.
-fn data_array(out: &mut String, ty: &str, name: &str, comps: usize, raw: &[u8], compress: bool) {
-    let _ = write!(out, "        <DataArray type=\"{ty}\"");
+fn data_array(
+    out: &mut dyn io::Write,
+    (ty, name, comps): (&str, &str, usize),
+    raw: &[u8],
+    compress: bool,
+) -> io::Result<()> {
+    write!(out, "        <DataArray type=\"{ty}\"")?;
     if !name.is_empty() {
-        let _ = write!(out, " Name=\"{name}\"");
+        write!(out, " Name=\"{name}\"")?;
     }
     if comps != 1 {
-        let _ = write!(out, " NumberOfComponents=\"{comps}\"");
+        write!(out, " NumberOfComponents=\"{comps}\"")?;
     }
-    let _ = writeln!(out, " format=\"binary\">");
-    let _ = writeln!(out, "          {}", encode_array(raw, compress));
-    out.push_str("        </DataArray>\n");
+    writeln!(out, " format=\"binary\">")?;
+    writeln!(out, "          {}", encode_array(raw, compress))?;
+    out.write_all(b"        </DataArray>\n")
 }
 
 fn le_f64(values: impl Iterator<Item = f64>) -> Vec<u8> {
@@ -72,73 +78,83 @@ fn le_f64(values: impl Iterator<Item = f64>) -> Vec<u8> {
 /// when `compress`. Point data: `id` (the particle's index, constant through the run,
 /// for ParaView's particle paths), `kind`, `velocity`, `pressure`, `number_density`,
 /// `surface`.
-pub fn vtu(snap: &Snapshot, time: f64, compress: bool) -> String {
+pub fn write_vtu(
+    snap: &Snapshot,
+    time: f64,
+    compress: bool,
+    out: &mut dyn io::Write,
+) -> io::Result<()> {
     let n = snap.len();
-    let mut out = String::with_capacity(n * 120 + 2048);
-    out.push_str("<?xml version=\"1.0\"?>\n");
+    out.write_all(b"<?xml version=\"1.0\"?>\n")?;
     let compressor = if compress {
         " compressor=\"vtkZLibDataCompressor\""
     } else {
         ""
     };
-    let _ = writeln!(
+    writeln!(
         out,
         "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\"{compressor}>"
-    );
-    let array = |out: &mut String, ty: &str, name: &str, comps: usize, raw: &[u8]| {
-        data_array(out, ty, name, comps, raw, compress);
+    )?;
+    let array = |out: &mut dyn io::Write, ty: &str, name: &str, comps: usize, raw: &[u8]| {
+        data_array(out, (ty, name, comps), raw, compress)
     };
-    out.push_str("  <UnstructuredGrid>\n    <FieldData>\n");
-    let _ = writeln!(
+    out.write_all(b"  <UnstructuredGrid>\n    <FieldData>\n")?;
+    writeln!(
         out,
         "      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" format=\"ascii\">{time:e}</DataArray>"
-    );
-    out.push_str("    </FieldData>\n");
-    let _ = writeln!(
+    )?;
+    out.write_all(b"    </FieldData>\n")?;
+    writeln!(
         out,
         "    <Piece NumberOfPoints=\"{n}\" NumberOfCells=\"{n}\">"
-    );
-    out.push_str("      <PointData Scalars=\"pressure\" Vectors=\"velocity\">\n");
+    )?;
+    out.write_all(b"      <PointData Scalars=\"pressure\" Vectors=\"velocity\">\n")?;
     let ids: Vec<u8> = (0..n as i64).flat_map(i64::to_le_bytes).collect();
-    array(&mut out, "Int64", "id", 1, &ids);
+    array(out, "Int64", "id", 1, &ids)?;
     let kind: Vec<u8> = snap
         .kind
         .iter()
         .flat_map(|k| (k.code() as i32).to_le_bytes())
         .collect();
-    array(&mut out, "Int32", "kind", 1, &kind);
+    array(out, "Int32", "kind", 1, &kind)?;
     // The third components: z and w in 3D, 0 in 2D.
     let third = |a: &[f64], i: usize| a.get(i).copied().unwrap_or(0.0);
     let vel = le_f64((0..n).flat_map(|i| [snap.u[i], snap.v[i], third(&snap.w, i)]));
-    array(&mut out, "Float64", "velocity", 3, &vel);
+    array(out, "Float64", "velocity", 3, &vel)?;
     array(
-        &mut out,
+        out,
         "Float64",
         "pressure",
         1,
         &le_f64(snap.p.iter().copied()),
-    );
+    )?;
     array(
-        &mut out,
+        out,
         "Float64",
         "number_density",
         1,
         &le_f64(snap.n.iter().copied()),
-    );
+    )?;
     let surf: Vec<u8> = snap.surface.iter().map(|&b| u8::from(b)).collect();
-    array(&mut out, "UInt8", "surface", 1, &surf);
-    out.push_str("      </PointData>\n      <Points>\n");
+    array(out, "UInt8", "surface", 1, &surf)?;
+    out.write_all(b"      </PointData>\n      <Points>\n")?;
     let pts = le_f64((0..n).flat_map(|i| [snap.x[i], snap.y[i], third(&snap.z, i)]));
-    array(&mut out, "Float64", "", 3, &pts);
-    out.push_str("      </Points>\n      <Cells>\n");
+    array(out, "Float64", "", 3, &pts)?;
+    out.write_all(b"      </Points>\n      <Cells>\n")?;
     let conn: Vec<u8> = (0..n as i64).flat_map(i64::to_le_bytes).collect();
-    array(&mut out, "Int64", "connectivity", 1, &conn);
+    array(out, "Int64", "connectivity", 1, &conn)?;
     let offs: Vec<u8> = (1..=n as i64).flat_map(i64::to_le_bytes).collect();
-    array(&mut out, "Int64", "offsets", 1, &offs);
+    array(out, "Int64", "offsets", 1, &offs)?;
     // 1 = VTK_VERTEX.
-    array(&mut out, "UInt8", "types", 1, &vec![1u8; n]);
-    out.push_str("      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n");
-    out
+    array(out, "UInt8", "types", 1, &vec![1u8; n])?;
+    out.write_all(b"      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n")
+}
+
+/// [`write_vtu`] into a string.
+pub fn vtu(snap: &Snapshot, time: f64, compress: bool) -> String {
+    let mut bytes = Vec::new();
+    write_vtu(snap, time, compress, &mut bytes).expect("writing into memory does not fail");
+    String::from_utf8(bytes).expect("the VTU text is ASCII")
 }
 
 /// The text of a `.pvd` collection of `(time, file name)` entries.

@@ -8,7 +8,7 @@ use crate::case::{Case, Counts};
 use crate::measure::monitor::Monitor;
 use crate::measure::{census, front, rest};
 use crate::output::checkpoint::{self, Checkpoint, HostState};
-use crate::output::files::{write_atomic, RowFile};
+use crate::output::files::{write_atomic, write_atomic_with, RowFile};
 use crate::output::folder;
 use crate::output::rows::{digest_row, FrontRow};
 use crate::output::snapshot::Snapshot;
@@ -179,12 +179,15 @@ impl Session {
         let Some(dir) = &self.out else { return Ok(()) };
         let k = s.steps();
         let form = self.case.output;
+        // Both streamed into their files: no copy of the text in memory.
         if form.csv_snapshots {
-            let csv = Snapshot::csv_of(s);
-            write_atomic(&dir.join(format!("particles_{k:06}.csv")), csv.as_bytes())?;
+            let path = dir.join(format!("particles_{k:06}.csv"));
+            write_atomic_with(&path, |out| Snapshot::write_csv(s, out))?;
         }
-        let vtu = vtk::vtu(&Snapshot::from_solver(s), s.time(), form.compress);
-        write_atomic(&dir.join(vtk_name(k)), vtu.as_bytes())?;
+        let snap = Snapshot::from_solver(s);
+        write_atomic_with(&dir.join(vtk_name(k)), |out| {
+            vtk::write_vtu(&snap, s.time(), form.compress, out)
+        })?;
         self.snapshots.push((s.time(), k));
         // The collection is rewritten after every snapshot, so that it lists what
         // exists even when the run is killed.
