@@ -1,10 +1,9 @@
 //! Case files: the TOML schema ([`schema`], every key documented in `cases/README.md`;
-//! the snapshot form in [`output`]), its checks ([`validate`]), the translation into
+//! one module per table), its checks ([`validate`]), the translation into
 //! core parameters ([`to_core`]) and the particles a case starts from ([`particles`]).
 
 pub mod bodies;
 pub mod core_keys;
-pub mod output;
 pub mod particles;
 pub mod range;
 pub mod schema;

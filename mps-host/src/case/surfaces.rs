@@ -340,10 +340,10 @@ fn snapped(c: f64, l0: f64) -> f64 {
 
 /// The lattice nodes `(i, j, k)` (at `(i + 1/2) l0`, ...) inside the closed surface
 /// `triangles` with bounds `b`, by the even-odd rule along +x, with a box's rule on
-/// its faces: a node on the surface is inside. Vertices within [`ON_NODE_PLANE`] of a
-/// node plane are moved onto it; along x a crossing on a node keeps the node, and
-/// across x each row of nodes is cast four times, a hair to either side in y and in
-/// z, a node inside by any of them being inside. Each row tests only the facets whose
+/// its faces: a node on the surface is inside. Vertices within 1e-4 l0 of a node
+/// plane are moved onto it; along x a crossing on a node keeps the node, and across x
+/// each row of nodes is cast four times, a hair to either side in y and in z, a node
+/// inside by any of them being inside. Each row tests only the facets whose
 /// extent in y and z reaches it.
 pub fn inside_nodes(triangles: &[Triangle], b: [Vec3; 2], l0: f64) -> HashSet<[i64; 3]> {
     let snap = |t: &Triangle| t.map(|v| v.map(|c| snapped(c, l0)));

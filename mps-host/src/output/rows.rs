@@ -33,34 +33,30 @@ pub struct FrontRow {
 }
 
 impl FrontRow {
-    /// The header of `front.csv` (units in the names; the dimensionless columns say
-    /// what they are divided by).
-    pub const HEADER: &'static str =
-        "t_s,T,Z_over_L,H_over_H0,Z_tip_over_L,u_rms_over_sqrt_gH0,p_floor_over_rho_g_h,interior_p0_share,cg_iters";
+    /// The columns of `front.csv` in order (units in the names; the dimensionless ones
+    /// say what they are divided by), each with the names an older file may give it
+    /// and whether such a file may lack it: the one list that the header, the line, the
+    /// finiteness check and the reader follow.
+    const COLUMNS: [(&'static str, &'static [&'static str], bool); 9] = [
+        ("t_s", &["t"], false),
+        ("T", &[], false),
+        ("Z_over_L", &[], false),
+        ("H_over_H0", &[], false),
+        ("Z_tip_over_L", &[], true),
+        ("u_rms_over_sqrt_gH0", &[], true),
+        ("p_floor_over_rho_g_h", &[], true),
+        ("interior_p0_share", &[], true),
+        ("cg_iters", &[], false),
+    ];
 
-    /// The CSV line of the row, or an error naming the first non-finite column: no
-    /// output holds a non-finite number.
-    pub fn checked_line(&self) -> Result<String> {
-        let values = [
-            ("t_s", self.t),
-            ("T", self.t_star),
-            ("Z_over_L", self.z_over_l),
-            ("H_over_H0", self.h_over_h0),
-            ("Z_tip_over_L", self.tip_over_l),
-            ("u_rms_over_sqrt_gH0", self.u_rms),
-            ("p_floor_over_rho_g_h", self.floor),
-            ("interior_p0_share", self.interior_p0),
-        ];
-        if let Some((name, v)) = values.iter().find(|(_, v)| !v.is_finite()) {
-            anyhow::bail!("front.csv: `{name}` is {v} at t = {} s", self.t);
-        }
-        Ok(self.line())
+    /// The header of `front.csv`.
+    pub fn header() -> String {
+        Self::COLUMNS.map(|(name, _, _)| name).join(",")
     }
 
-    /// The CSV line of the row.
-    pub fn line(&self) -> String {
-        format!(
-            "{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{}",
+    /// The row's values in the order of [`FrontRow::COLUMNS`].
+    fn values(&self) -> [f64; 9] {
+        [
             self.t,
             self.t_star,
             self.z_over_l,
@@ -69,17 +65,61 @@ impl FrontRow {
             self.u_rms,
             self.floor,
             self.interior_p0,
-            self.cg_iters
-        )
+            self.cg_iters as f64,
+        ]
     }
 
-    /// Reads a `front.csv` (columns by name; a last row cut short is left out; the
-    /// older header `t,T,Z_over_L,H_over_H0,cg_iters` reads with the new columns 0).
+    /// The row of values in the order of [`FrontRow::COLUMNS`].
+    fn of_values(v: [f64; 9]) -> Self {
+        FrontRow {
+            t: v[0],
+            t_star: v[1],
+            z_over_l: v[2],
+            h_over_h0: v[3],
+            tip_over_l: v[4],
+            u_rms: v[5],
+            floor: v[6],
+            interior_p0: v[7],
+            cg_iters: v[8] as usize,
+        }
+    }
+
+    /// The CSV line of the row, or an error naming the first non-finite column: no
+    /// output holds a non-finite number.
+    pub fn checked_line(&self) -> Result<String> {
+        let v = self.values();
+        if let Some(k) = (0..v.len()).find(|&k| !v[k].is_finite()) {
+            anyhow::bail!(
+                "front.csv: `{}` is {} at t = {} s",
+                Self::COLUMNS[k].0,
+                v[k],
+                self.t
+            );
+        }
+        Ok(self.line())
+    }
+
+    /// The CSV line of the row: six decimals, the iteration count whole.
+    pub fn line(&self) -> String {
+        let v = self.values();
+        let mut line: Vec<String> = v[..8].iter().map(|x| format!("{x:.6}")).collect();
+        line.push(self.cg_iters.to_string());
+        line.join(",")
+    }
+
+    /// Reads a `front.csv` (columns by name; a last row cut short is left out; an older
+    /// file without the optional columns reads them as 0).
     pub fn read(path: &Path) -> Result<Vec<FrontRow>> {
         let t = Table::read(path)?;
-        let (time, t_star) = (t.numbers_of(&["t_s", "t"])?, t.numbers_of(&["T"])?);
-        let (z, h) = (t.numbers_of(&["Z_over_L"])?, t.numbers_of(&["H_over_H0"])?);
-        let cg = t.numbers_of(&["cg_iters"])?;
+        let mut columns: Vec<Vec<f64>> = Vec::with_capacity(Self::COLUMNS.len());
+        for (name, older, optional) in Self::COLUMNS {
+            let names: Vec<&str> = std::iter::once(name).chain(older.iter().copied()).collect();
+            columns.push(match t.numbers_of(&names) {
+                Err(_) if optional && t.column(&names).is_err() => vec![0.0; t.len()],
+                read => read?,
+            });
+        }
+        let time = &columns[0];
         // The series' measures interpolate in time: a repeated or earlier row (two runs'
         // rows in one file) would change them silently.
         if let Some(k) = (1..time.len()).find(|&k| time[k] <= time[k - 1]) {
@@ -91,25 +131,8 @@ impl FrontRow {
                 time[k - 1]
             );
         }
-        let optional = |name: &str| t.numbers_of(&[name]).unwrap_or_else(|_| vec![0.0; t.len()]);
-        let (tip, u, floor, p0) = (
-            optional("Z_tip_over_L"),
-            optional("u_rms_over_sqrt_gH0"),
-            optional("p_floor_over_rho_g_h"),
-            optional("interior_p0_share"),
-        );
         Ok((0..t.len())
-            .map(|k| FrontRow {
-                t: time[k],
-                t_star: t_star[k],
-                z_over_l: z[k],
-                h_over_h0: h[k],
-                tip_over_l: tip[k],
-                u_rms: u[k],
-                floor: floor[k],
-                interior_p0: p0[k],
-                cg_iters: cg[k] as usize,
-            })
+            .map(|k| Self::of_values(std::array::from_fn(|c| columns[c][k])))
             .collect())
     }
 }

@@ -209,7 +209,7 @@ fn open_outputs<const D: usize>(
     digest_every: u64,
     s: &Solver<D>,
 ) -> Result<(Option<RowFile>, Option<RowFile>)> {
-    let front = RowFile::create(&dir.join("front.csv"), FrontRow::HEADER)?;
+    let front = RowFile::create(&dir.join("front.csv"), &FrontRow::header())?;
     let digests = if digest_every > 0 {
         let mut f = RowFile::create(&dir.join("digests.csv"), rows::DIGESTS_HEADER)?;
         f.row(&rows::digest_row(0, s.time(), s.digest()))?;
