@@ -293,6 +293,22 @@ impl Params {
         }
     }
 
+    /// `rho / dt` at step `dt`: the factor of the projection's divergence source and of
+    /// its wall condition (eqs. 12-15), written once so that every phase takes the same
+    /// bits.
+    pub fn rho_over_dt(&self, dt: f64) -> f64 {
+        self.density / dt
+    }
+
+    /// `rho g` (Pa/m per component): the hydrostatic gradient of the wall condition and
+    /// of the mirror walls' ghosts, written once.
+    pub fn rho_g(&self) -> [f64; 2] {
+        [
+            self.density * self.gravity[0],
+            self.density * self.gravity[1],
+        ]
+    }
+
     /// Checks every parameter against its allowed range (in the dimension the
     /// parameters give).
     pub fn validate(&self) -> Result<(), Error> {
@@ -384,10 +400,7 @@ impl Params {
         };
         let lines = self.planes.iter().flatten().any(|p| p.across.is_none());
         refuse(Param::Plane, lines)?;
-        refuse(
-            Param::WallPressure,
-            self.wall_pressure == WallPressure::Extrapolated,
-        )
+        refuse(Param::WallPressure, self.wall_pressure.from_fluid())
     }
 
     fn validate_plane(&self, p: &Plane) -> Result<(), Error> {

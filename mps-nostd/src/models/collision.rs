@@ -20,9 +20,9 @@
 //! than [`pair_reach`] the contact stays pair by pair.
 
 use crate::boundary::mirror::Walls;
+use crate::models::wall_side::wall_normal;
 use crate::neighbours::NeighbourLists;
 use crate::particles::{dot, offset, Vec3, View, FLUID, RETIRED};
-use crate::pressure::walls::wall_normal;
 
 /// The collision model's parameters.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -5,7 +5,7 @@
 //! carry `P_dum = P_j + rho g h`. When wall and dummy particles are Neumann walls of the
 //! PPE ([`crate::pressure::walls::WallPressure::Extrapolated`]) each enters the gradient
 //! of fluid particle `i` with the pressure the PPE's row `i` gave it,
-//! `P_i + rho/dt (u*_i - u_w) . (r_w - r_i)` ([`crate::pressure::walls::WallSide::jump`]).
+//! `P_i + rho/dt (u*_i - u_w) . (r_w - r_i)` ([`crate::models::wall_side::WallSide::jump`]).
 //!
 //! With the gradient correction of Khayyer & Gotoh (2011) the factor `d/n0` becomes the
 //! corrective matrix `C_i = [(1/n0) sum_j w_ij r_ij (x) r_ij / r_ij^2]^{-1}` over the same
@@ -15,10 +15,10 @@
 
 use crate::boundary::mirror::Walls;
 use crate::models::kernel::{weight, KernelConstants};
+use crate::models::wall_side::WallSide;
 use crate::neighbours::NeighbourLists;
 use crate::particles::flags::SURFACE;
 use crate::particles::{dot, offset, Vec3, View, DUMMY, FLUID, WALL};
-use crate::pressure::walls::WallSide;
 
 /// Which form of the gradient model, eq. (4), the pressure correction uses.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -10,6 +10,7 @@
 //! | Laplacian, eq. (9), of the velocity (the viscous term of eq. 2) | [`laplacian`] |
 //! | collision (Koshizuka et al. 1998) | [`collision`] |
 //! | sub-particle-scale eddy viscosity (Gotoh et al. 2001) | [`turbulence`] |
+//! | the walls' normal at a particle and the wall condition's pressure jump | [`wall_side`] |
 
 pub mod collision;
 pub mod divergence;
@@ -19,3 +20,4 @@ pub mod laplacian;
 pub mod number_density;
 pub mod stabilization;
 pub mod turbulence;
+pub mod wall_side;

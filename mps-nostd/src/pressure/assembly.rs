@@ -18,11 +18,11 @@
 
 use crate::boundary::mirror::{for_each_source, Walls};
 use crate::error::{Error, Resource, StateError};
+use crate::models::wall_side::WallSide;
 use crate::neighbours::NeighbourLists;
 use crate::particles::flags::{TOUCHES, UNKNOWN};
 use crate::particles::{dot, offset, Points, View, DUMMY, RETIRED, WALL};
 use crate::pressure::laplacian::PpeLaplacian;
-use crate::pressure::walls::WallSide;
 
 /// The number-density part of the source of eq. (12):
 /// `b_i = factor (n*_i - n0) / n0`, with `factor = weight rho / dt^2`.
@@ -73,7 +73,7 @@ const GONE: u32 = u32::MAX;
 ///
 /// With `neumann = Some(..)` wall and dummy neighbours are Neumann walls
 /// ([`super::walls::WallPressure::Extrapolated`]): each adds `c w` times
-/// [`super::walls::WallSide::jump`] to `b_i` and nothing to the matrix. With `None`
+/// [`crate::models::wall_side::WallSide::jump`] to `b_i` and nothing to the matrix. With `None`
 /// dummies are left out and wall particles are unknowns or `P = 0` like fluid ones.
 #[allow(clippy::too_many_arguments)]
 pub fn assemble_upper<const D: usize>(
@@ -195,7 +195,7 @@ pub fn mark_touches(unknowns: &[u32], touched: &[u32], flags: &mut [u32]) {
 }
 
 /// What a Neumann wall neighbour adds to a row: the particles (velocities `u*` after
-/// the explicit step), `rho / dt` and `rho g` ([`super::walls::WallSide`]).
+/// the explicit step), `rho / dt` and `rho g` ([`crate::models::wall_side::WallSide`]).
 #[derive(Clone, Copy, Debug)]
 pub struct Neumann<'a> {
     /// `rho / dt`.

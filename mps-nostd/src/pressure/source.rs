@@ -183,7 +183,7 @@ impl<const D: usize> Divergence<'_, D> {
             wall_normal,
         } = *self;
         let normal = if wall_normal {
-            crate::pressure::walls::wall_normal(i, large.re, &view.points(), lists)
+            crate::models::wall_side::wall_normal(i, large.re, &view.points(), lists)
         } else {
             None
         };

@@ -8,7 +8,6 @@ use crate::models::gradient::{self, GradientModel};
 use crate::models::stabilization;
 use crate::parallel::{each_vector, Executor};
 use crate::particles::FLUID;
-use crate::pressure::walls::WallPressure;
 
 impl<const D: usize> Solver<'_, D> {
     /// `u' = -dt/rho grad P` (eq. 4 with the projection's radius, see
@@ -20,10 +19,8 @@ impl<const D: usize> Solver<'_, D> {
         let model = GradientModel {
             variant: prm.gradient,
             corrected: prm.gradient_correction,
-            reflect_solids: (prm.wall_pressure == WallPressure::Extrapolated).then_some((
-                prm.density / dt,
-                [prm.density * prm.gravity[0], prm.density * prm.gravity[1]],
-            )),
+            reflect_solids: (prm.wall_pressure.from_fluid())
+                .then_some((prm.rho_over_dt(dt), prm.rho_g())),
             corrected_surface: prm.gc_surface,
         };
         let view = view!(self.f, n);

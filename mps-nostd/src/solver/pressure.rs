@@ -14,7 +14,7 @@ use crate::particles::flags::{SURFACE, UNKNOWN};
 use crate::pressure::assembly::{self, Assembled, DensitySource, Neumann};
 use crate::pressure::laplacian::PpeLaplacian;
 use crate::pressure::source::{self, PpeSource, StartOfStep};
-use crate::pressure::walls::{self, WallPressure};
+use crate::pressure::walls;
 use crate::pressure::{pinning, surface};
 
 impl PpeBuffers<'_> {
@@ -42,7 +42,7 @@ impl<const D: usize> Solver<'_, D> {
     /// before the correction): what the probes and wall loads read. Nothing otherwise.
     pub(super) fn extrapolate_wall_pressure(&mut self, dt: f64) {
         let prm = self.params;
-        if prm.wall_pressure != WallPressure::Extrapolated {
+        if !prm.wall_pressure.from_fluid() {
             return;
         }
         let (n, f) = (self.n, &mut self.f);
@@ -58,8 +58,7 @@ impl<const D: usize> Solver<'_, D> {
             flags: &f.flags[..n],
         };
         let (num, den) = (&mut *self.vec.z, &mut *self.vec.d);
-        let rho_dt = prm.density / dt;
-        let rho_g = [prm.density * prm.gravity[0], prm.density * prm.gravity[1]];
+        let (rho_dt, rho_g) = (prm.rho_over_dt(dt), prm.rho_g());
         walls::extrapolate(
             self.large.re,
             rho_dt,
@@ -170,8 +169,8 @@ impl<const D: usize> Solver<'_, D> {
         };
         let pts = points!(f, n);
         let neumann = (!walls).then_some(Neumann {
-            rho_dt: prm.density / dt,
-            rho_g: [prm.density * prm.gravity[0], prm.density * prm.gravity[1]],
+            rho_dt: prm.rho_over_dt(dt),
+            rho_g: prm.rho_g(),
             u: &f.u[..n],
             v: &f.v[..n],
         });

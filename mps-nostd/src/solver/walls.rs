@@ -21,7 +21,7 @@ impl<const D: usize> Solver<'_, D> {
     /// at `t`).
     pub(super) fn update_walls(&mut self, t: f64, dt: f64) {
         let p = &self.params;
-        let hydro = [p.density * p.gravity[0], p.density * p.gravity[1]];
+        let hydro = p.rho_g();
         let no_slip = p.wall == WallCondition::NoSlip;
         self.walls = Walls::at(&p.planes, &p.motions, t, dt, p.re_large(), hydro, no_slip);
     }

@@ -10,7 +10,6 @@ use crate::models::gradient::GradientVariant;
 use crate::models::laplacian::WallCondition;
 use crate::params::Params;
 use crate::pressure::source::PpeSource;
-use crate::pressure::walls::WallPressure;
 
 impl Params {
     /// FNV-1a over the bits of every field (each float's bits, each choice's variant
@@ -80,7 +79,7 @@ impl Params {
             u64::from(adaptive_dt)
                 | u64::from(clamp_negative_pressure) << 1
                 | u64::from(gradient_correction) << 2
-                | u64::from(wall_pressure == WallPressure::Extrapolated) << 3,
+                | u64::from(wall_pressure.from_fluid()) << 3,
         );
         h.word(cg_max_iterations as u64);
         h.word(match preconditioner {
