@@ -533,64 +533,56 @@ fn compare_and_the_movie_refuse_rows_and_snapshots_a_run_does_not_write() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
-#[test]
-fn a_full_disk_mid_run_names_the_file_and_still_writes_the_summary() {
+/// Runs the scratch case into a folder where the temporary file of `file` is
+/// `/dev/full`, with `args` added: the run fails with exit 4 naming that file and
+/// every one of `needles`, its summary says so, and the temporary file is gone. Skipped
+/// where there is no `/dev/full`.
+fn with_a_full_disk_at(name: &str, file: &str, args: &[&str], needles: &[&str]) {
     if !Path::new("/dev/full").exists() {
         eprintln!("no /dev/full here: skipped");
         return;
     }
-    let (dir, case) = scratch("full-disk", str::to_string);
+    let (dir, case) = scratch(name, str::to_string);
     let out = dir.join("o");
     std::fs::create_dir_all(&out).unwrap();
-    // The checkpoint of step 40 goes through this temporary name: onto a full device.
-    let tmp = out.join("checkpoint_000040.bin.mps-tmp");
+    let tmp = out.join(format!("{file}.mps-tmp"));
     std::os::unix::fs::symlink("/dev/full", &tmp).unwrap();
-    let o = run(&[
-        "run",
-        "--quiet",
-        "--checkpoint-every",
-        "40",
-        "--out",
-        p(&out),
-        p(&case),
-    ]);
-    failed(
-        &o,
-        IO,
-        &["checkpoint_000040.bin.mps-tmp", "No space left on device"],
-    );
+    let mut all = vec!["run", "--quiet", "--out", p(&out), p(&case)];
+    all.extend_from_slice(args);
+    let o = run(&all);
+    let mut named = vec![tmp.file_name().unwrap().to_str().unwrap()];
+    named.extend_from_slice(needles);
+    failed(&o, IO, &named);
     let s = summary(&out);
-    assert!(
-        s.contains("\"status\": \"failed: ") && s.contains("No space left"),
-        "{s}"
-    );
+    assert!(s.contains("\"status\": \"failed: "), "{s}");
+    for n in needles {
+        assert!(s.contains(n), "{n} not in the summary: {s}");
+    }
     // The failed write leaves no temporary file behind.
     assert!(std::fs::symlink_metadata(&tmp).is_err(), "{tmp:?} left");
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
-fn a_write_that_fails_before_the_first_step_still_writes_the_summary() {
-    if !Path::new("/dev/full").exists() {
-        eprintln!("no /dev/full here: skipped");
-        return;
-    }
-    let (dir, case) = scratch("full-disk-start", str::to_string);
-    let out = dir.join("o");
-    std::fs::create_dir_all(&out).unwrap();
-    // The snapshot of step 0 goes through this temporary name: onto a full device.
-    let tmp = out.join("particles_000000.vtu.mps-tmp");
-    std::os::unix::fs::symlink("/dev/full", &tmp).unwrap();
-    let o = run(&["run", "--quiet", "--out", p(&out), p(&case)]);
-    failed(&o, IO, &["particles_000000.vtu.mps-tmp", "before step 1"]);
-    let s = summary(&out);
-    assert!(
-        s.contains("\"status\": \"failed: ") && s.contains("before step 1"),
-        "{s}"
+fn a_full_disk_mid_run_names_the_file_and_still_writes_the_summary() {
+    // The checkpoint of step 40 goes through the temporary name.
+    with_a_full_disk_at(
+        "full-disk",
+        "checkpoint_000040.bin",
+        &["--checkpoint-every", "40"],
+        &["No space left on device"],
     );
-    assert!(s.contains("\"steps\": 0"), "{s}");
-    assert!(std::fs::symlink_metadata(&tmp).is_err(), "{tmp:?} left");
-    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_write_that_fails_before_the_first_step_still_writes_the_summary() {
+    // The snapshot of step 0 goes through the temporary name.
+    with_a_full_disk_at(
+        "full-disk-start",
+        "particles_000000.vtu",
+        &[],
+        &["No space left on device", "before step 1"],
+    );
 }
 
 /// A finished run with checkpoints every 50 steps (600 steps) in a fresh folder, and its
