@@ -16,12 +16,15 @@
 //! ```
 //!
 //! The two newest checkpoints are kept; `mps resume` takes the newest that reads back
-//! whole (a damaged one is reported and skipped).
+//! whole (a damaged one is reported and skipped). Neither direction holds the core's
+//! words in memory: they are streamed from the solver into the file ([`write`]), and
+//! on reading the file is checked in one pass and its core words read in a second as
+//! the solver takes them ([`CoreWords::File`]).
 
 use crate::provenance::Input;
 use anyhow::{bail, Context, Result};
 use mps_nostd::digest::Fnv1a;
-use std::io::{Read, Write};
+use std::io::{Read, Seek, Write};
 use std::path::{Path, PathBuf};
 
 /// First word of a checkpoint file: `"MPSRUN\0\0"` read as little-endian.
@@ -122,7 +125,7 @@ pub struct Checkpoint {
     /// The host's loop state.
     pub host: HostState,
     /// The core's stream ([`mps_nostd::Solver::save_state`]).
-    pub core: Vec<u64>,
+    pub core: CoreWords,
 }
 
 /// What a checkpoint holds besides the core's words, borrowed from the run that writes
@@ -217,84 +220,212 @@ impl Checkpoint {
         }
     }
 
-    /// The file's bytes ([`encode_to`] into memory).
-    pub fn encode(&self) -> Vec<u8> {
+    /// The file's bytes ([`encode_to`] into memory); the core's words are read from
+    /// their file when they are not in memory.
+    pub fn encode(&self) -> Result<Vec<u8>> {
         let mut bytes = Vec::new();
-        let core = |sink: &mut dyn FnMut(u64)| self.core.iter().for_each(|&w| sink(w));
-        encode_to(&self.head(), self.core.len(), core, &mut bytes)
-            .expect("writing into memory does not fail");
-        bytes
+        self.core.with_words(|words| {
+            let core = |sink: &mut dyn FnMut(u64)| words.for_each(sink);
+            encode_to(&self.head(), self.core.len(), core, &mut bytes)
+        })??;
+        Ok(bytes)
     }
 
-    /// Reads the bytes of a file written by [`Checkpoint::encode`]; a truncated or
-    /// damaged file is an error.
+    /// Reads the bytes of a file written by [`Checkpoint::encode`], the core's words
+    /// into memory; a truncated or damaged file is an error.
     pub fn decode(bytes: &[u8]) -> Result<Self> {
-        if bytes.len() % 8 != 0 {
-            bail!("{} bytes: not a whole checkpoint", bytes.len());
+        parse(|| Ok(std::io::Cursor::new(bytes)), bytes.len() as u64, None)
+    }
+}
+
+/// The core's words of a checkpoint.
+#[derive(Clone, Debug, PartialEq)]
+pub enum CoreWords {
+    /// Held in memory: a checkpoint built in memory or decoded from bytes.
+    Memory(Vec<u64>),
+    /// Where they lie in the file they were read from, read again when the solver
+    /// takes them ([`CoreWords::with_words`]), so that a resume does not hold them
+    /// beside its arenas.
+    File {
+        /// The checkpoint file.
+        path: PathBuf,
+        /// Index of the first core word in the file.
+        at: u64,
+        /// How many words.
+        len: usize,
+        /// The first of them (at most [`FIRST`]): the core's header.
+        first: Vec<u64>,
+    },
+}
+
+/// Core words kept in memory by [`CoreWords::File`]: the header that
+/// [`mps_nostd::solver::stream_capacity`] reads.
+pub const FIRST: usize = 16;
+
+impl CoreWords {
+    /// How many words.
+    pub fn len(&self) -> usize {
+        match self {
+            CoreWords::Memory(w) => w.len(),
+            CoreWords::File { len, .. } => *len,
         }
-        let w: Vec<u64> = bytes
-            .chunks(8)
-            .map(|c| u64::from_le_bytes(c.try_into().expect("chunks of 8")))
-            .collect();
-        Self::decode_words(w)
     }
 
-    /// [`Checkpoint::decode`] of the file's words; the core's words are moved out of
-    /// `w`, not copied.
-    fn decode_words(mut w: Vec<u64>) -> Result<Self> {
-        if w.len() < 6 {
-            bail!("{} bytes: not a whole checkpoint", 8 * w.len());
-        }
-        let (body, sum) = w.split_at(w.len() - 1);
-        let mut h = Fnv1a::default();
-        for &x in body {
-            h.word(x);
-        }
-        if body[0] != MAGIC {
-            bail!("not an mps checkpoint (bad magic word)");
-        }
-        if body[1] != VERSION {
-            bail!("checkpoint version {} (this mps reads {VERSION})", body[1]);
-        }
-        if h.0 != sum[0] {
-            bail!("checksum mismatch: the file is damaged");
-        }
-        let mut at = 2;
-        let mut take = |n: usize| -> Result<&[u64]> {
-            let s = body.get(at..at + n).context("checkpoint ends early")?;
-            at += n;
-            Ok(s)
-        };
-        let mut text = |what: &str| -> Result<String> {
-            let len = take(1)?[0] as usize;
-            let mut t: Vec<u8> = take(len.div_ceil(8))?
-                .iter()
-                .flat_map(|x| x.to_le_bytes())
-                .collect();
-            t.truncate(len);
-            String::from_utf8(t).with_context(|| format!("{what} is not UTF-8"))
-        };
-        let case_text = text("case text")?;
-        let inputs = text("inputs text")?
-            .lines()
-            .map(input_of_line)
-            .collect::<Result<_>>()?;
-        let nh = take(1)?[0] as usize;
-        let host = HostState::from_words(take(nh)?)?;
-        let nc = take(1)?[0] as usize;
-        take(nc)?;
-        if at != body.len() {
-            bail!("{} words after the core section", body.len() - at);
-        }
-        w.truncate(at);
-        w.drain(..at - nc);
-        Ok(Checkpoint {
-            case_text,
-            inputs,
-            host,
-            core: w,
-        })
+    /// Whether there are none.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
     }
+
+    /// The first words (all of them in memory, at most [`FIRST`] from a file).
+    pub fn first(&self) -> &[u64] {
+        match self {
+            CoreWords::Memory(w) => w,
+            CoreWords::File { first, .. } => first,
+        }
+    }
+
+    /// `f` of an iterator over every word, read from the file when they are not in
+    /// memory; a read error (the file gone or cut since it was checked) is an error
+    /// after `f`, whose iterator then ended early.
+    pub fn with_words<T>(&self, f: impl FnOnce(&mut dyn Iterator<Item = u64>) -> T) -> Result<T> {
+        let (path, at, len) = match self {
+            CoreWords::Memory(w) => return Ok(f(&mut w.iter().copied())),
+            CoreWords::File { path, at, len, .. } => (path, *at, *len),
+        };
+        let mut file = crate::bounded::open(path, crate::bounded::CHECKPOINT, "checkpoint")?;
+        file.seek(std::io::SeekFrom::Start(8 * at))
+            .with_context(|| format!("reading {}", path.display()))?;
+        let mut r = WordReader {
+            r: std::io::BufReader::with_capacity(1 << 16, file),
+            left: len as u64,
+        };
+        let mut error = None;
+        let mut words = std::iter::from_fn(|| match r.next() {
+            Ok(w) => Some(w),
+            Err(e) => {
+                error.get_or_insert(e);
+                None
+            }
+        })
+        .take(len);
+        let out = f(&mut words);
+        drop(words);
+        match error {
+            Some(e) => Err(e).with_context(|| format!("reading {}", path.display())),
+            None => Ok(out),
+        }
+    }
+}
+
+/// Little-endian words of a reader, `left` of them still to come.
+struct WordReader<R> {
+    r: R,
+    left: u64,
+}
+
+impl<R: Read> WordReader<R> {
+    fn next(&mut self) -> Result<u64> {
+        if self.left == 0 {
+            bail!("checkpoint ends early");
+        }
+        let mut b = [0u8; 8];
+        self.r.read_exact(&mut b)?;
+        self.left -= 1;
+        Ok(u64::from_le_bytes(b))
+    }
+
+    /// The next `n` words, refused before anything is read when fewer are left.
+    fn take(&mut self, n: u64) -> Result<Vec<u64>> {
+        if n > self.left {
+            bail!("checkpoint ends early");
+        }
+        (0..n).map(|_| self.next()).collect()
+    }
+
+    /// A text: its length in bytes, then its bytes in words, zero-padded.
+    fn text(&mut self, what: &str) -> Result<String> {
+        let len = self.next()?;
+        let mut t: Vec<u8> = (self.take(len.div_ceil(8))?.iter())
+            .flat_map(|x| x.to_le_bytes())
+            .collect();
+        t.truncate(len as usize);
+        String::from_utf8(t).with_context(|| format!("{what} is not UTF-8"))
+    }
+}
+
+/// A checkpoint of `bytes` bytes from the readers `open` gives (two passes: the
+/// magic word, the version and the checksum over every word first, then the
+/// sections), its core words into memory, or, with `file`, left in that file
+/// ([`CoreWords::File`]).
+fn parse<R: Read>(
+    open: impl Fn() -> Result<R>,
+    bytes: u64,
+    file: Option<&Path>,
+) -> Result<Checkpoint> {
+    if bytes % 8 != 0 || bytes < 8 * 6 {
+        bail!("{bytes} bytes: not a whole checkpoint");
+    }
+    let words = bytes / 8;
+    let mut r = WordReader {
+        r: open()?,
+        left: words,
+    };
+    let (magic, version) = (r.next()?, r.next()?);
+    if magic != MAGIC {
+        bail!("not an mps checkpoint (bad magic word)");
+    }
+    if version != VERSION {
+        bail!("checkpoint version {version} (this mps reads {VERSION})");
+    }
+    let mut h = Fnv1a::default();
+    h.word(magic);
+    h.word(version);
+    while r.left > 1 {
+        h.word(r.next()?);
+    }
+    if h.0 != r.next()? {
+        bail!("checksum mismatch: the file is damaged");
+    }
+    let mut r = WordReader {
+        r: open()?,
+        left: words - 1,
+    };
+    r.take(2)?;
+    let case_text = r.text("case text")?;
+    let inputs = (r.text("inputs text")?.lines())
+        .map(input_of_line)
+        .collect::<Result<_>>()?;
+    let nh = r.next()?;
+    let host = HostState::from_words(&r.take(nh)?)?;
+    let nc = r.next()?;
+    if nc > r.left {
+        bail!("checkpoint ends early");
+    }
+    let at = words - 1 - r.left;
+    let core = match file {
+        None => CoreWords::Memory(r.take(nc)?),
+        Some(path) => {
+            let first = r.take(nc.min(FIRST as u64))?;
+            for _ in first.len() as u64..nc {
+                r.next()?;
+            }
+            CoreWords::File {
+                path: path.to_path_buf(),
+                at,
+                len: nc as usize,
+                first,
+            }
+        }
+    };
+    if r.left != 0 {
+        bail!("{} words after the core section", r.left);
+    }
+    Ok(Checkpoint {
+        case_text,
+        inputs,
+        host,
+        core,
+    })
 }
 
 /// An input of the inputs text: `role, bytes, sha256, path`, tab-separated.
@@ -352,28 +483,17 @@ pub fn write(
     Ok(path)
 }
 
-/// Reads `path` word by word (the file's bytes are not held beside its words).
+/// Reads `path`: its head, checked against the checksum over the whole file; the
+/// core's words stay in the file until the solver takes them ([`CoreWords::File`]).
 pub fn read(path: &Path) -> Result<Checkpoint> {
-    let f = crate::bounded::open(path, crate::bounded::CHECKPOINT, "checkpoint")?;
-    let len = f
-        .metadata()
+    let open = || -> Result<std::io::BufReader<std::fs::File>> {
+        let f = crate::bounded::open(path, crate::bounded::CHECKPOINT, "checkpoint")?;
+        Ok(std::io::BufReader::with_capacity(1 << 16, f))
+    };
+    let len = (open()?.get_ref().metadata())
         .with_context(|| format!("reading {}", path.display()))?
         .len();
-    if len % 8 != 0 {
-        bail!("{}: {len} bytes: not a whole checkpoint", path.display());
-    }
-    let mut words = Vec::new();
-    words
-        .try_reserve_exact((len / 8) as usize)
-        .map_err(|_| anyhow::anyhow!("{}: {len} bytes do not fit in memory", path.display()))?;
-    let mut r = std::io::BufReader::with_capacity(1 << 16, f);
-    let mut b = [0u8; 8];
-    for _ in 0..len / 8 {
-        r.read_exact(&mut b)
-            .with_context(|| format!("reading {}", path.display()))?;
-        words.push(u64::from_le_bytes(b));
-    }
-    Checkpoint::decode_words(words).with_context(|| format!("in {}", path.display()))
+    parse(open, len, Some(path)).with_context(|| format!("in {}", path.display()))
 }
 
 #[cfg(test)]
@@ -398,19 +518,47 @@ mod tests {
                 probes_len: 77,
                 impulses: vec![0.5, -1.25],
             },
-            core: vec![1, 2, u64::MAX],
+            core: CoreWords::Memory(vec![1, 2, u64::MAX]),
         }
     }
 
     #[test]
     fn round_trip() {
         let c = sample();
-        assert_eq!(Checkpoint::decode(&c.encode()).unwrap(), c);
+        assert_eq!(Checkpoint::decode(&c.encode().unwrap()).unwrap(), c);
+    }
+
+    #[test]
+    fn a_file_read_back_leaves_its_core_words_in_the_file_until_they_are_taken() {
+        let dir = std::env::temp_dir().join(format!("mps-ck-file-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("checkpoint_000001.bin");
+        let mut c = sample();
+        c.core = CoreWords::Memory((0..40).map(|k| k * 7 + 1).collect());
+        std::fs::write(&path, c.encode().unwrap()).unwrap();
+        let back = read(&path).unwrap();
+        let CoreWords::File { len, ref first, .. } = back.core else {
+            panic!("core words read into memory");
+        };
+        assert_eq!((len, first.len()), (40, FIRST));
+        assert_eq!(back.core.first(), &c.core.first()[..FIRST]);
+        let words: Vec<u64> = back.core.with_words(|w| w.collect()).unwrap();
+        assert_eq!(CoreWords::Memory(words), c.core);
+        assert_eq!(
+            (back.case_text.as_str(), &back.host),
+            (c.case_text.as_str(), &c.host)
+        );
+        // A file cut after it was checked: the words end early and the read says so.
+        let bytes = std::fs::read(&path).unwrap();
+        std::fs::write(&path, &bytes[..bytes.len() - 200]).unwrap();
+        let e = back.core.with_words(|w| w.count()).unwrap_err();
+        assert!(format!("{e:#}").contains("checkpoint_000001.bin"), "{e:#}");
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 
     #[test]
     fn damaged_files_are_refused() {
-        let bytes = sample().encode();
+        let bytes = sample().encode().unwrap();
         assert!(Checkpoint::decode(&bytes[..bytes.len() - 8]).is_err());
         assert!(Checkpoint::decode(&bytes[..bytes.len() - 3]).is_err());
         let mut flipped = bytes.clone();

@@ -278,7 +278,7 @@ pub fn resume(dir: &Path, opts: &ResumeOptions) -> Result<Outcome> {
                 continue;
             }
         };
-        let Some(capacity) = mps_nostd::solver::stream_capacity(&ck.core) else {
+        let Some(capacity) = mps_nostd::solver::stream_capacity(ck.core.first()) else {
             refused.push(format!("{}: core stream has no header", path.display()));
             continue;
         };
@@ -379,8 +379,11 @@ fn resume_in<const D: usize>(
     let capacity = arenas.capacity;
     let made = Solver::<D>::new(case.params(), capacity, &mut arenas.f64s, &mut arenas.u32s);
     let mut s = made.map_err(|e| format!("{}: {e}", path.display()))?;
-    if let Err(e) = s.restore_state(&mut ck.core.iter().copied()) {
-        return Err(format!("{}: {e}", path.display()));
+    // The core's words are read from the file as the solver takes them.
+    match ck.core.with_words(|mut w| s.restore_state(&mut w)) {
+        Ok(Ok(())) => {}
+        Ok(Err(e)) => return Err(format!("{}: {e}", path.display())),
+        Err(e) => return Err(format!("{e:#}")),
     }
     if !opts.quiet {
         for r in refused {

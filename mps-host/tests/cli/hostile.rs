@@ -615,7 +615,7 @@ fn a_checkpoint_whose_case_is_not_the_folders_falls_back_to_the_older_one() {
     let mut ck = mps_host::output::checkpoint::read(&newest).unwrap();
     ck.case_text = ck.case_text.replace("beta = 0.97", "beta = 5.0");
     assert!(ck.case_text.contains("beta = 5.0"), "{}", ck.case_text);
-    std::fs::write(&newest, ck.encode()).unwrap(); // a valid checksum
+    std::fs::write(&newest, ck.encode().unwrap()).unwrap(); // a valid checksum
     let o = run(&["resume", p(&out)]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stderr(&o).contains("another run"), "{}", stderr(&o));
