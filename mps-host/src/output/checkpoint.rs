@@ -17,7 +17,7 @@
 //!
 //! The two newest checkpoints are kept; `mps resume` takes the newest that reads back
 //! whole (a damaged one is reported and skipped). Neither direction holds the core's
-//! words in memory: they are streamed from the solver into the file ([`write`]), and
+//! words in memory: they are streamed from the solver into the file ([`write()`]), and
 //! on reading the file is checked in one pass and its core words read in a second as
 //! the solver takes them ([`CoreWords::File`]).
 
