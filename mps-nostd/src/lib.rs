@@ -24,6 +24,7 @@
 //! maps, sequential reductions), so a run gives the same bits on every build and target
 //! ([`digest`]).
 #![no_std]
+#![warn(clippy::too_many_lines)]
 
 pub mod boundary;
 pub mod digest;

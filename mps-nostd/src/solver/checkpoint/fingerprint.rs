@@ -58,17 +58,15 @@ impl Params {
             planes,
         } = *self;
         let mut h = Fnv1a::default();
-        for x in [
+        let first = [
             l0,
             re_small_ratio,
             re_large_ratio,
             skin_ratio,
             density,
             viscosity,
-        ] {
-            h.float(x);
-        }
-        for x in [gravity[0], gravity[1], beta] {
+        ];
+        for x in first.into_iter().chain([gravity[0], gravity[1], beta]) {
             h.float(x);
         }
         option(&mut h, surface_count_ratio.map(|r| [r]));
@@ -82,73 +80,35 @@ impl Params {
                 | u64::from(wall_pressure.from_fluid()) << 3,
         );
         h.word(cg_max_iterations as u64);
-        h.word(match preconditioner {
-            Preconditioner::Jacobi => 0,
-            Preconditioner::Deflation => 1,
-        });
-        match source {
-            PpeSource::NumberDensity => h.word(0),
-            PpeSource::Mixed { gamma } => {
-                h.word(1);
-                h.float(gamma);
-            }
-            PpeSource::HigherOrder { ecs } => h.word(2 + u64::from(ecs)),
-        }
-        h.word(match gradient {
-            GradientVariant::Plain => 0,
-            GradientVariant::KoshizukaOka => 1,
-        });
-        h.word(match wall {
-            WallCondition::NoSlip => 0,
-            WallCondition::FreeSlip => 1,
-        });
+        h.word(u64::from(preconditioner == Preconditioner::Deflation));
+        source_words(&mut h, source);
+        h.word(u64::from(gradient == GradientVariant::KoshizukaOka));
+        h.word(u64::from(wall == WallCondition::FreeSlip));
         option(&mut h, collision.map(|c| [c.distance_ratio, c.restitution]));
-        // A wall distance equal to the fluid one hashes nothing, so such fingerprints
-        // are those of a single collision distance.
-        if let Some(c) = collision.filter(|c| c.wall_distance_ratio != c.distance_ratio) {
-            h.word(4);
-            h.float(c.wall_distance_ratio);
-        }
-        // Contact pair by pair, the published model, hashes no word.
-        if collision.is_some_and(|c| c.wall_contact == WallContact::Normal) {
-            h.word(8);
-        }
+        // Each switch below hashes its tag word (and value) only when it is on, so the
+        // fingerprints of runs without it are those of a core without it: a wall
+        // distance equal to the fluid one, contact pair by pair, laminar runs, a fixed
+        // gamma, no spray test.
+        let wall_distance = collision.filter(|c| c.wall_distance_ratio != c.distance_ratio);
+        tagged(&mut h, 4, wall_distance.map(|c| c.wall_distance_ratio));
+        flag(
+            &mut h,
+            8,
+            collision.is_some_and(|c| c.wall_contact == WallContact::Normal),
+        );
         option(&mut h, damping.map(|d| [d.until, d.time_constant]));
-        // Laminar runs hash no eddy-viscosity word, so their fingerprints are unchanged.
-        if let Some(cs) = smagorinsky {
-            h.word(5);
-            h.float(cs);
-        }
-        // Likewise a fixed gamma hashes no relaxation-time word.
-        if let Some(t) = density_relaxation_time {
-            h.word(6);
-            h.float(t);
-        }
-        // And a run without the spray test hashes no spray word.
+        tagged(&mut h, 5, smagorinsky);
+        tagged(&mut h, 6, density_relaxation_time);
         if let Some(c) = spray_count {
             h.word(7);
             h.word(u64::from(c));
         }
-        if gc_surface {
-            h.word(11);
-        }
-        if density_interior {
-            h.word(14);
-        }
-        if wall_divergence_normal {
-            h.word(15);
-        }
-        if higher_order_laplacian {
-            h.word(16);
-        }
-        if let Some(s) = stabilization {
-            h.word(13);
-            h.float(s);
-        }
-        if let Some(h_scan) = surface_scan {
-            h.word(10);
-            h.float(h_scan);
-        }
+        flag(&mut h, 11, gc_surface);
+        flag(&mut h, 14, density_interior);
+        flag(&mut h, 15, wall_divergence_normal);
+        flag(&mut h, 16, higher_order_laplacian);
+        tagged(&mut h, 13, stabilization);
+        tagged(&mut h, 10, surface_scan);
         for x in [domain_min[0], domain_min[1], domain_max[0], domain_max[1]] {
             h.float(x);
         }
@@ -191,6 +151,34 @@ fn boundaries(
     }
 }
 
+/// The PPE source of [`Params::fingerprint`]: its variant, and `gamma`'s bits or
+/// whether ECS is on.
+fn source_words(h: &mut Fnv1a, source: PpeSource) {
+    match source {
+        PpeSource::NumberDensity => h.word(0),
+        PpeSource::Mixed { gamma } => {
+            h.word(1);
+            h.float(gamma);
+        }
+        PpeSource::HigherOrder { ecs } => h.word(2 + u64::from(ecs)),
+    }
+}
+
+/// Feeds the word `tag` and the bits of `x` when `x` is set, nothing otherwise.
+fn tagged(h: &mut Fnv1a, tag: u64, x: Option<f64>) {
+    if let Some(x) = x {
+        h.word(tag);
+        h.float(x);
+    }
+}
+
+/// Feeds the word `tag` when `on`, nothing otherwise.
+fn flag(h: &mut Fnv1a, tag: u64, on: bool) {
+    if on {
+        h.word(tag);
+    }
+}
+
 /// Feeds `None` as the word 0, `Some(values)` as 1 and the values' bits.
 fn option<const N: usize>(h: &mut Fnv1a, values: Option<[f64; N]>) {
     match values {
@@ -201,5 +189,47 @@ fn option<const N: usize>(h: &mut Fnv1a, values: Option<[f64; N]>) {
                 h.float(x);
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::models::collision::WallContact;
+    use crate::params::{Damping, Params};
+
+    /// The water defaults, and the same with every optional switch set.
+    fn both() -> [Params; 2] {
+        let plain = Params::water(0.01, 1e-3, [0.0, 0.0], [1.0, 1.0]);
+        let mut all = plain;
+        all.gc_surface = true;
+        all.density_interior = true;
+        all.wall_divergence_normal = true;
+        all.higher_order_laplacian = true;
+        all.stabilization = Some(0.9);
+        all.surface_scan = Some(1.0);
+        all.smagorinsky = Some(0.12);
+        all.density_relaxation_time = Some(0.04);
+        all.spray_count = Some(3);
+        all.surface_count_ratio = Some(0.85);
+        all.damping = Some(Damping {
+            until: 0.5,
+            time_constant: 0.025,
+        });
+        if let Some(c) = all.collision.as_mut() {
+            c.wall_distance_ratio = 0.85;
+            c.wall_contact = WallContact::Normal;
+        }
+        all.depth = Some([0.0, 0.3]);
+        [plain, all]
+    }
+
+    #[test]
+    fn the_fingerprints_of_recorded_checkpoints_do_not_change() {
+        let [plain, all] = both();
+        assert_eq!(
+            [plain.fingerprint(), all.fingerprint()],
+            [957_471_408_919_828_406, 18_037_588_646_442_239_164],
+            "a change of the fingerprint refuses every checkpoint written before it"
+        );
     }
 }
