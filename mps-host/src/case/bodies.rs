@@ -45,13 +45,8 @@ impl Case {
         })
     }
 
-    /// The wall faces of the solids as segments `[x0, y0, x1, y1]`: an obstacle's four
-    /// sides, a polygon's edges.
-    pub fn solid_faces(&self) -> Vec<[f64; 4]> {
-        self.solid_faces_at(None)
-    }
-
-    /// [`Case::solid_faces`] of the solids whose z range holds `z` (to within `l0 / 2`;
+    /// The wall faces as segments `[x0, y0, x1, y1]` (an obstacle's four sides, a
+    /// polygon's edges) of the solids whose z range holds `z` (to within `l0 / 2`;
     /// every solid when `z` is `None`).
     pub fn solid_faces_at(&self, z: Option<f64>) -> Vec<[f64; 4]> {
         let tol = 0.5 * self.geometry.l0;
