@@ -1,8 +1,10 @@
 //! `mps bench`: particle-steps per second, time per phase and CG iterations per step on
 //! a case at several resolutions (single thread); [`spmv`], the PPE's product against
-//! the memory-bandwidth limit; [`box3d`], the 3D core on a case's column made a box.
+//! the memory-bandwidth limit; [`box3d`], the 3D core on a case's column made a box;
+//! [`cases`], wall seconds per simulated second of every bundled case.
 
 pub mod box3d;
+pub mod cases;
 pub mod spmv;
 
 use crate::case::{Case, Gradient, ModelSpec, Source, WallPressureSpec};

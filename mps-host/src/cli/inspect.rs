@@ -60,6 +60,15 @@ pub struct BenchArgs {
     /// the first spacing instead of the spacings.
     #[arg(long)]
     schemes: bool,
+    /// Time every bundled case at its own spacing instead, on one thread and on
+    /// `--threads` (default 2), over `--span` simulated seconds after `--warmup`: wall
+    /// seconds per simulated second, the estimate of a whole run, the speed-up and
+    /// whether the thread counts ended on the same digest (CASE is not read).
+    #[arg(long, conflicts_with_all = ["schemes", "spmv", "depth", "l0"])]
+    cases: bool,
+    /// Simulated seconds timed per case with `--cases`.
+    #[arg(long, default_value_t = 0.1, allow_negative_numbers = true)]
+    span: f64,
     /// Seconds of untimed flow before the timed steps (default 0: from the start).
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     warmup: f64,
@@ -315,6 +324,19 @@ pub(super) fn bench(a: BenchArgs) -> Result<()> {
             crate::exit::Exit::BadInput,
             anyhow::anyhow!("--warmup {} must be 0 or more seconds", a.warmup),
         ));
+    }
+    if a.cases {
+        if !(a.span > 0.0 && a.span <= 1e3) {
+            return Err(crate::exit::tag(
+                crate::exit::Exit::BadInput,
+                anyhow::anyhow!("--span {}: give 0 < span <= 1000 simulated seconds", a.span),
+            ));
+        }
+        let more = a.threads.count()?.unwrap_or(2);
+        let counts: Vec<usize> = if more > 1 { vec![1, more] } else { vec![1] };
+        let rows = crate::bench::cases::bench_cases(&counts, a.warmup, a.span)?;
+        print!("{}", crate::bench::cases::table(&rows));
+        return Ok(());
     }
     let mut c = Case::load_with(&a.case, &a.sets)?;
     if let Some(p) = a.preconditioner {
