@@ -23,6 +23,39 @@
 //! operation or a call into `libm` (no platform math, no fused multiply-add, no hash
 //! maps, sequential reductions), so a run gives the same bits on every build and target
 //! ([`digest`]).
+//!
+//! A whole run, the golden case of `tests/golden-case` (a column 0.06 m x 0.12 m in a
+//! tank 0.24 m x 0.16 m, `l0` = 0.01 m, 40 steps of 1 ms), whose digest every build
+//! gives, the Cortex-M4 firmware's included:
+//!
+//! ```
+//! use mps_nostd::geometry::{self, TankLayers};
+//! use mps_nostd::{Capacity, Params, Solver};
+//!
+//! let (l0, dt) = (0.01, 1e-3);
+//! let layers = TankLayers::filling(2, 4.0 * l0, l0);
+//! let margin = (layers.total() + 1) as f64 * l0;
+//! let params = Params::water(l0, dt, [-margin, -margin], [0.24 + margin, 0.16 + 4.0 * l0]);
+//! let mut points = Vec::new();
+//! geometry::dam_break(0.06, 0.12, 0.24, 0.16, l0, layers, &mut |kind, x, y| {
+//!     points.push((kind, x, y));
+//!     Ok(())
+//! })?;
+//! // Every buffer is sized before the run; nothing is allocated while stepping.
+//! let capacity = Capacity::for_particles(points.len(), &params);
+//! let mut f64s = vec![0.0; capacity.f64_words()];
+//! let mut u32s = vec![0; capacity.u32_words()];
+//! let mut solver = Solver::<2>::new(params, capacity, &mut f64s, &mut u32s)?;
+//! for (kind, x, y) in points {
+//!     solver.add(kind, x, y)?;
+//! }
+//! solver.prepare()?;
+//! for _ in 0..40 {
+//!     solver.step()?;
+//! }
+//! assert_eq!(solver.digest(), 0xa30c_80ac_f67f_ad82);
+//! # Ok::<(), mps_nostd::Error>(())
+//! ```
 #![no_std]
 #![warn(clippy::too_many_lines)]
 
