@@ -201,8 +201,8 @@ impl Snapshot {
                 .position(|v| !v.is_finite() || v.abs() > largest)
             {
                 anyhow::bail!(
-                    "{source}: particle {i}: {name} = {} is not a value a run writes (finite, at most {largest:e} in size)",
-                    crate::case::range::num(values[i])
+                    "{source}: particle {i}: {name} = {:e} is not a value a run writes (finite, at most {largest:e} in size)",
+                    values[i]
                 );
             }
         }
