@@ -369,16 +369,16 @@ pub fn inside_nodes(triangles: &[Triangle], b: [Vec3; 2], l0: f64) -> HashSet<[i
         }
     }
     let mut inside = HashSet::new();
-    let mut xs = Vec::new();
+    let (mut xs, mut row) = (Vec::new(), Vec::new());
     for k in r[2][0]..=r[2][1] {
         for j in r[1][0]..=r[1][1] {
             let bin = &bins[(j - r[1][0]) as usize + nj * (k - r[2][0]) as usize];
+            row.clear();
+            row.extend(bin.iter().map(|&f| snap(&triangles[f as usize])));
             for (sy, sz) in [(1.0, 1.0), (-1.0, 1.0), (1.0, -1.0), (-1.0, -1.0)] {
                 let (y, z) = (node(j, l0) + sy * hair[0], node(k, l0) + sz * hair[1]);
                 xs.clear();
-                xs.extend(
-                    (bin.iter()).filter_map(|&f| crossing(&snap(&triangles[f as usize]), y, z)),
-                );
+                xs.extend(row.iter().filter_map(|t| crossing(t, y, z)));
                 xs.sort_by(f64::total_cmp);
                 for pair in xs.chunks_exact(2) {
                     let [i0, i1] = node_range(pair[0], pair[1], l0);

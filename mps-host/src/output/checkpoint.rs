@@ -401,25 +401,21 @@ fn parse<R: Read>(
     if nc > r.left {
         bail!("checkpoint ends early");
     }
+    // Only the checksum, which the first pass read, may follow the core section.
+    if r.left != nc {
+        bail!("{} words after the core section", r.left - nc);
+    }
     let at = words - 1 - r.left;
     let core = match file {
         None => CoreWords::Memory(r.take(nc)?),
-        Some(path) => {
-            let first = r.take(nc.min(FIRST as u64))?;
-            for _ in first.len() as u64..nc {
-                r.next()?;
-            }
-            CoreWords::File {
-                path: path.to_path_buf(),
-                at,
-                len: nc as usize,
-                first,
-            }
-        }
+        // The first pass read every word already: only the header is read again here.
+        Some(path) => CoreWords::File {
+            path: path.to_path_buf(),
+            at,
+            len: nc as usize,
+            first: r.take(nc.min(FIRST as u64))?,
+        },
     };
-    if r.left != 0 {
-        bail!("{} words after the core section", r.left);
-    }
     Ok(Checkpoint {
         case_text,
         inputs,

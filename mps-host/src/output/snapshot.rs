@@ -96,13 +96,6 @@ impl Snapshot {
         }
     }
 
-    /// The CSV text of the state of `s` ([`Snapshot::write_csv`] into a string).
-    pub fn csv_of<const D: usize>(s: &Solver<D>) -> String {
-        let mut bytes = Vec::with_capacity(s.len() * 96);
-        Self::write_csv(s, &mut bytes).expect("writing into memory does not fail");
-        String::from_utf8(bytes).expect("the CSV text is ASCII")
-    }
-
     /// Writes the CSV of the state of `s` into `out`, row by row (header [`HEADER`],
     /// one row per particle; in 3D [`HEADER_3D`]).
     pub fn write_csv<const D: usize>(

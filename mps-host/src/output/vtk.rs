@@ -150,8 +150,9 @@ pub fn write_vtu(
     out.write_all(b"      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n")
 }
 
-/// [`write_vtu`] into a string.
-pub fn vtu(snap: &Snapshot, time: f64, compress: bool) -> String {
+/// [`write_vtu`] into a string (the tests' reading of what a run writes).
+#[cfg(test)]
+pub(crate) fn vtu(snap: &Snapshot, time: f64, compress: bool) -> String {
     let mut bytes = Vec::new();
     write_vtu(snap, time, compress, &mut bytes).expect("writing into memory does not fail");
     String::from_utf8(bytes).expect("the VTU text is ASCII")
