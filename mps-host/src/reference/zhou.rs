@@ -31,6 +31,13 @@ pub const ZHOU_PLATEAU_WINDOW_S: (f64, f64) = (0.2, 0.7);
 /// window passes H1 (0.495 m out, at 3-4 m/s) then.
 pub const ZHOU_SURGE_LEAD_S: f64 = 0.1;
 
+/// Depth (m) whose first crossing at a gauge is the surge's arrival there: 5 % of the
+/// column height, above the digitised gauges' baseline (4-7 mm) and their one-sample
+/// blips before the surge.
+pub const ZHOU_ARRIVAL_M: f64 = 0.03;
+/// Distance (m) from H2 to H1, over which [`SurgeTiming::speed`] is taken.
+pub const ZHOU_H2_TO_H1_M: f64 = 0.992 - 0.495;
+
 /// The first impact's window mean and impulse are taken over `[rise, rise + this]` (s):
 /// the measured hump and the fall after it, past the 30 ms mean's reach of a spike.
 pub const ZHOU_WINDOW_S: f64 = 0.21;
@@ -223,6 +230,9 @@ pub struct ZhouComparison {
     /// data's points in the [`ZHOU_SURGE_LEAD_S`] before the rise (same shift), and
     /// how many there are.
     pub surge: [(f64, f64, usize); 2],
+    /// The surge's timing at the gauges, the run's and the measured one (each on its
+    /// own clock); `None` when either does not reach both gauges.
+    pub timing: Option<(SurgeTiming, SurgeTiming)>,
     /// Simulated onset: first time the smoothed P2 reaches [`ZHOU_ONSET_PA`] (s from the
     /// release).
     pub sim_onset: f64,
@@ -304,10 +314,13 @@ pub fn compare(s: &Samples, probe: &str) -> Result<ZhouComparison> {
         ZHOU_SMOOTHING_S,
     );
     let shift = d_rise - s_rise;
-    let (h1, h2) = (
-        gauge(&ts, &col("h_H1")?, &zhou_h1(), shift),
-        gauge(&ts, &col("h_H2")?, &zhou_h2(), shift),
-    );
+    let (sh1, sh2) = (col("h_H1")?, col("h_H2")?);
+    let (dh1, dh2) = (zhou_h1(), zhou_h2());
+    let (h1, h2) = (gauge(&ts, &sh1, &dh1, shift), gauge(&ts, &sh2, &dh2, shift));
+    let (t1, d1): (Vec<f64>, Vec<f64>) = dh1.into_iter().unzip();
+    let (t2, d2): (Vec<f64>, Vec<f64>) = dh2.into_iter().unzip();
+    let timing = SurgeTiming::of(&ts, &sh2, &ts, &sh1, s_rise)
+        .zip(SurgeTiming::of(&t2, &d2, &t1, &d1, d_rise));
     let surge_window = (d_rise - ZHOU_SURGE_LEAD_S, d_rise);
     Ok(ZhouComparison {
         sim_rise: s_rise,
@@ -326,6 +339,7 @@ pub fn compare(s: &Samples, probe: &str) -> Result<ZhouComparison> {
         h2_rms: h2.rms(),
         h_points: h1.pairs.len() + h2.pairs.len(),
         surge: [h1.means(surge_window), h2.means(surge_window)],
+        timing,
         sim_onset,
         data_shift: shift,
         vof: vof_reference(),
@@ -367,6 +381,48 @@ impl Paired {
     }
 }
 
+/// The surge's timing at the gauges on one signal's own clock (so free of the data's
+/// arbitrary time origin): the arrival ([`ZHOU_ARRIVAL_M`]) at H2 and at H1, the
+/// depth [`ZHOU_SURGE_LEAD_S`] after each arrival, and the P2 rise.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SurgeTiming {
+    /// Arrival at H2 and at H1 (s).
+    pub arrival: [f64; 2],
+    /// Depth at H2 and at H1 [`ZHOU_SURGE_LEAD_S`] after its arrival (m).
+    pub depth_after: [f64; 2],
+    /// First rise of P2 (s).
+    pub rise: f64,
+}
+
+impl SurgeTiming {
+    /// The timing of the depth series `h2`, `h1` (sampled at `t2`, `t1`) and a P2 rise;
+    /// `None` when the surge does not reach both gauges with the series still running
+    /// [`ZHOU_SURGE_LEAD_S`] later.
+    pub fn of(t2: &[f64], h2: &[f64], t1: &[f64], h1: &[f64], rise: f64) -> Option<Self> {
+        let a2 = first_crossing(t2, h2, ZHOU_ARRIVAL_M)?;
+        let a1 = first_crossing(t1, h1, ZHOU_ARRIVAL_M)?;
+        Some(SurgeTiming {
+            arrival: [a2, a1],
+            depth_after: [
+                interpolate(t2, h2, a2 + ZHOU_SURGE_LEAD_S)?,
+                interpolate(t1, h1, a1 + ZHOU_SURGE_LEAD_S)?,
+            ],
+            rise,
+        })
+    }
+
+    /// The front's mean speed from H2 to H1 (m/s).
+    pub fn speed(&self) -> f64 {
+        ZHOU_H2_TO_H1_M / (self.arrival[1] - self.arrival[0])
+    }
+
+    /// From the arrival at H1 to the P2 rise (s): how long the wall takes to load once
+    /// the surge has passed H1.
+    pub fn h1_to_rise(&self) -> f64 {
+        self.rise - self.arrival[1]
+    }
+}
+
 /// How much of the pressure field the P2 figures stand on is a hole: the share of
 /// interior fluid particles at P = 0 (`front.csv`, `(t, share)` rows) from the rise to
 /// the end of the plateau window, as its largest and its mean over those rows and their
@@ -404,6 +460,7 @@ pub fn report(c: &ZhouComparison) -> String {
          P2 roughness (rms of raw minus {smooth} s mean, rise to rise + {b} s): {:.0} Pa\n\
          H1 / H2 depth rms difference (same shift): {:.3} m / {:.3} m over {} data points\n\
          {}\n\
+         {}\n\
          P2 onset (>= {onset_pa:.0} Pa): t = {:.4} s; VOF reference {:.4} s\n\
          VOF reference (Fluent, Abdolmaleki et al. 2004; times from the release): rise {:.4} s ({:+.1} % of measured), peak {:.0} Pa ({:+.1} %), plateau {:.0} Pa ({:+.1} %)\n",
         c.sim_rise,
@@ -421,6 +478,7 @@ pub fn report(c: &ZhouComparison) -> String {
         c.h2_rms,
         c.h_points,
         surge_line(&c.surge),
+        timing_line(c.timing.as_ref()),
         c.sim_onset,
         c.vof.onset,
         c.vof.rise,
@@ -510,6 +568,29 @@ fn surge_line(surge: &[(f64, f64, usize); 2]) -> String {
     )
 }
 
+/// The timing line of [`report`]: the run's surge against the measured one, each on
+/// its own clock.
+fn timing_line(timing: Option<&(SurgeTiming, SurgeTiming)>) -> String {
+    let Some((run, data)) = timing else {
+        return format!("surge timing: the run's or the data's surge does not reach {ZHOU_ARRIVAL_M} m at both gauges");
+    };
+    format!(
+        "surge timing (each signal on its own clock; arrival = first depth >= {ZHOU_ARRIVAL_M} m): \
+         front H2 -> H1 {:.2} m/s against {:.2} m/s measured; depth {lead} s after arrival \
+         H2 {:.3} / {:.3} m, H1 {:.3} / {:.3} m (run / measured); H1 arrival to P2 rise \
+         {:.3} s against {:.3} s measured",
+        run.speed(),
+        data.speed(),
+        run.depth_after[0],
+        data.depth_after[0],
+        run.depth_after[1],
+        data.depth_after[1],
+        run.h1_to_rise(),
+        data.h1_to_rise(),
+        lead = ZHOU_SURGE_LEAD_S
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -555,6 +636,28 @@ mod tests {
         assert_eq!(n, 2);
         assert!((sim - 0.1).abs() < 1e-12 && (measured - 0.125).abs() < 1e-12);
         assert!(g.means((5.0, 6.0)).0.is_nan());
+    }
+
+    #[test]
+    fn surge_timing_is_read_on_each_signal_s_own_clock() {
+        // Depth ramps of 1 m/s from 0.4 s at H2 and 0.5 s at H1; P2 rises at 0.7 s.
+        let t: Vec<f64> = (0..=1000).map(|k| k as f64 * 1e-3).collect();
+        let ramp = |t0: f64| -> Vec<f64> { t.iter().map(|&t| (t - t0).max(0.0)).collect() };
+        let s = SurgeTiming::of(&t, &ramp(0.4), &t, &ramp(0.5), 0.7).unwrap();
+        assert!((s.arrival[0] - 0.43).abs() < 1.1e-3 && (s.arrival[1] - 0.53).abs() < 1.1e-3);
+        assert!(
+            (s.speed() / (ZHOU_H2_TO_H1_M / 0.1) - 1.0).abs() < 0.02,
+            "{s:?}"
+        );
+        assert!((s.depth_after[0] - 0.13).abs() < 2e-3 && (s.h1_to_rise() - 0.17).abs() < 2e-3);
+        // A surge that never reaches H1, or a series that ends before arrival + 0.1 s.
+        assert!(SurgeTiming::of(&t, &ramp(0.4), &t, &vec![0.0; t.len()], 0.7).is_none());
+        assert!(SurgeTiming::of(&t, &ramp(0.4), &t, &ramp(0.96), 0.7).is_none());
+        // The measured surge: first water at H2 about 0.16 s before H1.
+        let (t2, d2): (Vec<f64>, Vec<f64>) = zhou_h2().into_iter().unzip();
+        let (t1, d1): (Vec<f64>, Vec<f64>) = zhou_h1().into_iter().unzip();
+        let m = SurgeTiming::of(&t2, &d2, &t1, &d1, 4.032).unwrap();
+        assert!(m.speed() > 2.5 && m.speed() < 4.0, "{m:?}");
     }
 
     #[test]
