@@ -7,11 +7,12 @@ pub mod box3d;
 pub mod cases;
 pub mod spmv;
 
-use crate::case::{Case, Gradient, ModelSpec, Source, WallPressureSpec};
+use crate::case::{Case, ModelSpec, Source};
 use crate::run::threads::Threads;
 use crate::run::Arenas;
 use anyhow::Result;
 use mps_nostd::Phase;
+use mps_nostd::{GradientVariant, WallPressure};
 use std::time::Instant;
 
 /// Figures of one resolution or scheme.
@@ -136,7 +137,7 @@ pub const SCHEMES: &[(&str, SchemeChange)] = &[
     ("mixed + GC + extrapolated walls", |m| {
         m.source = Source::Mixed;
         m.gradient_correction = true;
-        m.wall_pressure = WallPressureSpec::Extrapolated;
+        m.wall_pressure = WallPressure::Extrapolated;
     }),
     ("mixed + GC + SPS (C_s = 0.12)", |m| {
         m.source = Source::Mixed;
@@ -170,7 +171,7 @@ pub const SCHEMES: &[(&str, SchemeChange)] = &[
     }),
     ("mixed + plain gradient + GC + scan + DS 0.95", |m| {
         m.source = Source::Mixed;
-        m.gradient = Gradient::Plain;
+        m.gradient = GradientVariant::Plain;
         m.gradient_correction = true;
         m.surface_scan = Some(1.0);
         m.gc_surface = true;
@@ -207,7 +208,7 @@ pub fn plain_scheme(m: &mut ModelSpec) {
     m.wall_divergence_normal = false;
     m.higher_order_laplacian = false;
     m.stabilization = None;
-    m.wall_pressure = WallPressureSpec::Solved;
+    m.wall_pressure = WallPressure::Solved;
     m.smagorinsky = None;
     m.ecs = false;
 }

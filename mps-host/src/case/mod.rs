@@ -214,7 +214,7 @@ impl Case {
             Source::Hs if m.ecs => "HS + ECS source".to_string(),
             Source::Hs => "HS source".to_string(),
         }];
-        if m.gradient == Gradient::Plain {
+        if m.gradient == mps_nostd::GradientVariant::Plain {
             parts.push("plain gradient".into());
         }
         if m.gradient_correction {
@@ -247,7 +247,7 @@ impl Case {
         if let Some(cs) = m.smagorinsky {
             parts.push(format!("SPS C_s {cs}"));
         }
-        if m.wall_pressure == WallPressureSpec::Extrapolated {
+        if m.wall_pressure == mps_nostd::WallPressure::Extrapolated {
             parts.push("extrapolated walls".into());
         }
         if m.boundary == Boundary::Mirror {

@@ -6,11 +6,12 @@
 
 use super::range::{num, positive, within};
 use super::surfaces::{inside_nodes, ranges_of, Solids3};
-use super::{Boundary, Case, WallPressureSpec};
+use super::{Boundary, Case};
 use anyhow::{bail, Result};
 use mps_nostd::geometry::lattice_count;
 use mps_nostd::particles::boxes::{self, BoxSolid};
 use mps_nostd::particles::Vec3;
+use mps_nostd::WallPressure;
 use mps_nostd::{Across, Error, Kind, Plane};
 use serde::{Deserialize, Serialize};
 
@@ -201,7 +202,7 @@ impl Case {
             ))
         } else if g.initial.is_some() {
             Some(("geometry.initial", "a .prof file holds 2D particles"))
-        } else if self.model.wall_pressure == WallPressureSpec::Extrapolated {
+        } else if self.model.wall_pressure == WallPressure::Extrapolated {
             Some((
                 "model.wall_pressure",
                 "the extrapolation's wall normal is 2D; use \"solved\"",

@@ -1,68 +1,8 @@
 //! The translation of a case into the core's parameters: [`Case::params`].
 
-use super::{
-    Case, GateAfter, Gradient, Precond, Source, Wall, WallContactSpec, WallPressureSpec,
-    WALL_COLLISION_3D,
-};
+use super::{Case, Source, WALL_COLLISION_3D};
 use mps_nostd::geometry::TankLayers;
-use mps_nostd::{
-    AfterMotion, Collision, Damping, GradientVariant, Motion, Params, Plane, PpeSource,
-    Preconditioner, WallCondition, WallContact, WallPressure,
-};
-
-impl From<Gradient> for GradientVariant {
-    fn from(g: Gradient) -> Self {
-        match g {
-            Gradient::KoshizukaOka => GradientVariant::KoshizukaOka,
-            Gradient::Plain => GradientVariant::Plain,
-        }
-    }
-}
-
-impl From<WallContactSpec> for WallContact {
-    fn from(c: WallContactSpec) -> Self {
-        match c {
-            WallContactSpec::Pairs => WallContact::Pairs,
-            WallContactSpec::Normal => WallContact::Normal,
-        }
-    }
-}
-
-impl From<Wall> for WallCondition {
-    fn from(w: Wall) -> Self {
-        match w {
-            Wall::NoSlip => WallCondition::NoSlip,
-            Wall::FreeSlip => WallCondition::FreeSlip,
-        }
-    }
-}
-
-impl From<Precond> for Preconditioner {
-    fn from(p: Precond) -> Self {
-        match p {
-            Precond::Deflation => Preconditioner::Deflation,
-            Precond::Jacobi => Preconditioner::Jacobi,
-        }
-    }
-}
-
-impl From<WallPressureSpec> for WallPressure {
-    fn from(w: WallPressureSpec) -> Self {
-        match w {
-            WallPressureSpec::Solved => WallPressure::Solved,
-            WallPressureSpec::Extrapolated => WallPressure::Extrapolated,
-        }
-    }
-}
-
-impl From<GateAfter> for AfterMotion {
-    fn from(a: GateAfter) -> Self {
-        match a {
-            GateAfter::Hold => AfterMotion::Hold,
-            GateAfter::Remove => AfterMotion::Remove,
-        }
-    }
-}
+use mps_nostd::{AfterMotion, Collision, Damping, Motion, Params, Plane, PpeSource};
 
 impl Case {
     /// The collision distance of fluid from wall and dummy particles in l0:
@@ -133,19 +73,19 @@ impl Case {
         p.adaptive_dt = self.time.adaptive_dt;
         p.cg_tolerance = self.solver.cg_tolerance;
         p.cg_max_iterations = self.solver.cg_max_iterations;
-        p.preconditioner = self.solver.preconditioner.into();
+        p.preconditioner = self.solver.preconditioner;
         p.source_relaxation = m.source_relaxation;
         p.source = self.source();
         p.density_relaxation_time = m.density_relaxation_time;
         p.clamp_negative_pressure = m.clamp_negative_pressure;
-        p.gradient = m.gradient.into();
+        p.gradient = m.gradient;
         p.gradient_correction = m.gradient_correction;
-        p.wall_pressure = m.wall_pressure.into();
-        p.wall = m.wall.into();
+        p.wall_pressure = m.wall_pressure;
+        p.wall = m.wall;
         p.collision = m.collision.then_some(Collision {
             distance_ratio: m.collision_distance,
             wall_distance_ratio: self.wall_collision_distance(),
-            wall_contact: m.wall_contact.into(),
+            wall_contact: m.wall_contact,
             restitution: m.restitution,
         });
         p.motions[0] = self.gate_motion();
@@ -173,7 +113,7 @@ impl Case {
                 start,
                 end: start + gate.duration,
                 velocity: [0.0, gate.lift / gate.duration],
-                after: gate.after.into(),
+                after: gate.after,
             });
         }
         (!self.holders().is_empty()).then_some(Motion {

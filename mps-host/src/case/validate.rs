@@ -3,8 +3,9 @@
 //! helper, [`check`] ([`super::range`]), does every range check.
 
 pub use super::range::{check, num, positive, slack, within, Lower};
-use super::{Case, ProbeOn, Source, WallPressureSpec};
+use super::{Case, ProbeOn, Source};
 use anyhow::{bail, Result};
+use mps_nostd::WallPressure;
 
 /// Largest particle count a case may have (about 1.3 kB of arena each).
 pub const MAX_PARTICLES: usize = 4_000_000;
@@ -147,7 +148,7 @@ impl Case {
                  source corrects the higher-order source of Khayyer & Gotoh"
             );
         }
-        if m.wall_pressure == WallPressureSpec::Extrapolated && self.mirror() {
+        if m.wall_pressure == WallPressure::Extrapolated && self.mirror() {
             bail!(
                 "`model.wall_pressure` = \"extrapolated\" needs wall particles: with \
                  `model.boundary = \"mirror\"` the walls are mirror lines whose ghosts \

@@ -1,11 +1,12 @@
 //! `mps check`, `mps cases`, `mps diverge` and `mps bench`: looking at cases, runs and
 //! the solver's speed without producing a run.
 
-use crate::case::{Case, Precond, BUNDLED};
+use crate::case::{Case, BUNDLED};
 use crate::run::{first_divergence, read_digests};
 use anyhow::Result;
 use clap::Args;
 use mps_nostd::Capacity;
+use mps_nostd::Preconditioner;
 use std::path::PathBuf;
 
 /// Arguments of `mps check`.
@@ -47,9 +48,10 @@ pub struct BenchArgs {
     /// Steps timed at each spacing (after `--warmup`).
     #[arg(long, default_value_t = 100, allow_negative_numbers = true)]
     steps: u64,
-    /// CG preconditioner (default: the case's).
-    #[arg(long, value_enum)]
-    preconditioner: Option<Precond>,
+    /// CG preconditioner, `deflation` or `jacobi`, spelt as `solver.preconditioner`
+    /// (default: the case's).
+    #[arg(long, value_parser = preconditioner)]
+    preconditioner: Option<Preconditioner>,
     /// CG relative tolerance (default: the case's).
     #[arg(long, allow_negative_numbers = true)]
     tolerance: Option<f64>,
@@ -388,4 +390,11 @@ pub(super) fn bench(a: BenchArgs) -> Result<()> {
     }
     crate::bench::print_table(&rows);
     Ok(())
+}
+
+/// `--preconditioner` read as `solver.preconditioner` is in a case file.
+fn preconditioner(s: &str) -> Result<Preconditioner, String> {
+    use serde::de::{value::StrDeserializer, Deserialize};
+    let de = StrDeserializer::<serde::de::value::Error>::new(s);
+    Preconditioner::deserialize(de).map_err(|e| e.to_string())
 }

@@ -17,9 +17,17 @@
 pub const MAX_MOTIONS: usize = 4;
 
 /// What the walls of a motion do once it has ended.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+///
+/// `geometry.gate.after` in a case file: `"hold"` or `"remove"`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Deserialize, serde::Serialize),
+    serde(rename_all = "kebab-case")
+)]
 pub enum AfterMotion {
-    /// Stay where the motion left them, at rest.
+    /// Stay where the motion left them, at rest (the default).
+    #[default]
     Hold,
     /// Leave the domain: their particles are retired (and counted as removed walls),
     /// mirror walls following the motion stop acting.

@@ -18,7 +18,14 @@ use super::deflation::CoarseSpace;
 use super::upper::Upper;
 
 /// The preconditioner of the PPE's conjugate gradient.
+///
+/// `solver.preconditioner` in a case file: `"deflation"` or `"jacobi"`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Deserialize, serde::Serialize),
+    serde(rename_all = "kebab-case")
+)]
 pub enum Preconditioner {
     /// The inverse diagonal alone.
     Jacobi,

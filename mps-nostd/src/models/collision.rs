@@ -41,7 +41,14 @@ pub struct Collision {
 }
 
 /// How a fluid particle collides with wall and dummy particles (see the module notes).
+///
+/// `model.wall_contact` in a case file: `"pairs"` or `"normal"`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Deserialize, serde::Serialize),
+    serde(rename_all = "kebab-case")
+)]
 pub enum WallContact {
     /// Each wall or dummy particle within the wall distance that `i` approaches takes
     /// `(1 + e)/2` of the approach speed off `i` along their line of centres, as a fluid

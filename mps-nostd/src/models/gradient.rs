@@ -21,7 +21,14 @@ use crate::particles::flags::SURFACE;
 use crate::particles::{dot, offset, Vec3, View, DUMMY, FLUID, WALL};
 
 /// Which form of the gradient model, eq. (4), the pressure correction uses.
+///
+/// `model.gradient` in a case file: `"koshizuka-oka"` or `"plain"`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Deserialize, serde::Serialize),
+    serde(rename_all = "kebab-case")
+)]
 pub enum GradientVariant {
     /// Eq. (4) as printed: `(P_j - P_i)`.
     Plain,

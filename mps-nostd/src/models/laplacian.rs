@@ -12,7 +12,14 @@ use crate::particles::{dot, offset, Vec3, View, FLUID, RETIRED};
 
 /// How walls act on the viscous term (the paper's Case01 treatment; with mirror walls
 /// it also picks the ghost velocity, see [`crate::boundary::mirror::PlaneState`]).
+///
+/// `model.wall` in a case file: `"no-slip"` or `"free-slip"`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Deserialize, serde::Serialize),
+    serde(rename_all = "kebab-case")
+)]
 pub enum WallCondition {
     /// Wall and dummy particles keep their (wall) velocity and enter the viscous Laplacian:
     /// the fluid sticks to the wall.

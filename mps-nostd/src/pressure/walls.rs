@@ -28,7 +28,14 @@ use crate::neighbours::NeighbourLists;
 use crate::particles::{View, DUMMY, FLUID, WALL};
 
 /// Where the pressure of wall and dummy particles comes from.
+///
+/// `model.wall_pressure` in a case file: `"solved"` or `"extrapolated"`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Deserialize, serde::Serialize),
+    serde(rename_all = "kebab-case")
+)]
 pub enum WallPressure {
     /// Wall particles are PPE unknowns with their own source (the paper).
     Solved,

@@ -3,10 +3,11 @@
 //! coarse resolutions (l0 = 0.01 m or L/20) so that each runs in seconds. The
 //! default-resolution figures are in docs/validation.md.
 
-use mps_host::case::{Boundary, Case, GateAfter, Source};
+use mps_host::case::{Boundary, Case, Source};
 use mps_host::measure::census;
 use mps_host::reference::front::{compare_front, front_speed, stoker, stoker_window};
 use mps_host::run::{run, Arenas, RunOptions};
+use mps_nostd::AfterMotion;
 use mps_nostd::Kind;
 
 /// The gated dry column with the gate kept shut (it would open only at t = 10 s), for
@@ -246,7 +247,7 @@ fn removed_gate_is_retired_and_counted() {
     // The gate's mechanics from t = 0 (without the settling, whose holders would count
     // as walls of the gate-less case below).
     case.time.settle = 0.0;
-    case.geometry.gate.as_mut().unwrap().after = GateAfter::Remove;
+    case.geometry.gate.as_mut().unwrap().after = AfterMotion::Remove;
     case.refine(0.01).unwrap();
     let gate_particles = case.counts().wall - {
         let mut c = case.clone();

@@ -6,8 +6,9 @@
 //! `cargo test --release -p mps-tests --test integration still_water -- --nocapture`
 //! prints the rows' extremes.
 
-use mps_host::case::{Case, Gradient};
+use mps_host::case::Case;
 use mps_host::run::{run, RunOptions};
+use mps_nostd::GradientVariant;
 
 /// Extremes over the rows after t = 0 of a run of `case` for 2 s: the floor pressure
 /// over hydrostatics (least, greatest) and the greatest rms speed over sqrt(g H); the
@@ -57,7 +58,7 @@ fn still_water_stays_hydrostatic_at_two_steps() {
 #[test]
 fn still_water_fails_without_the_consistent_scheme() {
     let mut dry = still_water(2e-3);
-    dry.model.gradient = Gradient::KoshizukaOka;
+    dry.model.gradient = GradientVariant::KoshizukaOka;
     dry.model.surface_scan = None;
     dry.model.gc_surface = false;
     dry.model.stabilization = None;

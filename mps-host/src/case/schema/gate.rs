@@ -1,5 +1,6 @@
 //! `[geometry.gate]`: a wall lifted off the floor to release the water.
 
+use mps_nostd::AfterMotion;
 use serde::{Deserialize, Serialize};
 
 /// `[geometry.gate]`: a vertical wall standing on the floor with its upstream face at
@@ -26,16 +27,5 @@ pub struct GateSpec {
     pub duration: f64,
     /// What the gate does once lifted.
     #[serde(default)]
-    pub after: GateAfter,
-}
-
-/// `geometry.gate.after`.
-#[derive(Clone, Copy, Debug, Default, Deserialize, Serialize, PartialEq, Eq)]
-#[serde(rename_all = "kebab-case")]
-pub enum GateAfter {
-    /// `"hold"`: stays lifted.
-    #[default]
-    Hold,
-    /// `"remove"`: leaves the domain when the lift ends.
-    Remove,
+    pub after: AfterMotion,
 }

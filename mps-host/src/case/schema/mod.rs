@@ -18,7 +18,7 @@ mod time;
 
 pub use columns::ColumnSpec;
 pub use fluid::FluidSpec;
-pub use gate::{GateAfter, GateSpec};
+pub use gate::GateSpec;
 pub use geometry::GeometrySpec;
 pub use model::*;
 pub use output::OutputSpec;

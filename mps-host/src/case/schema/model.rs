@@ -2,7 +2,7 @@
 //! walls and the collisions.
 
 use super::core;
-use mps_nostd::{GradientVariant, Preconditioner, WallCondition};
+use mps_nostd::{GradientVariant, WallCondition, WallContact, WallPressure};
 use serde::{Deserialize, Serialize};
 
 /// `[model]`.
@@ -45,9 +45,9 @@ pub struct ModelSpec {
     /// ([`mps_nostd::pressure::laplacian`]) instead of eq. (9).
     pub higher_order_laplacian: bool,
     /// Gradient model.
-    pub gradient: Gradient,
+    pub gradient: GradientVariant,
     /// Wall condition of the viscous term.
-    pub wall: Wall,
+    pub wall: WallCondition,
     /// The Smagorinsky constant of the sub-particle-scale eddy viscosity; unset, the
     /// viscosity is laminar ([`mps_nostd::models::turbulence`]).
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -62,7 +62,7 @@ pub struct ModelSpec {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub wall_collision_distance: Option<f64>,
     /// How contact with wall and dummy particles acts.
-    pub wall_contact: WallContactSpec,
+    pub wall_contact: WallContact,
     /// Restitution coefficient.
     pub restitution: f64,
     /// Factor on the PPE source term.
@@ -82,7 +82,7 @@ pub struct ModelSpec {
     /// default: hydrostatics within 1 % at the floor, `docs/validation.md`).
     pub gradient_correction: bool,
     /// Where wall and dummy particles get their pressure.
-    pub wall_pressure: WallPressureSpec,
+    pub wall_pressure: WallPressure,
     /// Set negative PPE pressures to zero.
     pub clamp_negative_pressure: bool,
     /// Neighbour-list skin in l0.
@@ -107,13 +107,13 @@ impl Default for ModelSpec {
             density_interior: p.density_interior,
             wall_divergence_normal: p.wall_divergence_normal,
             higher_order_laplacian: p.higher_order_laplacian,
-            gradient: p.gradient.into(),
-            wall: p.wall.into(),
+            gradient: p.gradient,
+            wall: p.wall,
             smagorinsky: p.smagorinsky,
             collision: p.collision.is_some(),
             collision_distance: collision.distance_ratio,
             wall_collision_distance: None,
-            wall_contact: collision.wall_contact.into(),
+            wall_contact: collision.wall_contact,
             restitution: collision.restitution,
             source_relaxation: p.source_relaxation,
             source: Source::Mixed,
@@ -121,7 +121,7 @@ impl Default for ModelSpec {
             density_relaxation_time: None,
             ecs: false,
             gradient_correction: true,
-            wall_pressure: p.wall_pressure.into(),
+            wall_pressure: p.wall_pressure,
             clamp_negative_pressure: p.clamp_negative_pressure,
             skin: p.skin_ratio,
             boundary: Boundary::Dummy,
@@ -137,39 +137,6 @@ impl Default for ModelSpec {
 /// every aim at 0.85 l0 (`tests/tests/integration/three_d.rs`).
 pub const WALL_COLLISION_3D: f64 = 0.85;
 
-/// `model.gradient`.
-#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]
-#[serde(rename_all = "kebab-case")]
-pub enum Gradient {
-    /// `"koshizuka-oka"`: `P_j - P_min,i` (the default).
-    KoshizukaOka,
-    /// `"plain"`: eq. (4) as printed.
-    Plain,
-}
-
-/// `model.wall_contact` ([`mps_nostd::WallContact`]).
-#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]
-#[serde(rename_all = "kebab-case")]
-pub enum WallContactSpec {
-    /// `"pairs"`: each wall particle in reach as a particle, along the line of centres
-    /// (Koshizuka et al. 1998; the default).
-    Pairs,
-    /// `"normal"`: one contact along the wall normal, nothing along the wall, pair by
-    /// pair only very close to a wall particle ([`mps_nostd::models::collision::pair_reach`];
-    /// `docs/validation.md`).
-    Normal,
-}
-
-/// `model.wall`.
-#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]
-#[serde(rename_all = "kebab-case")]
-pub enum Wall {
-    /// `"no-slip"`.
-    NoSlip,
-    /// `"free-slip"`.
-    FreeSlip,
-}
-
 /// `model.source`.
 #[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]
 #[serde(rename_all = "kebab-case")]
@@ -183,26 +150,6 @@ pub enum Source {
     Hs,
 }
 
-/// `model.wall_pressure`.
-#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]
-#[serde(rename_all = "kebab-case")]
-pub enum WallPressureSpec {
-    /// `"solved"`: wall particles are PPE unknowns with their own source (the paper).
-    Solved,
-    /// `"extrapolated"`: walls are Neumann boundaries of the PPE and take the fluid's
-    /// pressure, extrapolated hydrostatically.
-    Extrapolated,
-}
-
-impl From<mps_nostd::WallPressure> for WallPressureSpec {
-    fn from(w: mps_nostd::WallPressure) -> Self {
-        match w {
-            mps_nostd::WallPressure::Solved => WallPressureSpec::Solved,
-            mps_nostd::WallPressure::Extrapolated => WallPressureSpec::Extrapolated,
-        }
-    }
-}
-
 /// `model.boundary`.
 #[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]
 #[serde(rename_all = "kebab-case")]
@@ -211,50 +158,4 @@ pub enum Boundary {
     Dummy,
     /// `"mirror"`: the mirror ghosts of eq. (16) (Case02).
     Mirror,
-}
-
-/// `solver.preconditioner` (also `mps bench --preconditioner`).
-#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq, clap::ValueEnum)]
-#[serde(rename_all = "kebab-case")]
-pub enum Precond {
-    /// `"deflation"`: Jacobi with the neighbour-grid cells deflated (the default).
-    Deflation,
-    /// `"jacobi"`: the inverse diagonal alone.
-    Jacobi,
-}
-
-impl From<GradientVariant> for Gradient {
-    fn from(g: GradientVariant) -> Self {
-        match g {
-            GradientVariant::KoshizukaOka => Gradient::KoshizukaOka,
-            GradientVariant::Plain => Gradient::Plain,
-        }
-    }
-}
-
-impl From<mps_nostd::WallContact> for WallContactSpec {
-    fn from(c: mps_nostd::WallContact) -> Self {
-        match c {
-            mps_nostd::WallContact::Pairs => WallContactSpec::Pairs,
-            mps_nostd::WallContact::Normal => WallContactSpec::Normal,
-        }
-    }
-}
-
-impl From<WallCondition> for Wall {
-    fn from(w: WallCondition) -> Self {
-        match w {
-            WallCondition::NoSlip => Wall::NoSlip,
-            WallCondition::FreeSlip => Wall::FreeSlip,
-        }
-    }
-}
-
-impl From<Preconditioner> for Precond {
-    fn from(p: Preconditioner) -> Self {
-        match p {
-            Preconditioner::Deflation => Precond::Deflation,
-            Preconditioner::Jacobi => Precond::Jacobi,
-        }
-    }
 }

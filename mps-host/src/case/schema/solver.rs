@@ -1,6 +1,7 @@
 //! `[solver]`: the PPE's CG and the memory limit.
 
-use super::{core, Precond};
+use super::core;
+use mps_nostd::Preconditioner;
 use serde::{Deserialize, Serialize};
 
 /// `[solver]`.
@@ -12,7 +13,7 @@ pub struct SolverSpec {
     /// CG iteration cap.
     pub cg_max_iterations: usize,
     /// CG preconditioner.
-    pub preconditioner: Precond,
+    pub preconditioner: Preconditioner,
     /// The most memory (GB, 1e9 bytes) a run of the case may allocate; `check` and `run`
     /// refuse a case that needs more before allocating anything.
     pub max_memory_gb: f64,
@@ -27,7 +28,7 @@ impl Default for SolverSpec {
         SolverSpec {
             cg_tolerance: p.cg_tolerance,
             cg_max_iterations: p.cg_max_iterations,
-            preconditioner: p.preconditioner.into(),
+            preconditioner: p.preconditioner,
             max_memory_gb: DEFAULT_MAX_MEMORY_GB,
         }
     }
