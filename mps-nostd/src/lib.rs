@@ -84,6 +84,6 @@ pub use parallel::{Executor, Sequential};
 pub use params::{Damping, Params};
 pub use particles::solids::{Solid, Solids};
 pub use particles::{geometry, Kind};
-pub use pressure::source::PpeSource;
+pub use pressure::source::{DensityWeight, PpeSource};
 pub use pressure::walls::WallPressure;
 pub use solver::{Phase, Solver, StepStats};

@@ -10,7 +10,7 @@ use crate::models::gradient::GradientVariant;
 use crate::models::laplacian::WallCondition;
 use crate::neighbours::Grid;
 use crate::particles::geometry::TankLayers;
-use crate::pressure::source::PpeSource;
+use crate::pressure::source::{DensityWeight, PpeSource};
 use crate::pressure::walls::WallPressure;
 
 /// Every parameter of a run. Lengths in metres, times in seconds, SI throughout.
@@ -74,16 +74,9 @@ pub struct Params {
     pub cg_max_iterations: usize,
     /// Preconditioner of CG.
     pub preconditioner: Preconditioner,
-    /// Factor on the PPE source term (1 = eq. 12 as printed).
-    pub source_relaxation: f64,
-    /// Which PPE source term.
+    /// Which PPE source term, with its own settings (eq. 12's relaxation, the mixed
+    /// source's [`crate::DensityWeight`], HS's ECS).
     pub source: PpeSource,
-    /// With the mixed source, the time `T` (s) over which its density term removes a
-    /// number-density error: the term's weight is `dt / T` instead of `gamma`, so a
-    /// shorter (or adaptive) step keeps the same scheme
-    /// ([`crate::pressure::source::PpeSource::density_weight`]). `None`: the weight is
-    /// `gamma` at every step. The other sources do not read it.
-    pub density_relaxation_time: Option<f64>,
     /// Negative pressures from the PPE are set to zero (textbook practice).
     pub clamp_negative_pressure: bool,
     /// Gradient model variant.
@@ -137,8 +130,7 @@ impl Params {
     /// The weight of the source's density term at step `dt`
     /// ([`PpeSource::density_weight`]).
     pub fn density_weight(&self, dt: f64) -> f64 {
-        let (relaxation, time) = (self.source_relaxation, self.density_relaxation_time);
-        self.source.density_weight(relaxation, dt, time)
+        self.source.density_weight(dt)
     }
 
     /// The paper's settings for water with spacing `l0`, time step `dt` and grid domain
@@ -167,8 +159,7 @@ impl Params {
             cg_tolerance: 1.0e-9,
             cg_max_iterations: 2000,
             preconditioner: Preconditioner::Deflation,
-            source_relaxation: 1.0,
-            source: PpeSource::NumberDensity,
+            source: PpeSource::NUMBER_DENSITY,
             clamp_negative_pressure: true,
             gradient: GradientVariant::KoshizukaOka,
             gradient_correction: false,
@@ -176,7 +167,6 @@ impl Params {
             damping: None,
             wall: WallCondition::NoSlip,
             smagorinsky: None,
-            density_relaxation_time: None,
             collision: Some(Collision {
                 distance_ratio: 0.5,
                 wall_distance_ratio: 0.5,
@@ -224,7 +214,7 @@ impl Params {
     /// ```
     pub fn bundled(l0: f64, dt: f64, domain_min: [f64; 2], domain_max: [f64; 2]) -> Self {
         let mut p = Params::water(l0, dt, domain_min, domain_max);
-        p.source = PpeSource::Mixed { gamma: 0.01 };
+        p.source = PpeSource::mixed(0.01);
         p.gradient_correction = true;
         p.adaptive_dt = true;
         p.cg_max_iterations = 3000;
@@ -347,13 +337,20 @@ impl Params {
         range(Param::CgTolerance, self.cg_tolerance, 1e-15, 0.1)?;
         let iterations = self.cg_max_iterations as f64;
         range(Param::CgMaxIterations, iterations, 1.0, 1e9)?;
-        range(Param::SourceRelaxation, self.source_relaxation, 1e-6, 1.0)?;
-        if let PpeSource::Mixed { gamma } = self.source {
-            range(Param::Gamma, gamma, 0.0, 1.0)?;
-        }
-        if let Some(t) = self.density_relaxation_time {
-            // The weight dt / T stays at most 1, as gamma does.
-            range(Param::DensityRelaxationTime, t, self.dt, FAR)?;
+        match self.source {
+            PpeSource::NumberDensity { relaxation } => {
+                range(Param::SourceRelaxation, relaxation, 1e-6, 1.0)?;
+            }
+            PpeSource::Mixed {
+                density: DensityWeight::Gamma(gamma),
+            } => range(Param::Gamma, gamma, 0.0, 1.0)?,
+            PpeSource::Mixed {
+                density: DensityWeight::RelaxationTime(t),
+            } => {
+                // The weight dt / T stays at most 1, as gamma does.
+                range(Param::DensityRelaxationTime, t, self.dt, FAR)?;
+            }
+            PpeSource::HigherOrder { .. } => {}
         }
         if let Some(c) = self.collision {
             range(Param::CollisionDistance, c.distance_ratio, 0.0, 1.0)?;

@@ -2,7 +2,7 @@
 
 use super::{Case, Source, WALL_COLLISION_3D};
 use mps_nostd::geometry::TankLayers;
-use mps_nostd::{AfterMotion, Collision, Damping, Motion, Params, Plane, PpeSource};
+use mps_nostd::{AfterMotion, Collision, Damping, DensityWeight, Motion, Params, Plane, PpeSource};
 
 impl Case {
     /// The collision distance of fluid from wall and dummy particles in l0:
@@ -24,16 +24,23 @@ impl Case {
         TankLayers::filling(self.geometry.wall_layers, reach, self.geometry.l0)
     }
 
-    /// The PPE source term of the case.
+    /// The PPE source term of the case: the one place where the flat keys of
+    /// `[model]` (`source`, `source_relaxation`, `gamma`, `density_relaxation_time`,
+    /// `ecs`) become the core's source, each variant with the settings it reads
+    /// ([`Case::validate`] refuses a key set for another source).
     pub fn source(&self) -> PpeSource {
-        match self.model.source {
-            Source::Density => PpeSource::NumberDensity,
+        let m = &self.model;
+        match m.source {
+            Source::Density => PpeSource::NumberDensity {
+                relaxation: m.source_relaxation,
+            },
             Source::Mixed => PpeSource::Mixed {
-                gamma: self.model.gamma,
+                density: match m.density_relaxation_time {
+                    Some(t) => DensityWeight::RelaxationTime(t),
+                    None => DensityWeight::Gamma(m.gamma),
+                },
             },
-            Source::Hs => PpeSource::HigherOrder {
-                ecs: self.model.ecs,
-            },
+            Source::Hs => PpeSource::HigherOrder { ecs: m.ecs },
         }
     }
 
@@ -74,9 +81,7 @@ impl Case {
         p.cg_tolerance = self.solver.cg_tolerance;
         p.cg_max_iterations = self.solver.cg_max_iterations;
         p.preconditioner = self.solver.preconditioner;
-        p.source_relaxation = m.source_relaxation;
         p.source = self.source();
-        p.density_relaxation_time = m.density_relaxation_time;
         p.clamp_negative_pressure = m.clamp_negative_pressure;
         p.gradient = m.gradient;
         p.gradient_correction = m.gradient_correction;

@@ -129,7 +129,22 @@ impl Case {
             }
         }
         positive("model.source_relaxation", m.source_relaxation, 1.0)?;
+        if m.source_relaxation != 1.0 && m.source != Source::Density {
+            bail!(
+                "`model.source_relaxation` = {} needs `model.source = \"density\"`: it is \
+                 the factor on eq. (12)'s source, which the other sources do not have \
+                 (remove it with `--set model.source_relaxation=`)",
+                m.source_relaxation
+            );
+        }
         within("model.gamma", m.gamma, 0.0, 1.0)?;
+        if m.gamma != mps_nostd::pressure::source::DEFAULT_GAMMA && m.source != Source::Mixed {
+            bail!(
+                "`model.gamma` = {} needs `model.source = \"mixed\"`: it weighs the mixed \
+                 source's density part (remove it with `--set model.gamma=`)",
+                m.gamma
+            );
+        }
         if let Some(t) = m.density_relaxation_time {
             self.check_relaxation_time(t)?;
         }

@@ -36,16 +36,22 @@ use crate::particles::View;
 /// The weight of the density term in the mixed source that Tanaka & Masunaga use.
 pub const DEFAULT_GAMMA: f64 = 0.01;
 
-/// The source term of the pressure Poisson equation.
+/// The source term of the pressure Poisson equation. Each variant holds exactly the
+/// settings it reads, so a setting of one source cannot ride along with another.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum PpeSource {
-    /// Eq. (12) as printed: `rho/dt^2 (n* - n0)/n0`, times `source_relaxation`.
-    NumberDensity,
+    /// Eq. (12) as printed, `rho/dt^2 (n* - n0)/n0`, times `relaxation` (1 = as
+    /// printed; `model.source_relaxation`).
+    NumberDensity {
+        /// Factor on the source, in (0, 1].
+        relaxation: f64,
+    },
     /// The mixed source of Tanaka & Masunaga (2010):
-    /// `-rho/dt div(u*) + gamma rho/dt^2 (n* - n0)/n0`.
+    /// `-rho/dt div(u*) + w rho/dt^2 (n* - n0)/n0`, the weight `w` of its density part
+    /// from [`DensityWeight`].
     Mixed {
-        /// Weight of the number-density part.
-        gamma: f64,
+        /// How the density part is weighed.
+        density: DensityWeight,
     },
     /// The higher-order source of Khayyer & Gotoh (2009), `rho/(n0 dt) (Dn/Dt)*`, with
     /// their error-compensating terms (2011) when `ecs` is set.
@@ -53,6 +59,34 @@ pub enum PpeSource {
         /// Add the error-compensating source (ECS).
         ecs: bool,
     },
+}
+
+/// The weight of the mixed source's density part.
+///
+/// With `gamma` fixed the density term removes the share `gamma` of a number-density
+/// error per step, so its rate `gamma / dt` (and its stiffness against the velocity
+/// part, which scales as `1/dt`) grows as the step shrinks: halving the step is then a
+/// different scheme, not a finer one. `dt / T` removes the error over the time `T`
+/// whatever the step, the adaptive one included.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum DensityWeight {
+    /// The share `gamma` per step (`model.gamma`, Tanaka & Masunaga's 0.01 by default).
+    Gamma(f64),
+    /// `dt / T` with the relaxation time `T` in seconds
+    /// (`model.density_relaxation_time`).
+    RelaxationTime(f64),
+}
+
+impl PpeSource {
+    /// Eq. (12) as printed (relaxation 1).
+    pub const NUMBER_DENSITY: PpeSource = PpeSource::NumberDensity { relaxation: 1.0 };
+
+    /// The mixed source with the fixed weight `gamma`.
+    pub const fn mixed(gamma: f64) -> PpeSource {
+        PpeSource::Mixed {
+            density: DensityWeight::Gamma(gamma),
+        }
+    }
 }
 
 /// The state at the start of the step that the error-compensating source reads: the
@@ -67,19 +101,17 @@ pub struct StartOfStep<'a> {
 
 impl PpeSource {
     /// The factor on `rho/dt^2 (n* - n0)/n0` at step `dt`: the relaxation of eq. (12),
-    /// or for the mixed source `gamma`, or `dt / T` when a relaxation time `T` is given.
-    ///
-    /// With `gamma` fixed the density term removes the share `gamma` of a number-density
-    /// error per step, so its rate `gamma / dt` (and its stiffness against the velocity
-    /// part, which scales as `1/dt`) grows as the step shrinks: halving the step is then
-    /// a different scheme, not a finer one. `dt / T` removes the error over the time `T`
-    /// whatever the step, the adaptive one included.
-    pub fn density_weight(self, relaxation: f64, dt: f64, time: Option<f64>) -> f64 {
-        match (self, time) {
-            (PpeSource::NumberDensity, _) => relaxation,
-            (PpeSource::Mixed { .. }, Some(t)) => dt / t,
-            (PpeSource::Mixed { gamma }, None) => gamma,
-            (PpeSource::HigherOrder { .. }, _) => 0.0,
+    /// or the mixed source's [`DensityWeight`] (`gamma`, or `dt / T`); 0 for HS.
+    pub fn density_weight(self, dt: f64) -> f64 {
+        match self {
+            PpeSource::NumberDensity { relaxation } => relaxation,
+            PpeSource::Mixed {
+                density: DensityWeight::Gamma(gamma),
+            } => gamma,
+            PpeSource::Mixed {
+                density: DensityWeight::RelaxationTime(t),
+            } => dt / t,
+            PpeSource::HigherOrder { .. } => 0.0,
         }
     }
 
@@ -96,7 +128,7 @@ impl PpeSource {
         large: &KernelConstants,
     ) -> KernelConstants {
         match self {
-            PpeSource::NumberDensity => *small,
+            PpeSource::NumberDensity { .. } => *small,
             PpeSource::Mixed { .. } | PpeSource::HigherOrder { .. } => *large,
         }
     }
@@ -121,7 +153,7 @@ impl PpeSource {
     ) {
         let b = &mut b[..unknowns.len()];
         match self {
-            PpeSource::NumberDensity => {}
+            PpeSource::NumberDensity { .. } => {}
             PpeSource::Mixed { .. } => {
                 let div = Divergence {
                     rho_dt: density / dt,

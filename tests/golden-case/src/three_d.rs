@@ -60,7 +60,7 @@ pub fn params() -> Params {
     p.re_small_ratio = RE;
     p.re_large_ratio = RE;
     p.preconditioner = Preconditioner::Jacobi;
-    p.source = PpeSource::Mixed { gamma: 0.01 };
+    p.source = PpeSource::mixed(0.01);
     p.gradient_correction = true;
     p
 }

@@ -43,6 +43,8 @@ const EXPECTED: &[(&str, &str)] = &[
         "model.density_relaxation_time",
     ),
     ("relaxation_time_and_gamma", "model.density_relaxation_time"),
+    ("source_relaxation_with_mixed", "model.source_relaxation"),
+    ("gamma_with_density", "model.gamma"),
     ("spray_count_zero", "model.spray_count"),
     ("spray_count_fraction", "spray_count"),
     ("unknown_wall_pressure", "model.wall_pressure"),

@@ -7,7 +7,7 @@ use mps_host::case::{Case, ProbeSpec, Source};
 use mps_host::reference::zhou::roughness;
 use mps_host::run::{run, RunOptions};
 use mps_nostd::geometry::{self, TankLayers};
-use mps_nostd::{Capacity, Kind, Params, PpeSource, Solver};
+use mps_nostd::{Capacity, DensityWeight, Kind, Params, PpeSource, Solver};
 
 /// Floor-pressure statistics of still water.
 #[derive(Debug)]
@@ -135,7 +135,7 @@ fn back_wall_probe(source: Source, count: f64) -> (f64, f64) {
     (roughness(&t, &p, 0.01) / scale, mean / scale)
 }
 
-const MIXED: PpeSource = PpeSource::Mixed { gamma: 0.01 };
+const MIXED: PpeSource = PpeSource::mixed(0.01);
 /// The count test of the free surface as the Zhou case uses it.
 const COUNT: Option<f64> = Some(0.85);
 
@@ -159,7 +159,7 @@ fn the_mixed_source_holds_still_water_for_2_s() {
 fn the_mixed_source_is_quieter_than_eq_12() {
     let mut rows = Vec::new();
     for dt in [1e-3, 5e-4] {
-        let plain = hydrostatic(PpeSource::NumberDensity, None, dt).unwrap();
+        let plain = hydrostatic(PpeSource::NUMBER_DENSITY, None, dt).unwrap();
         let mixed = hydrostatic(MIXED, None, dt).unwrap();
         let counted = hydrostatic(MIXED, COUNT, dt).unwrap();
         // Both keep the mean floor pressure within 5 % of rho g h.
@@ -221,8 +221,12 @@ fn compressed_block_relaxes(dt: f64, time: Option<f64>, every: f64, end: f64) ->
     let (w, h) = (0.3, 0.3);
     let (depth, pts) = water_in_tank(l0, (w, h), h + 0.2);
     let mut p = Params::water(l0, dt, [-depth, -depth], [w + depth, h + 0.3]);
-    p.source = MIXED;
-    p.density_relaxation_time = time;
+    p.source = match time {
+        Some(t) => PpeSource::Mixed {
+            density: DensityWeight::RelaxationTime(t),
+        },
+        None => MIXED,
+    };
     p.gravity = [0.0, 0.0];
     p.adaptive_dt = false;
     let squeeze = |(k, x, y): (Kind, f64, f64)| match k {

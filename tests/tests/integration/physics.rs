@@ -425,7 +425,7 @@ fn hydrostatic_tank_with_jacobi_cg() {
 #[test]
 fn hydrostatic_tank_with_the_mixed_source_and_gradient_correction() {
     let (ratio, vrms) = hydrostatic_tank(mps_nostd::Preconditioner::Deflation, |p| {
-        p.source = mps_nostd::PpeSource::Mixed { gamma: 0.01 };
+        p.source = mps_nostd::PpeSource::mixed(0.01);
         p.gradient_correction = true;
     });
     assert!((ratio - 1.0).abs() < 0.01, "floor pressure ratio {ratio}");

@@ -82,7 +82,7 @@ fn cube_params(m: usize, l0: f64) -> Params {
     let side = m as f64 * l0;
     let mut p = params_3d(l0, 1e-4, [-side; 3], [2.0 * side; 3]);
     p.gravity = [0.0, 0.0];
-    p.source = mps_nostd::PpeSource::Mixed { gamma: 0.01 };
+    p.source = mps_nostd::PpeSource::mixed(0.01);
     p.gradient_correction = true;
     p
 }
@@ -401,7 +401,7 @@ fn lone_particle_at_a_wall<const D: usize>(
         p.depth = None;
     }
     p.gravity = [0.0, 0.0];
-    p.source = mps_nostd::PpeSource::Mixed { gamma: 0.01 };
+    p.source = mps_nostd::PpeSource::mixed(0.01);
     p.gradient_correction = true;
     let c = p.collision.as_mut().unwrap();
     (c.wall_distance_ratio, c.wall_contact) = (wall_distance, contact);

@@ -12,7 +12,7 @@ fn still_params(l0: f64, h: f64, side: f64) -> (Params, TankLayers) {
     let layers = TankLayers::filling(2, 3.1 * l0, l0);
     let out = (layers.total() as f64 + 1.0) * l0;
     let mut p = params_3d(l0, 1e-3, [-out; 3], [side + out, h + 0.1, side + out]);
-    p.source = mps_nostd::PpeSource::Mixed { gamma: 0.01 };
+    p.source = mps_nostd::PpeSource::mixed(0.01);
     p.gradient_correction = true;
     (p, layers)
 }
@@ -195,7 +195,7 @@ fn the_3d_dam_break_front_follows_the_2d_one() {
     let out = (layers.total() as f64 + 1.0) * l0;
     let mut p2 = Params::water(l0, 5e-4, [-out, -out], [tank[0] + out, tank[1] + 0.1]);
     p2.re_large_ratio = 3.1;
-    p2.source = mps_nostd::PpeSource::Mixed { gamma: 0.01 };
+    p2.source = mps_nostd::PpeSource::mixed(0.01);
     p2.gradient_correction = true;
     p2.adaptive_dt = true;
     p2.wall = mps_nostd::WallCondition::FreeSlip;
@@ -308,7 +308,7 @@ fn a_gate_holds_the_column_then_lifts_in_3d() {
     let layers = TankLayers::filling(2, 3.1 * l0, l0);
     let out = (layers.total() as f64 + 1.0) * l0;
     let mut p = params_3d(l0, 5e-4, [-out; 3], [tank[0] + out, 0.5, depth + out]);
-    p.source = mps_nostd::PpeSource::Mixed { gamma: 0.01 };
+    p.source = mps_nostd::PpeSource::mixed(0.01);
     p.gradient_correction = true;
     p.motions[0] = Some(mps_nostd::Motion {
         start: 0.1,

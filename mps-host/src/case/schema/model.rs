@@ -115,7 +115,10 @@ impl Default for ModelSpec {
             wall_collision_distance: None,
             wall_contact: collision.wall_contact,
             restitution: collision.restitution,
-            source_relaxation: p.source_relaxation,
+            source_relaxation: match p.source {
+                mps_nostd::PpeSource::NumberDensity { relaxation } => relaxation,
+                _ => 1.0,
+            },
             source: Source::Mixed,
             gamma: mps_nostd::pressure::source::DEFAULT_GAMMA,
             density_relaxation_time: None,

@@ -9,7 +9,7 @@ use crate::models::collision::WallContact;
 use crate::models::gradient::GradientVariant;
 use crate::models::laplacian::WallCondition;
 use crate::params::Params;
-use crate::pressure::source::PpeSource;
+use crate::pressure::source::{DensityWeight, PpeSource, DEFAULT_GAMMA};
 
 impl Params {
     /// FNV-1a over the bits of every field (each float's bits, each choice's variant
@@ -40,7 +40,6 @@ impl Params {
             cg_tolerance,
             cg_max_iterations,
             preconditioner,
-            source_relaxation,
             source,
             clamp_negative_pressure,
             gradient,
@@ -49,7 +48,6 @@ impl Params {
             damping,
             wall,
             smagorinsky,
-            density_relaxation_time,
             collision,
             domain_min,
             domain_max,
@@ -70,7 +68,7 @@ impl Params {
             h.float(x);
         }
         option(&mut h, surface_count_ratio.map(|r| [r]));
-        for x in [dt, courant_max, cg_tolerance, source_relaxation] {
+        for x in [dt, courant_max, cg_tolerance, eq12_relaxation(source)] {
             h.float(x);
         }
         h.word(
@@ -98,7 +96,7 @@ impl Params {
         );
         option(&mut h, damping.map(|d| [d.until, d.time_constant]));
         tagged(&mut h, 5, smagorinsky);
-        tagged(&mut h, 6, density_relaxation_time);
+        tagged(&mut h, 6, relaxation_time(source));
         if let Some(c) = spray_count {
             h.word(7);
             h.word(u64::from(c));
@@ -151,16 +149,40 @@ fn boundaries(
     }
 }
 
-/// The PPE source of [`Params::fingerprint`]: its variant, and `gamma`'s bits or
-/// whether ECS is on.
+/// The PPE source of [`Params::fingerprint`]: its variant, and `gamma`'s bits (the
+/// default gamma's with a relaxation time, as when `gamma` stood beside it) or whether
+/// ECS is on.
 fn source_words(h: &mut Fnv1a, source: PpeSource) {
     match source {
-        PpeSource::NumberDensity => h.word(0),
-        PpeSource::Mixed { gamma } => {
+        PpeSource::NumberDensity { .. } => h.word(0),
+        PpeSource::Mixed { density } => {
             h.word(1);
-            h.float(gamma);
+            h.float(match density {
+                DensityWeight::Gamma(gamma) => gamma,
+                DensityWeight::RelaxationTime(_) => DEFAULT_GAMMA,
+            });
         }
         PpeSource::HigherOrder { ecs } => h.word(2 + u64::from(ecs)),
+    }
+}
+
+/// Eq. (12)'s relaxation, hashed where it stood as a field of `Params` beside the
+/// source: 1 for the other sources, which never read it, so the fingerprints stay those
+/// of that core.
+fn eq12_relaxation(source: PpeSource) -> f64 {
+    match source {
+        PpeSource::NumberDensity { relaxation } => relaxation,
+        _ => 1.0,
+    }
+}
+
+/// The mixed source's relaxation time, hashed where it stood as a field of `Params`.
+fn relaxation_time(source: PpeSource) -> Option<f64> {
+    match source {
+        PpeSource::Mixed {
+            density: DensityWeight::RelaxationTime(t),
+        } => Some(t),
+        _ => None,
     }
 }
 
@@ -196,6 +218,7 @@ fn option<const N: usize>(h: &mut Fnv1a, values: Option<[f64; N]>) {
 mod tests {
     use crate::models::collision::WallContact;
     use crate::params::{Damping, Params};
+    use crate::pressure::source::{DensityWeight, PpeSource};
 
     /// The water defaults, and the same with every optional switch set.
     fn both() -> [Params; 2] {
@@ -208,7 +231,9 @@ mod tests {
         all.stabilization = Some(0.9);
         all.surface_scan = Some(1.0);
         all.smagorinsky = Some(0.12);
-        all.density_relaxation_time = Some(0.04);
+        all.source = PpeSource::Mixed {
+            density: DensityWeight::RelaxationTime(0.04),
+        };
         all.spray_count = Some(3);
         all.surface_count_ratio = Some(0.85);
         all.damping = Some(Damping {
@@ -226,9 +251,20 @@ mod tests {
     #[test]
     fn the_fingerprints_of_recorded_checkpoints_do_not_change() {
         let [plain, all] = both();
+        let mut hs = all;
+        hs.source = PpeSource::HigherOrder { ecs: true };
+        let mut eq12 = hs;
+        eq12.source = PpeSource::NumberDensity { relaxation: 0.5 };
+        // Computed by the core in which the relaxation of eq. (12) and the relaxation
+        // time were fields of `Params` beside the source.
         assert_eq!(
-            [plain.fingerprint(), all.fingerprint()],
-            [957_471_408_919_828_406, 18_037_588_646_442_239_164],
+            [plain, all, hs, eq12].map(|p| p.fingerprint()),
+            [
+                957_471_408_919_828_406,
+                16_028_867_603_625_455_023,
+                14_522_009_116_564_596_923,
+                9_046_147_304_687_691_180
+            ],
             "a change of the fingerprint refuses every checkpoint written before it"
         );
     }
