@@ -10,6 +10,10 @@ use std::path::Path;
 
 const MIB: u64 = 1 << 20;
 
+/// The most particles a run takes (a case, a `.prof` start); the particle caps below
+/// are sized from it.
+pub const MAX_PARTICLES: usize = 4_000_000;
+
 /// A case file (TOML) or a polygon file: 64 MiB.
 pub const TEXT: u64 = 64 * MIB;
 /// A row file (`front.csv`, `probes.csv`, `digests.csv`): 1 GiB.

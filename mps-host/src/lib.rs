@@ -12,6 +12,8 @@
 //! | [`plot`] | charts and particle pictures |
 //! | [`bench`](mod@bench) | the per-phase timing benchmark |
 //! | [`provenance`] | the build, command line, start time and input hashes of a run |
+//! | [`input`] | one input file of a run and its SHA-256 |
+//! | [`shallow_water`] | Stoker's wet-bed dam break, the analytic bore |
 //! | [`exit`] | the exit codes, one per kind of trouble |
 
 pub mod bench;
@@ -19,10 +21,12 @@ pub mod bounded;
 pub mod case;
 pub mod cli;
 pub mod exit;
+pub mod input;
 pub mod measure;
 pub mod output;
 pub mod plot;
 pub mod provenance;
 pub mod reference;
 pub mod run;
+pub mod shallow_water;
 pub mod sweep;

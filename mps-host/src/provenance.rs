@@ -2,8 +2,8 @@
 //! flag, rustc, target, profile; set by `build.rs`), the command line, the UTC start
 //! time and the SHA-256 of every input file, all written into `summary.json`.
 
+use crate::input::Input;
 use serde::Serialize;
-use sha2::{Digest, Sha256};
 use std::path::Path;
 
 /// The build of this binary.
@@ -60,56 +60,6 @@ impl Build {
     }
 }
 
-/// One input file of a run and its hash.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct Input {
-    /// What it was to the run: `case`, `initial`, `polygon`, `checkpoint`.
-    pub role: String,
-    /// The path as given, or `bundled:NAME` for a bundled case.
-    pub path: String,
-    /// Bytes.
-    pub bytes: u64,
-    /// SHA-256, hex.
-    pub sha256: String,
-}
-
-impl Input {
-    /// The input `bytes` known as `path`.
-    pub fn of_bytes(role: &str, path: &str, bytes: &[u8]) -> Self {
-        Input {
-            role: role.into(),
-            path: path.into(),
-            bytes: bytes.len() as u64,
-            sha256: sha256_hex(bytes),
-        }
-    }
-
-    /// The input file at `path`, hashed as it is read (in blocks: the file is never held
-    /// whole); only a regular file is read ([`crate::bounded::open`]).
-    pub fn of_file(role: &str, path: &Path) -> anyhow::Result<Self> {
-        use std::io::Read;
-        let what = format!("the {role} input");
-        let mut f = crate::bounded::open(path, crate::bounded::CHECKPOINT, &what)?;
-        let (mut h, mut n, mut block) = (Sha256::new(), 0u64, vec![0u8; 1 << 16]);
-        loop {
-            let k = f
-                .read(&mut block)
-                .map_err(|e| anyhow::anyhow!("reading {} to hash it: {e}", path.display()))?;
-            if k == 0 {
-                break;
-            }
-            h.update(&block[..k]);
-            n += k as u64;
-        }
-        Ok(Input {
-            role: role.into(),
-            path: path.to_string_lossy().into_owned(),
-            bytes: n,
-            sha256: hex(&h.finalize()),
-        })
-    }
-}
-
 /// The case input named `spec` on the command line: the file, or the bundled case's
 /// text as `bundled:NAME`; `None` when it is neither.
 pub fn case_input(spec: &str) -> Option<Input> {
@@ -145,15 +95,6 @@ pub fn case_files(case: &crate::case::Case) -> anyhow::Result<Vec<Input>> {
         .collect()
 }
 
-/// SHA-256 of `bytes` as lower-case hex.
-pub fn sha256_hex(bytes: &[u8]) -> String {
-    hex(&Sha256::digest(bytes))
-}
-
-fn hex(digest: &[u8]) -> String {
-    digest.iter().map(|b| format!("{b:02x}")).collect()
-}
-
 /// What a session of a run was started with (`summary.json`).
 #[derive(Clone, Debug, Serialize)]
 pub struct Provenance {
@@ -183,14 +124,6 @@ impl Provenance {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn sha256_of_abc_is_the_fips_value() {
-        assert_eq!(
-            sha256_hex(b"abc"),
-            "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad"
-        );
-    }
 
     #[test]
     fn the_build_is_known() {

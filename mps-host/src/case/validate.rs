@@ -4,11 +4,9 @@
 
 pub use super::range::{check, num, positive, slack, within, Lower};
 use super::{Case, ProbeOn, Source};
+use crate::bounded::MAX_PARTICLES;
 use anyhow::{bail, Result};
 use mps_nostd::WallPressure;
-
-/// Largest particle count a case may have (about 1.3 kB of arena each).
-pub const MAX_PARTICLES: usize = 4_000_000;
 
 impl Case {
     /// Checks every value against its range; the message names the key.

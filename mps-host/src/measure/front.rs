@@ -142,8 +142,7 @@ pub fn bore_front<const D: usize>(case: &Case, s: &Solver<D>) -> f64 {
     let l0 = s.params().l0;
     let g = &case.geometry;
     let x0 = case.downstream_start();
-    let st =
-        crate::reference::front::stoker(case.reference_height(), g.bed_depth, case.fluid.gravity);
+    let st = crate::shallow_water::stoker(case.reference_height(), g.bed_depth, case.fluid.gravity);
     let threshold = bore_threshold(g.bed_depth, st.h_mid);
     let bins = Bins::of(s, x0, g.tank_width, |i| s.x()[i], |_| true);
     bins.last_run(threshold, per_particle(case, l0))

@@ -21,7 +21,7 @@
 //! on reading the file is checked in one pass and its core words read in a second as
 //! the solver takes them ([`CoreWords::File`]).
 
-use crate::provenance::Input;
+use crate::input::Input;
 use anyhow::{bail, Context, Result};
 use mps_nostd::digest::Fnv1a;
 use std::io::{Read, Seek, Write};

@@ -152,7 +152,7 @@ pub fn parse(text: &str, dialect: Option<Dialect>) -> Result<Prof> {
             second.trim()
         )
     })?;
-    let most = crate::case::validate::MAX_PARTICLES;
+    let most = crate::bounded::MAX_PARTICLES;
     if count > most {
         bail!(
             "line {}: {count} particles; a run takes at most {most}",

@@ -140,7 +140,7 @@ fn bore(case: &Case, rows: &[FrontRow], tag: &str) -> Chart {
     let l = case.reference_width();
     let run: Vec<(f64, f64)> = rows.iter().map(|r| (r.t, r.z_over_l * l)).collect();
     let (h, bed) = (case.reference_height(), case.geometry.bed_depth);
-    let st = front::stoker(h, bed, case.fluid.gravity);
+    let st = crate::shallow_water::stoker(h, bed, case.fluid.gravity);
     let end = rows.last().map_or(0.0, |r| r.t);
     let w = front::stoker_window(case, &st, end);
     // Past the window the depth front is no bore any more (it thins, reflects from the

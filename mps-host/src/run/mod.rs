@@ -15,10 +15,11 @@ pub use summary::Summary;
 
 use crate::case::Case;
 use crate::exit::{bad_input, tag, Exit};
+use crate::input::Input;
 use crate::measure::monitor::{Monitor, Samples};
 use crate::output::files::RowFile;
 use crate::output::{checkpoint, folder};
-use crate::provenance::{self, Input, Provenance};
+use crate::provenance::{self, Provenance};
 use anyhow::{bail, Context, Result};
 use mps_nostd::{Capacity, Solver};
 use session::{Session, Setup};

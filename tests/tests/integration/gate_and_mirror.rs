@@ -5,8 +5,9 @@
 
 use mps_host::case::{Boundary, Case, Source};
 use mps_host::measure::census;
-use mps_host::reference::front::{compare_front, front_speed, stoker, stoker_window};
+use mps_host::reference::front::{compare_front, front_speed, stoker_window};
 use mps_host::run::{run, Arenas, RunOptions};
+use mps_host::shallow_water::stoker;
 use mps_nostd::AfterMotion;
 use mps_nostd::Kind;
 
