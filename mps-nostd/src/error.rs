@@ -131,11 +131,11 @@ named! {
         CgTolerance => "cg_tolerance",
         /// [`crate::Params::cg_max_iterations`].
         CgMaxIterations => "cg_max_iterations",
-        /// [`crate::Params::source_relaxation`].
+        /// The `relaxation` of [`crate::PpeSource::NumberDensity`].
         SourceRelaxation => "source_relaxation",
-        /// The `gamma` of [`crate::PpeSource::Mixed`].
+        /// [`crate::DensityWeight::Gamma`] of [`crate::PpeSource::Mixed`].
         Gamma => "gamma",
-        /// [`crate::Params::density_relaxation_time`].
+        /// [`crate::DensityWeight::RelaxationTime`] of [`crate::PpeSource::Mixed`].
         DensityRelaxationTime => "density_relaxation_time",
         /// [`crate::Collision::distance_ratio`].
         CollisionDistance => "collision_distance",
