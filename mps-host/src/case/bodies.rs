@@ -1,8 +1,8 @@
-//! The solid bodies of a case ([`super::solids`]): the core's [`Solids`], their faces
+//! The solid bodies of a case ([`super::schema::ObstacleSpec`], [`super::schema::PolygonSpec`]): the core's [`Solids`], their faces
 //! (for wall probes) and their checks against the tank, the columns and the moving walls.
 
 use super::range::{num, within};
-use super::solids::check_polygon;
+use super::schema::check_polygon;
 use super::Case;
 use anyhow::{bail, Result};
 use mps_nostd::particles::solids::node;

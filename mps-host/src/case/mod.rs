@@ -7,8 +7,6 @@ pub mod core_keys;
 pub mod particles;
 pub mod range;
 pub mod schema;
-pub mod sensors;
-pub mod solids;
 pub mod surfaces;
 pub mod three_d;
 pub mod to_core;
@@ -17,7 +15,6 @@ pub mod wetted;
 
 pub use particles::Counts;
 pub use schema::*;
-pub use solids::{ObstacleSpec, PolygonSpec};
 pub use three_d::SideWalls;
 
 use anyhow::{bail, Context, Result};
@@ -341,7 +338,7 @@ impl Case {
     /// obstacle's faces at the ends of its z range that stand free of the side walls,
     /// over its outline. A surface of `geometry.surfaces` counts as one face where the
     /// facets within `l0 / 2` agree on a normal to within 25 degrees, as none at an
-    /// edge ([`surfaces::SurfaceSpec::face_near`]).
+    /// edge ([`SurfaceSpec::face_near`]).
     pub fn wall_face_at(&self, x: f64, y: f64, z: Option<f64>) -> Option<WallFace> {
         let g = &self.geometry;
         let tol = 0.5 * g.l0;

@@ -87,7 +87,7 @@ impl Case {
 
     /// Feeds every particle to `sink(kind, x, y, motion)`: the columns and the bed layer
     /// (around the solids), then (particle walls only) the tank, the solids
-    /// ([`super::solids`]) and the gate, whose particles follow motion 0.
+    /// ([`super::schema::ObstacleSpec`], [`super::schema::PolygonSpec`]) and the gate, whose particles follow motion 0.
     pub fn build_parts(
         &self,
         sink: &mut impl FnMut(Kind, f64, f64, Option<usize>) -> Result<(), mps_nostd::Error>,

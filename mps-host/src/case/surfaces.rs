@@ -14,9 +14,8 @@ use mps_nostd::particles::boxes::{BoxSolid, LayeredSolids};
 use mps_nostd::particles::solids::node;
 use mps_nostd::particles::Vec3;
 use mps_nostd::{geometry::TankLayers, Error, Kind};
-use serde::{Deserialize, Serialize};
 use std::collections::HashSet;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 /// Most triangles a surface may have.
 pub const MAX_TRIANGLES: usize = 1_000_000;
@@ -107,26 +106,7 @@ fn binary_size(bytes: &[u8]) -> Result<()> {
 /// A triangle's corners (m).
 pub type Triangle = [Vec3; 3];
 
-/// `[[geometry.surfaces]]`: a solid bounded by the closed surface of an STL file.
-#[derive(Clone, Debug, Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
-pub struct SurfaceSpec {
-    /// The STL file, relative to the case file (absolute once the case is loaded).
-    pub file: String,
-    /// Added to every vertex (m): where the file's origin lies in the tank.
-    #[serde(default, skip_serializing_if = "is_zero")]
-    pub offset: Vec3,
-    /// The triangles read from `file`, moved by `offset`.
-    #[serde(skip)]
-    pub triangles: Vec<Triangle>,
-    /// The file the triangles were read from, for the run's provenance.
-    #[serde(skip)]
-    pub read_from: Option<PathBuf>,
-}
-
-fn is_zero(v: &Vec3) -> bool {
-    *v == [0.0; 3]
-}
+use super::schema::SurfaceSpec;
 
 impl SurfaceSpec {
     /// Reads `file` (relative to `base`): refused, naming `key` and the file, when it is

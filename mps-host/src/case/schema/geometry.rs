@@ -1,7 +1,7 @@
 //! `[geometry]`: the tank, the spacing and what stands in it.
 
 use super::{ColumnSpec, GateSpec};
-use crate::case::solids::{ObstacleSpec, PolygonSpec};
+use super::{ObstacleSpec, PolygonSpec};
 use serde::{Deserialize, Serialize};
 
 /// `[geometry]`.
@@ -41,15 +41,15 @@ pub struct GeometrySpec {
     /// A moving gate holding the column (section 4.1, Fig. 8).
     #[serde(default)]
     pub gate: Option<GateSpec>,
-    /// Solid rectangles in the tank ([`crate::case::solids`]).
+    /// Solid rectangles in the tank ([`ObstacleSpec`]).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub obstacles: Vec<ObstacleSpec>,
-    /// Solid polygons in the tank: sloped beds, walls of any shape ([`crate::case::solids`]).
+    /// Solid polygons in the tank: sloped beds, walls of any shape ([`PolygonSpec`]).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub polygons: Vec<PolygonSpec>,
     /// 3D only: solids bounded by the closed surface of an STL file ([`crate::case::surfaces`]).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub surfaces: Vec<crate::case::surfaces::SurfaceSpec>,
+    pub surfaces: Vec<super::SurfaceSpec>,
     /// 3D only: the tank's walls at z = 0 and z = `tank_depth`.
     #[serde(
         default,

@@ -3,27 +3,41 @@
 //! spelling; every default is read from the core's [`Params::water`] where the core has
 //! the parameter, so each default is written once.
 
-pub use super::sensors::{GaugeSpec, ProbeOn, ProbeSpec, SolidLoadSpec, WallLoadSpec};
 use mps_nostd::Params;
 use serde::{Deserialize, Serialize};
 
 mod columns;
 mod fluid;
 mod gate;
+mod gauge;
 mod geometry;
 mod model;
+mod obstacle;
 mod output;
+mod polygon;
+mod probe;
+mod solid_load;
 mod solver;
+mod surface;
 mod time;
+mod wall_load;
 
 pub use columns::ColumnSpec;
 pub use fluid::FluidSpec;
 pub use gate::GateSpec;
+pub use gauge::GaugeSpec;
 pub use geometry::GeometrySpec;
 pub use model::*;
+pub use obstacle::ObstacleSpec;
 pub use output::OutputSpec;
+pub(crate) use polygon::check_polygon;
+pub use polygon::{PolygonSpec, MAX_VERTICES};
+pub use probe::{ProbeOn, ProbeSpec};
+pub use solid_load::SolidLoadSpec;
 pub use solver::SolverSpec;
+pub use surface::SurfaceSpec;
 pub use time::TimeSpec;
+pub use wall_load::WallLoadSpec;
 
 /// The core's defaults (the paper's settings for water): what every default below
 /// that the core knows is taken from.

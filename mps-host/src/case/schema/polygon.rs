@@ -1,9 +1,8 @@
-//! `[[geometry.obstacles]]` and `[[geometry.polygons]]`: the schema of the solid bodies
-//! in the tank and the checks of their shapes. The case's use of them (the core's
-//! [`mps_nostd::Solids`], their faces, the checks against the rest of the case) is in
-//! `bodies.rs`.
+//! `[[geometry.polygons]]`: a solid bounded by a closed polyline, its vertices inline or
+//! from a CSV file, and the checks of its shape; the case's use of the solids is in
+//! `case/bodies.rs`.
 
-use super::range::{num, within};
+use crate::case::range::{num, within};
 use crate::output::csv::Table;
 use anyhow::{bail, Context, Result};
 use serde::{Deserialize, Serialize};
@@ -11,26 +10,6 @@ use std::path::{Path, PathBuf};
 
 /// Most vertices a polygon may have.
 pub const MAX_VERTICES: usize = 10_000;
-
-/// `[[geometry.obstacles]]`: a solid rectangle in 2D, a box in 3D, standing in the tank.
-#[derive(Clone, Debug, Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
-pub struct ObstacleSpec {
-    /// Left edge (m).
-    pub x: f64,
-    /// Bottom edge (m).
-    pub y: f64,
-    /// Width (m).
-    pub width: f64,
-    /// Height (m).
-    pub height: f64,
-    /// 3D only: the face of least z (m); defaults to 0.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub z: Option<f64>,
-    /// 3D only: the extent in z (m); defaults to the tank depth from `z`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub depth: Option<f64>,
-}
 
 /// `[[geometry.polygons]]`: a solid bounded by the closed polyline through `points`
 /// (the last point joins the first): a sloped bed, a breakwater, a wall of any shape.
@@ -84,7 +63,7 @@ impl PolygonSpec {
 
 /// A polygon is 3 to [`MAX_VERTICES`] finite points inside the tank, encloses at least
 /// `l0^2`, and no two of its edges cross.
-pub(super) fn check_polygon(key: &str, p: &[[f64; 2]], w: f64, h: f64, l0: f64) -> Result<()> {
+pub(crate) fn check_polygon(key: &str, p: &[[f64; 2]], w: f64, h: f64, l0: f64) -> Result<()> {
     if p.is_empty() {
         bail!("`{key}` has no vertices: give `points = [[x, y], ...]` or `file = \"PATH.csv\"`");
     }
