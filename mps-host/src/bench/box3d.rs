@@ -9,7 +9,7 @@ use crate::run::Arenas;
 use anyhow::{bail, Result};
 use mps_nostd::geometry::TankLayers;
 use mps_nostd::particles::{boxes, Vec3};
-use mps_nostd::{Capacity, Error, Kind, Params, Solver, WallPressure};
+use mps_nostd::{Capacity, Error, Kind, Params, Solver};
 
 /// Where a builder puts each particle.
 type Sink<'s> = dyn FnMut(Kind, Vec3) -> Result<(), Error> + 's;
@@ -49,7 +49,7 @@ fn box_of(c: &Case, depth: f64) -> Result<(Params, BoxCase)> {
         bail!("--depth {depth} must be a positive length in metres");
     }
     let mut p = c.params();
-    if p.wall_pressure == WallPressure::Extrapolated {
+    if p.wall_pressure.from_fluid() {
         bail!("--depth: `model.wall_pressure = \"extrapolated\"` is 2D only");
     }
     let margin = -p.domain_min[0];

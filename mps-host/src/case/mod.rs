@@ -244,7 +244,7 @@ impl Case {
         if let Some(cs) = m.smagorinsky {
             parts.push(format!("SPS C_s {cs}"));
         }
-        if m.wall_pressure == mps_nostd::WallPressure::Extrapolated {
+        if m.wall_pressure.from_fluid() {
             parts.push("extrapolated walls".into());
         }
         if m.boundary == Boundary::Mirror {

@@ -11,7 +11,6 @@ use anyhow::{bail, Result};
 use mps_nostd::geometry::lattice_count;
 use mps_nostd::particles::boxes::{self, BoxSolid};
 use mps_nostd::particles::Vec3;
-use mps_nostd::WallPressure;
 use mps_nostd::{Across, Error, Kind, Plane};
 use serde::{Deserialize, Serialize};
 
@@ -202,7 +201,7 @@ impl Case {
             ))
         } else if g.initial.is_some() {
             Some(("geometry.initial", "a .prof file holds 2D particles"))
-        } else if self.model.wall_pressure == WallPressure::Extrapolated {
+        } else if self.model.wall_pressure.from_fluid() {
             Some((
                 "model.wall_pressure",
                 "the extrapolation's wall normal is 2D; use \"solved\"",

@@ -6,7 +6,6 @@ pub use super::range::{check, num, positive, slack, within, Lower};
 use super::{Case, ProbeOn, Source};
 use crate::bounded::MAX_PARTICLES;
 use anyhow::{bail, Result};
-use mps_nostd::WallPressure;
 
 impl Case {
     /// Checks every value against its range; the message names the key.
@@ -161,7 +160,7 @@ impl Case {
                  source corrects the higher-order source of Khayyer & Gotoh"
             );
         }
-        if m.wall_pressure == WallPressure::Extrapolated && self.mirror() {
+        if m.wall_pressure.from_fluid() && self.mirror() {
             bail!(
                 "`model.wall_pressure` = \"extrapolated\" needs wall particles: with \
                  `model.boundary = \"mirror\"` the walls are mirror lines whose ghosts \
