@@ -34,24 +34,23 @@ pub struct FrontRow {
 
 impl FrontRow {
     /// The columns of `front.csv` in order (units in the names; the dimensionless ones
-    /// say what they are divided by), each with the names an older file may give it
-    /// and whether such a file may lack it: the one list that the header, the line, the
+    /// say what they are divided by): the one list that the header, the line, the
     /// finiteness check and the reader follow.
-    const COLUMNS: [(&'static str, &'static [&'static str], bool); 9] = [
-        ("t_s", &["t"], false),
-        ("T", &[], false),
-        ("Z_over_L", &[], false),
-        ("H_over_H0", &[], false),
-        ("Z_tip_over_L", &[], true),
-        ("u_rms_over_sqrt_gH0", &[], true),
-        ("p_floor_over_rho_g_h", &[], true),
-        ("interior_p0_share", &[], true),
-        ("cg_iters", &[], false),
+    const COLUMNS: [Column; 9] = [
+        Column::new("t_s").older(&["t"]),
+        Column::new("T"),
+        Column::new("Z_over_L"),
+        Column::new("H_over_H0"),
+        Column::new("Z_tip_over_L").optional(),
+        Column::new("u_rms_over_sqrt_gH0").optional(),
+        Column::new("p_floor_over_rho_g_h").optional(),
+        Column::new("interior_p0_share").optional(),
+        Column::new("cg_iters").whole(),
     ];
 
     /// The header of `front.csv`.
     pub fn header() -> String {
-        Self::COLUMNS.map(|(name, _, _)| name).join(",")
+        Self::COLUMNS.map(|c| c.name).join(",")
     }
 
     /// The row's values in the order of [`FrontRow::COLUMNS`].
@@ -91,7 +90,7 @@ impl FrontRow {
         if let Some(k) = (0..v.len()).find(|&k| !v[k].is_finite()) {
             anyhow::bail!(
                 "front.csv: `{}` is {} at t = {} s",
-                Self::COLUMNS[k].0,
+                Self::COLUMNS[k].name,
                 v[k],
                 self.t
             );
@@ -99,12 +98,17 @@ impl FrontRow {
         Ok(self.line())
     }
 
-    /// The CSV line of the row: six decimals, the iteration count whole.
+    /// The CSV line of the row: six decimals, a whole column (the iteration count)
+    /// whole.
     pub fn line(&self) -> String {
-        let v = self.values();
-        let mut line: Vec<String> = v[..8].iter().map(|x| format!("{x:.6}")).collect();
-        line.push(self.cg_iters.to_string());
-        line.join(",")
+        let fields = self.values().into_iter().zip(Self::COLUMNS).map(|(x, c)| {
+            if c.whole {
+                format!("{}", x as u64)
+            } else {
+                format!("{x:.6}")
+            }
+        });
+        fields.collect::<Vec<_>>().join(",")
     }
 
     /// Reads a `front.csv` (columns by name; a last row cut short is left out; an older
@@ -112,10 +116,12 @@ impl FrontRow {
     pub fn read(path: &Path) -> Result<Vec<FrontRow>> {
         let t = Table::read(path)?;
         let mut columns: Vec<Vec<f64>> = Vec::with_capacity(Self::COLUMNS.len());
-        for (name, older, optional) in Self::COLUMNS {
-            let names: Vec<&str> = std::iter::once(name).chain(older.iter().copied()).collect();
+        for c in Self::COLUMNS {
+            let names: Vec<&str> = std::iter::once(c.name)
+                .chain(c.older.iter().copied())
+                .collect();
             columns.push(match t.numbers_of(&names) {
-                Err(_) if optional && t.column(&names).is_err() => vec![0.0; t.len()],
+                Err(_) if c.optional && t.column(&names).is_err() => vec![0.0; t.len()],
                 read => read?,
             });
         }
@@ -134,6 +140,45 @@ impl FrontRow {
         Ok((0..t.len())
             .map(|k| Self::of_values(std::array::from_fn(|c| columns[c][k])))
             .collect())
+    }
+}
+
+/// A column of a row file: its name, the names an older file may give it, whether such
+/// a file may lack it (read as 0), and whether its values are whole numbers.
+#[derive(Clone, Copy, Debug)]
+struct Column {
+    name: &'static str,
+    older: &'static [&'static str],
+    optional: bool,
+    whole: bool,
+}
+
+impl Column {
+    const fn new(name: &'static str) -> Self {
+        Column {
+            name,
+            older: &[],
+            optional: false,
+            whole: false,
+        }
+    }
+
+    const fn older(self, older: &'static [&'static str]) -> Self {
+        Column { older, ..self }
+    }
+
+    const fn optional(self) -> Self {
+        Column {
+            optional: true,
+            ..self
+        }
+    }
+
+    const fn whole(self) -> Self {
+        Column {
+            whole: true,
+            ..self
+        }
     }
 }
 
@@ -174,4 +219,35 @@ pub fn first_divergence(a: &[(u64, String)], b: &[(u64, String)]) -> (Option<u64
         }
     }
     (None, compared)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_front_row_has_a_field_under_every_header_column_and_reads_back() {
+        let row = FrontRow {
+            t: 0.25,
+            t_star: 1.5,
+            z_over_l: 1.75,
+            h_over_h0: 0.5,
+            tip_over_l: 1.875,
+            u_rms: 0.125,
+            floor: 0.96875,
+            interior_p0: 0.0625,
+            cg_iters: 17,
+        };
+        let header = FrontRow::header();
+        let line = row.checked_line().unwrap();
+        assert_eq!(header.split(',').count(), line.split(',').count(), "{line}");
+        assert!(line.ends_with(",17"), "{line}");
+        let dir = std::env::temp_dir().join(format!("mps-rows-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("front.csv");
+        std::fs::write(&path, format!("{header}\n{line}\n")).unwrap();
+        let back = FrontRow::read(&path).unwrap();
+        std::fs::remove_dir_all(&dir).unwrap();
+        assert_eq!(back, vec![row]);
+    }
 }
