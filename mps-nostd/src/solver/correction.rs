@@ -1,6 +1,7 @@
 //! The correction phase: the pressure gradient of eq. (4) corrects the velocity and the
 //! position (eqs. 13-15); particles that crossed a mirror wall are put back.
 
+use super::step::StepContext;
 use super::{view, Solver};
 use crate::boundary::put_back::keep_inside;
 use crate::memory::Fields;
@@ -13,14 +14,13 @@ impl<const D: usize> Solver<'_, D> {
     /// `u' = -dt/rho grad P` (eq. 4 with the projection's radius, see
     /// [`crate::pressure::source`]), `u = u* + u'`, `r = r* + dt u'` for every fluid
     /// particle; returns how many fluid particles were put back across a mirror wall.
-    pub(super) fn correct(&mut self, dt: f64, exec: &dyn Executor) -> usize {
-        let (n, prm) = (self.n, self.params);
+    pub(super) fn correct(&mut self, ctx: &StepContext, exec: &dyn Executor) -> usize {
+        let (n, prm, dt) = (self.n, self.params, ctx.dt);
         let gk = prm.source.projection_kernel(&self.small, &self.large);
         let model = GradientModel {
             variant: prm.gradient,
             corrected: prm.gradient_correction,
-            reflect_solids: (prm.wall_pressure.from_fluid())
-                .then_some((prm.rho_over_dt(dt), prm.rho_g())),
+            reflect_solids: (prm.wall_pressure.from_fluid()).then_some((ctx.rho_dt, ctx.rho_g)),
             corrected_surface: prm.gc_surface,
         };
         let view = view!(self.f, n);

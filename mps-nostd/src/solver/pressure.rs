@@ -1,6 +1,7 @@
 //! The pressure phases: number density `n*` (eq. 5), the free surface (eq. 17), the
 //! pressure Poisson equation (eq. 12) assembled, deflated and solved by CG.
 
+use super::step::StepContext;
 use super::{points, view, Solver, StepStats};
 use crate::boundary::mirror::update_masks;
 use crate::error::Error;
@@ -40,7 +41,7 @@ impl<const D: usize> Solver<'_, D> {
     /// With extrapolated wall pressure, the pressure of every wall and dummy particle
     /// from its fluid neighbours' ([`walls::extrapolate`], with the velocities `u*`
     /// before the correction): what the probes and wall loads read. Nothing otherwise.
-    pub(super) fn extrapolate_wall_pressure(&mut self, dt: f64) {
+    pub(super) fn extrapolate_wall_pressure(&mut self, ctx: &StepContext) {
         let prm = self.params;
         if !prm.wall_pressure.from_fluid() {
             return;
@@ -58,11 +59,10 @@ impl<const D: usize> Solver<'_, D> {
             flags: &f.flags[..n],
         };
         let (num, den) = (&mut *self.vec.z, &mut *self.vec.d);
-        let (rho_dt, rho_g) = (prm.rho_over_dt(dt), prm.rho_g());
         walls::extrapolate(
             self.large.re,
-            rho_dt,
-            rho_g,
+            ctx.rho_dt,
+            ctx.rho_g,
             &view,
             &self.lists,
             f.p,
@@ -144,11 +144,11 @@ impl<const D: usize> Solver<'_, D> {
     /// Returns the number of unknowns `m` (pinned ones included).
     pub(super) fn assemble_pressure_equation(
         &mut self,
-        dt: f64,
+        ctx: &StepContext,
         stats: &mut StepStats,
         exec: &dyn Executor,
     ) -> Result<usize, Error> {
-        let (n, prm) = (self.n, self.params);
+        let (n, prm, dt) = (self.n, self.params, ctx.dt);
         let walls = prm.wall_pressure.walls_are_unknowns();
         let (kind, flags) = (&self.f.kind[..n], &mut *self.f.flags);
         let m = surface::collect_unknowns(walls, kind, flags, self.ppe.unknowns);
@@ -169,8 +169,8 @@ impl<const D: usize> Solver<'_, D> {
         };
         let pts = points!(f, n);
         let neumann = (!walls).then_some(Neumann {
-            rho_dt: prm.rho_over_dt(dt),
-            rho_g: prm.rho_g(),
+            rho_dt: ctx.rho_dt,
+            rho_g: ctx.rho_g,
             u: &f.u[..n],
             v: &f.v[..n],
         });
@@ -190,7 +190,7 @@ impl<const D: usize> Solver<'_, D> {
             // beside it on the others.
             let (real, ghosts) = (&mut self.vec.r[..m], &mut self.vec.z[..m]);
             let div = source::Divergence {
-                rho_dt: rho / dt,
+                rho_dt: ctx.rho_dt,
                 large,
                 walls,
                 view: &view,

@@ -3,6 +3,7 @@
 use super::{Solver, StepStats};
 use crate::error::{Error, StateError};
 use crate::parallel::{Executor, Sequential};
+use crate::params::Params;
 
 /// The phases of a step, in the order of Fig. 4 (reported by [`Solver::step_observed`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -88,6 +89,7 @@ impl<const D: usize> Solver<'_, D> {
         }
         let mut stats = StepStats::default();
         let dt = self.time_step(&mut stats)?;
+        let ctx = StepContext::new(&self.params, dt);
         self.move_walls(dt);
 
         observe(Phase::Neighbours);
@@ -108,19 +110,44 @@ impl<const D: usize> Solver<'_, D> {
         self.update_number_density(exec);
         stats.surface = self.free_surface();
         observe(Phase::Assembly);
-        let m = self.assemble_pressure_equation(dt, &mut stats, exec)?;
+        let m = self.assemble_pressure_equation(&ctx, &mut stats, exec)?;
         observe(Phase::Coarse);
         self.factor_coarse_space(m, &mut stats);
         observe(Phase::Cg);
         self.solve_pressure(m, &mut stats)?;
 
         observe(Phase::Correction);
-        self.extrapolate_wall_pressure(dt);
-        stats.put_back = self.correct(dt, exec);
+        self.extrapolate_wall_pressure(&ctx);
+        stats.put_back = self.correct(&ctx, exec);
         self.check_finite()?;
         self.steps += 1;
         self.time += dt;
         observe(Phase::Done);
         Ok(stats)
+    }
+}
+
+/// What the pressure phases of one step read of it: the step `dt` and the two factors
+/// built from it, `rho / dt` (the divergence source and the wall condition) and `rho g`
+/// (the wall condition and the mirror ghosts), computed once per step
+/// ([`Params::rho_over_dt`], [`Params::rho_g`]).
+#[derive(Clone, Copy, Debug)]
+pub(super) struct StepContext {
+    /// The step (s).
+    pub dt: f64,
+    /// `rho / dt`.
+    pub rho_dt: f64,
+    /// `rho g`, per component.
+    pub rho_g: [f64; 2],
+}
+
+impl StepContext {
+    /// The context of a step `dt` under `params`.
+    fn new(params: &Params, dt: f64) -> Self {
+        StepContext {
+            dt,
+            rho_dt: params.rho_over_dt(dt),
+            rho_g: params.rho_g(),
+        }
     }
 }
