@@ -1,10 +1,14 @@
-//! The solid bodies of a case ([`super::schema::ObstacleSpec`], [`super::schema::PolygonSpec`]): the core's [`Solids`], their faces
-//! (for wall probes) and their checks against the tank, the columns and the moving walls.
+//! The solid bodies of a case ([`super::schema::ObstacleSpec`],
+//! [`super::schema::PolygonSpec`], [`super::schema::SurfaceSpec`]): the core's [`Solids`]
+//! in 2D and the boxes and surfaces in 3D, their faces (for wall probes) and their checks
+//! against the tank, the columns, the moving walls and each other.
 
 use super::range::{num, within};
 use super::schema::check_polygon;
+use super::surfaces::{inside_nodes, ranges_of, Solids3};
 use super::Case;
 use anyhow::{bail, Result};
+use mps_nostd::particles::boxes::{self, BoxSolid};
 use mps_nostd::particles::solids::node;
 use mps_nostd::{geometry, Solid, Solids};
 
@@ -103,7 +107,7 @@ impl Case {
             check_polygon(&format!("geometry.polygons[{k}]"), &p.points, w, h, g.l0)?;
         }
         if !self.is_3d() {
-            // 3D boxes are checked apart in all three axes (`three_d.rs`).
+            // 3D boxes are checked apart in all three axes (`check_boxes_apart`, below).
             self.check_nodes()?;
         }
         self.check_clear_of_moving_walls()
@@ -176,6 +180,101 @@ impl Case {
                         num(m[2])
                     );
                 }
+            }
+        }
+        Ok(())
+    }
+}
+
+impl Case {
+    /// The obstacles as 3D boxes.
+    pub fn obstacle_boxes(&self) -> Vec<BoxSolid> {
+        let g = &self.geometry;
+        g.obstacles
+            .iter()
+            .map(|o| {
+                let [z0, z1] = self.z_range(o.z, o.depth);
+                BoxSolid {
+                    min: [o.x, o.y, z0],
+                    max: [o.x + o.width, o.y + o.height, z1],
+                }
+            })
+            .collect()
+    }
+
+    /// The 3D solids: the obstacles' boxes, then the surfaces' inside nodes.
+    pub fn solids_3d(&self) -> Solids3 {
+        let l0 = self.geometry.l0;
+        let surfaces = self.geometry.surfaces.iter().map(|s| {
+            let b = s.bounds();
+            (inside_nodes(&s.triangles, b, l0), ranges_of(b, l0))
+        });
+        let g = &self.geometry;
+        Solids3 {
+            boxes: self.obstacle_boxes(),
+            surfaces: surfaces.collect(),
+            tank: [g.tank_width, g.tank_height, self.tank_depth()],
+            l0,
+        }
+    }
+
+    /// The keys of the 3D solids, in the order of [`Case::solids_3d`].
+    pub(super) fn solid_keys_3d(&self) -> Vec<String> {
+        let g = &self.geometry;
+        let boxes = (0..g.obstacles.len()).map(|k| format!("geometry.obstacles[{k}]"));
+        let surfaces = (0..g.surfaces.len()).map(|k| format!("geometry.surfaces[{k}]"));
+        boxes.chain(surfaces).collect()
+    }
+
+    /// No lattice node lies in two solids (they may touch), each holds one, no column
+    /// lies wholly inside them.
+    pub(super) fn check_boxes_apart(&self) -> Result<()> {
+        let solids = self.solids_3d();
+        solids.check_apart(&self.solid_keys_3d())?;
+        for (k, c) in self.geometry.columns.iter().enumerate() {
+            let [z0, z1] = self.z_range(c.z, c.depth);
+            let mut room = 0usize;
+            let size = [c.width, c.height, z1 - z0];
+            let _ = boxes::fluid_box([c.x, c.y, z0], size, self.geometry.l0, &mut |_, r| {
+                room += usize::from(!solids.occupied(r));
+                Ok(())
+            });
+            if room == 0 {
+                bail!("`geometry.columns[{k}]` lies inside the solids: it leaves no room for a single fluid particle");
+            }
+        }
+        Ok(())
+    }
+
+    /// Every surface lies inside the tank, clear of the gate's path and the holders.
+    pub(super) fn check_surfaces_in_tank(&self) -> Result<()> {
+        let g = &self.geometry;
+        let top = [g.tank_width, g.tank_height, self.tank_depth()];
+        for (k, s) in g.surfaces.iter().enumerate() {
+            let b = s.bounds();
+            for (c, axis) in ["x", "y", "z"].iter().enumerate() {
+                let key = format!(
+                    "geometry.surfaces[{k}] ({axis} from {} to {})",
+                    num(b[0][c]),
+                    num(b[1][c])
+                );
+                within(&key, b[0][c], 0.0, top[c])?;
+                within(&key, b[1][c], b[0][c], top[c])?;
+            }
+            let t = self.holder_rows() as f64 * g.l0;
+            let mut moving: Vec<[f64; 2]> =
+                g.gate.iter().map(|gate| [gate.x, gate.x + t]).collect();
+            moving.extend(
+                self.holders()
+                    .iter()
+                    .map(|&(x, left)| if left { [x, x + t] } else { [x - t, x] }),
+            );
+            if let Some(m) = moving.iter().find(|m| b[0][0] < m[1] && b[1][0] > m[0]) {
+                bail!(
+                    "`geometry.surfaces[{k}]` reaches into a moving wall (the gate or a settling holder, x in [{}, {}]): a moving wall may not pass through a solid",
+                    num(m[0]),
+                    num(m[1])
+                );
             }
         }
         Ok(())

@@ -4,18 +4,18 @@
 
 pub mod bodies;
 pub mod core_keys;
+pub mod dimension;
 pub mod particles;
 pub mod range;
 pub mod schema;
+pub mod side_walls;
 pub mod surfaces;
-pub mod three_d;
 pub mod to_core;
 pub mod validate;
 pub mod wetted;
 
 pub use particles::Counts;
 pub use schema::*;
-pub use three_d::SideWalls;
 
 use anyhow::{bail, Context, Result};
 use std::path::Path;

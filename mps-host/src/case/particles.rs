@@ -1,12 +1,13 @@
 //! The particles a case starts from: its columns, bed layer, tank and gate, or the
 //! particles of a `.prof` file.
 
-use super::three_d::PointSink;
 use super::Case;
 use crate::output::prof::{self, Particle};
 use anyhow::{bail, Context, Result};
 use mps_nostd::geometry::{self, TankLayers};
-use mps_nostd::{Kind, Solids, Solver};
+use mps_nostd::particles::boxes;
+use mps_nostd::particles::Vec3;
+use mps_nostd::{Error, Kind, Solids, Solver};
 use serde::Serialize;
 use std::path::Path;
 
@@ -240,4 +241,66 @@ pub fn refuse_stacked(particles: &[Particle], l0: f64) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// Where a builder puts each particle: its kind, position and motion (`Some(0)`: the
+/// gate or a holder).
+pub type PointSink<'s> = dyn FnMut(Kind, Vec3, Option<usize>) -> Result<(), Error> + 's;
+
+impl Case {
+    /// Feeds every particle of a 3D case to `sink`: the columns and the bed layer
+    /// (around the obstacles), the tank, the obstacles, the gate and the holders (the
+    /// last two in motion 0), each as the 2D builder orders them.
+    pub(super) fn build_parts_3d(&self, sink: &mut PointSink) -> Result<(), Error> {
+        let g = &self.geometry;
+        let (l0, d) = (g.l0, self.tank_depth());
+        let solids = self.solids_3d();
+        let mut water = |k, r| {
+            if solids.occupied(r) {
+                Ok(())
+            } else {
+                sink(k, r, None)
+            }
+        };
+        for c in &g.columns {
+            let [z0, z1] = self.z_range(c.z, c.depth);
+            let (min, size) = ([c.x, c.y, z0], [c.width, c.height, z1 - z0]);
+            boxes::fluid_box(min, size, l0, &mut water)?;
+        }
+        if g.bed_depth > 0.0 {
+            let x0 = self.downstream_start();
+            let cols = ((g.tank_width - x0) / l0 + 1e-9).floor().max(0.0);
+            let size = [cols * l0, g.bed_depth, d];
+            boxes::fluid_box([x0, 0.0, 0.0], size, l0, &mut water)?;
+        }
+        let layers = self.layers();
+        let size = [g.tank_width, g.tank_height, d];
+        let mirror = self.mirror_sides();
+        boxes::tank(size, l0, layers, mirror, &mut |k, r| sink(k, r, None))?;
+        solids.particles(layers, &mut |k, r| sink(k, r, None))?;
+        let mut moving = |k, r| sink(k, r, Some(0));
+        if let (Some(gate), Some(t), Some(h)) = (&g.gate, self.gate_thickness(), self.gate_height())
+        {
+            boxes::block(Kind::Wall, [gate.x, 0.0, 0.0], [t, h, d], l0, &mut moving)?;
+        }
+        let t = self.holder_rows() as f64 * l0;
+        for (x, fluid_left) in self.holders() {
+            let x0 = if fluid_left { x } else { x - t };
+            let size = [t, g.tank_height, d];
+            boxes::block(Kind::Wall, [x0, 0.0, 0.0], size, l0, &mut moving)?;
+        }
+        Ok(())
+    }
+
+    /// About the particle count of a 3D case: the 2D estimate's fluid and solids times
+    /// the depth in spacings, plus the tank's floor and four walls.
+    pub(super) fn estimated_particles_3d(&self, fluid_and_solids_2d: f64) -> f64 {
+        let g = &self.geometry;
+        let nz = self.tank_depth() / g.l0 + 1.0;
+        let nl = self.layers().total() as f64;
+        let (nx, ny) = (g.tank_width / g.l0 + 2.0 * nl, g.tank_height / g.l0 + nl);
+        let nzw = nz + 2.0 * nl;
+        let shell = nx * ny * nzw - (nx - 2.0 * nl) * (ny - nl) * (nzw - 2.0 * nl);
+        fluid_and_solids_2d * nz + shell
+    }
 }

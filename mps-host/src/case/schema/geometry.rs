@@ -51,13 +51,43 @@ pub struct GeometrySpec {
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub surfaces: Vec<super::SurfaceSpec>,
     /// 3D only: the tank's walls at z = 0 and z = `tank_depth`.
-    #[serde(
-        default,
-        skip_serializing_if = "crate::case::three_d::SideWalls::is_particles"
-    )]
-    pub side_walls: crate::case::three_d::SideWalls,
+    #[serde(default, skip_serializing_if = "SideWalls::is_particles")]
+    pub side_walls: SideWalls,
 }
 
 fn default_wall_layers() -> usize {
     2
+}
+
+/// `geometry.side_walls` (3D only): what the tank's walls across the depth are.
+#[derive(Clone, Copy, Debug, Default, Deserialize, Serialize, PartialEq, Eq)]
+#[serde(rename_all = "kebab-case")]
+pub enum SideWalls {
+    /// `"particles"`: wall and dummy particles, as the floor and end walls (the default).
+    #[default]
+    Particles,
+    /// `"mirror"`: the mirror planes of eq. (16) (`mps_nostd::Across`), free slip or
+    /// no slip as `model.wall`: the side walls of a narrow tank without their drag, or
+    /// planes of symmetry.
+    Mirror,
+    /// `"symmetry"`: particles at z = 0 and a mirror plane at z = depth, a plane of
+    /// symmetry: the case is the half of a tank twice as deep whose flow is symmetric
+    /// about its centre plane, run at half the particles.
+    Symmetry,
+}
+
+impl SideWalls {
+    /// Whether this is the default, [`SideWalls::Particles`].
+    pub fn is_particles(&self) -> bool {
+        *self == SideWalls::Particles
+    }
+
+    /// The value as the case file spells it.
+    pub fn name(&self) -> &'static str {
+        match self {
+            SideWalls::Particles => "particles",
+            SideWalls::Mirror => "mirror",
+            SideWalls::Symmetry => "symmetry",
+        }
+    }
 }

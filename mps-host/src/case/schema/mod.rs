@@ -26,7 +26,7 @@ pub use columns::ColumnSpec;
 pub use fluid::FluidSpec;
 pub use gate::GateSpec;
 pub use gauge::GaugeSpec;
-pub use geometry::GeometrySpec;
+pub use geometry::{GeometrySpec, SideWalls};
 pub use model::*;
 pub use obstacle::ObstacleSpec;
 pub use output::OutputSpec;
