@@ -5,7 +5,7 @@ use crate::error::{Error, StateError};
 use crate::parallel::{Executor, Sequential};
 use crate::params::Params;
 
-/// The phases of a step, in the order of Fig. 4 (reported by [`Solver::step_observed`]).
+/// The phases of a step, in the order of Fig. 4 (reported by [`Solver::step_observed_on`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Phase {
     /// Neighbour-grid sort and list build (when the lists are stale).
@@ -71,14 +71,10 @@ impl<const D: usize> Solver<'_, D> {
         self.step_observed_on(exec, &mut |_| {})
     }
 
-    /// [`Solver::step`], calling `observe(phase)` as each phase begins (and
-    /// `observe(Phase::Done)` at the end), so a host can time the phases. The observer
-    /// cannot change the state: the results are the same bits as `step`.
-    pub fn step_observed(&mut self, observe: &mut impl FnMut(Phase)) -> Result<StepStats, Error> {
-        self.step_observed_on(&Sequential, observe)
-    }
-
-    /// [`Solver::step_observed`] with the per-particle phases run by `exec`.
+    /// [`Solver::step_on`], calling `observe(phase)` as each phase begins (and
+    /// `observe(Phase::Done)` at the end), so a host can time the phases (on one thread:
+    /// pass [`Sequential`]). The observer cannot change the state: the results are the
+    /// same bits as `step`.
     pub fn step_observed_on(
         &mut self,
         exec: &dyn Executor,
