@@ -9,6 +9,7 @@ pub mod particles;
 pub mod range;
 pub mod schema;
 pub mod side_walls;
+pub mod step_limit;
 pub mod surfaces;
 pub mod to_core;
 pub mod validate;

@@ -166,6 +166,12 @@ pub(super) fn check(a: CheckArgs) -> Result<()> {
         p.courant_max,
         p.viscosity * p.dt / (p.l0 * p.l0)
     );
+    if let Some(note) = c.step_note() {
+        if a.strict {
+            anyhow::bail!("{note} (--strict)");
+        }
+        println!("warning: {note}");
+    }
     if courant.number > p.courant_max {
         let what = if c.time.adaptive_dt {
             "the run will shorten its steps (`time.adaptive_dt`)"

@@ -118,6 +118,9 @@ pub(super) fn run(a: RunArgs) -> Result<()> {
     if let (Some(note), false) = (c.depth_note(), a.shown.quiet) {
         eprintln!("note: {note}");
     }
+    if let (Some(note), false) = (c.step_note(), a.shown.quiet) {
+        eprintln!("warning: {note}");
+    }
     let out = a.out.unwrap_or_else(|| PathBuf::from("out").join(&c.name));
     let o = run::run(
         &c,
