@@ -9,12 +9,13 @@
 //!   count and spray tests;
 //! - [`validation`], [`gate_and_mirror`], [`zhou`], [`noise`]: validation against data
 //!   and reference solutions at coarse resolutions;
-//! - [`solids`]: obstacles and polygons in the tank, from particles to resting water
-//!   and the SPHERIC Test 2 section;
+//! - [`solids`]: obstacles, polygons and STL surfaces in the tank, from particles to
+//!   resting water, the probes on their faces and the SPHERIC Test 2 section;
 //! - [`three_d`] and [`three_d_flows`]: the solver in 3D, from the cubic lattice to
 //!   still water, a box obstacle and the dam break; [`three_d_cases`]: 3D case files,
-//!   their sensors and bundled cases; [`surfaces_3d`]: solids from STL surfaces and
-//!   the probes on their faces; [`mirror_3d`]: mirror planes across the depth;
+//!   their sensors and bundled cases (the mirror planes across the depth are with
+//!   the mirror walls in [`gate_and_mirror`], the STL solids with the others in
+//!   [`solids`]);
 //! - [`bad_cases`]: the corpus of bad case files and random mutations of a good one;
 //! - [`library`]: the core's documented starting point against the CLI.
 
@@ -24,14 +25,12 @@ mod gate_and_mirror;
 mod golden;
 mod higher_order;
 mod library;
-mod mirror_3d;
 mod noise;
 mod physics;
 mod ppe;
 mod solids;
 mod still_water;
 mod surface;
-mod surfaces_3d;
 mod three_d;
 mod three_d_cases;
 mod three_d_flows;

@@ -1,12 +1,18 @@
-//! Solid bodies in the tank (`geometry.obstacles`, `geometry.polygons`): the particles
-//! they become, still water resting on them with hydrostatic pressure and nothing
-//! getting inside, and the bundled SPHERIC Test 2 section against the measured heights.
+//! Solid bodies in the tank (`geometry.obstacles`, `geometry.polygons`, and in 3D
+//! `geometry.surfaces` from STL files): the particles they become (a closed surface
+//! the particles of the same box obstacle, bad files refused by key), still water
+//! resting on them with hydrostatic pressure and nothing getting inside, wall probes on
+//! a surface's faces reading what they read on a box's, and the bundled SPHERIC Test 2
+//! section against the measured heights.
 
+use super::three_d_cases::{resting_water_3d, tail_mean};
+use mps_host::case::wetted::box_triangles;
 use mps_host::case::Case;
 use mps_host::output::read_snapshot;
 use mps_host::reference::kleefsman;
 use mps_host::run::{run, RunOptions};
 use mps_nostd::Kind;
+use std::path::Path;
 
 /// Still water 0.2 m deep across a tank 0.4 m long over a box (0.06 m) and a slope
 /// (0.08 m over 0.15 m), l0 = 0.01, settled 0.3 s, then left alone for `free` s; a
@@ -252,5 +258,298 @@ fn a_polygon_is_read_from_a_csv_file_beside_the_case() {
     assert!(column.contains("no column y or y_m"), "{column}");
     let neither = err("[[geometry.polygons]]\n");
     assert!(neither.contains("has no vertices"), "{neither}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The ASCII STL text of the box `[lo, hi]`: twelve facets turned outwards (the first
+/// left out with `drop_one`).
+fn box_stl(lo: [f64; 3], hi: [f64; 3], drop_one: bool) -> String {
+    let mut facets = box_triangles(lo, hi);
+    if drop_one {
+        facets.remove(0);
+    }
+    stl(&facets)
+}
+
+/// Every particle of `case` as `(kind, position)`.
+fn points_of(case: &Case) -> Vec<(Kind, [f64; 3])> {
+    let mut v = Vec::new();
+    case.build_points(&mut |k, r, _| {
+        v.push((k, r));
+        Ok(())
+    })
+    .unwrap();
+    v
+}
+
+#[test]
+fn an_stl_surface_becomes_the_particles_of_the_same_box_and_bad_files_are_refused() {
+    let dir = std::env::temp_dir().join(format!("mps-3d-stl-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (lo, hi) = ([0.06, 0.0, 0.03], [0.12, 0.05, 0.07]);
+    std::fs::write(dir.join("box.stl"), box_stl(lo, hi, false)).unwrap();
+    std::fs::write(dir.join("open.stl"), box_stl(lo, hi, true)).unwrap();
+    std::fs::write(dir.join("junk.stl"), "solid x\nfacet normal nonsense\n").unwrap();
+    let mut boxed = resting_water_3d(0.0, 0.01);
+    boxed.probes.clear();
+    let text = toml::to_string(&boxed).unwrap();
+    let with = |file: &str| with_surface(&dir, &boxed, file);
+    let surfaced = with("box.stl").unwrap();
+    assert_eq!(
+        points_of(&surfaced),
+        points_of(&boxed),
+        "the same particles in the same order"
+    );
+    assert_eq!(surfaced.counts(), boxed.counts());
+    let e = with("open.stl").unwrap_err();
+    assert!(
+        e.contains("geometry.surfaces[0].file") && e.contains("not closed"),
+        "{e}"
+    );
+    let e = with("junk.stl").unwrap_err();
+    assert!(e.contains("not a readable STL file"), "{e}");
+    let e = with("missing.stl").unwrap_err();
+    assert!(
+        e.contains("geometry.surfaces[0].file") && e.contains("reading"),
+        "{e}"
+    );
+    // Over the box of the case (kept), the surface overlaps it; in 2D it is refused.
+    let both = format!("{text}\n[[geometry.surfaces]]\nfile = \"box.stl\"\n");
+    std::fs::write(dir.join("both.toml"), &both).unwrap();
+    let e = format!(
+        "{:#}",
+        Case::load(dir.join("both.toml").to_str().unwrap()).unwrap_err()
+    );
+    assert!(
+        e.contains("`geometry.obstacles[0]` and `geometry.surfaces[0]` overlap"),
+        "{e}"
+    );
+    let flat = both
+        .replace("tank_depth = 0.1\n", "")
+        .replace("z = 0.03\ndepth = 0.04\n", "");
+    std::fs::write(dir.join("flat.toml"), &flat).unwrap();
+    let e = format!(
+        "{:#}",
+        Case::load(dir.join("flat.toml").to_str().unwrap()).unwrap_err()
+    );
+    assert!(e.contains("`geometry.surfaces` is a 3D key"), "{e}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The ASCII STL text of closed facets (each turned outwards).
+fn stl(facets: &[[[f64; 3]; 3]]) -> String {
+    let mut s = String::from("solid s\n");
+    for t in facets {
+        s += "facet normal 0 0 0\nouter loop\n";
+        for v in t {
+            s += &format!("vertex {} {} {}\n", v[0], v[1], v[2]);
+        }
+        s += "endloop\nendfacet\n";
+    }
+    s + "endsolid s\n"
+}
+
+/// `case` (a 3D case with one obstacle, `depth = 0.04` its last key) with the obstacle
+/// replaced by the surface of `file` in `dir`, loaded from `dir/case.toml`.
+fn with_surface(dir: &Path, case: &Case, file: &str) -> Result<Case, String> {
+    let text = toml::to_string(case).unwrap();
+    let start = text.find("[[geometry.obstacles]]").unwrap();
+    let end = start + text[start..].find("depth = 0.04\n").unwrap() + "depth = 0.04\n".len();
+    let t = format!(
+        "{}[[geometry.surfaces]]\nfile = \"{file}\"\n{}",
+        &text[..start],
+        &text[end..].replace("geometry.obstacles[0]", "geometry.surfaces[0]")
+    );
+    let path = dir.join("case.toml");
+    std::fs::write(&path, t).unwrap();
+    Case::load(path.to_str().unwrap()).map_err(|e| format!("{e:#}"))
+}
+
+/// The binary STL bytes of `facets`, its count word set to `count`.
+fn binary_stl(facets: &[[[f64; 3]; 3]], count: u32) -> Vec<u8> {
+    let mut b = vec![b'x'; 80];
+    b.extend(count.to_le_bytes());
+    for f in facets {
+        b.extend([0u8; 12]);
+        for v in f {
+            for c in v {
+                b.extend((*c as f32).to_le_bytes());
+            }
+        }
+        b.extend([0u8; 2]);
+    }
+    b
+}
+
+#[test]
+fn a_binary_stl_box_with_faces_on_node_planes_is_the_same_obstacle() {
+    let dir = std::env::temp_dir().join(format!("mps-3d-stl-planes-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    // Every face on a plane of lattice nodes ((i + 1/2) l0), which f32 moves off it
+    // (0.055 reads 0.0549999997, 0.115 reads 0.1150000021).
+    let (lo, hi) = ([0.055, 0.0, 0.025], [0.115, 0.045, 0.065]);
+    std::fs::write(dir.join("box.stl"), binary_stl(&box_triangles(lo, hi), 12)).unwrap();
+    let mut boxed = resting_water_3d(0.0, 0.01);
+    boxed.probes.clear();
+    let o = &mut boxed.geometry.obstacles[0];
+    (o.x, o.y, o.width, o.height) = (0.055, 0.0, 0.06, 0.045);
+    (o.z, o.depth) = (Some(0.025), Some(0.04));
+    let boxed = Case::from_toml(&toml::to_string(&boxed).unwrap()).unwrap();
+    let surfaced = with_surface(&dir, &boxed, "box.stl").unwrap();
+    let (a, b) = (points_of(&surfaced), points_of(&boxed));
+    assert_eq!(a.len(), b.len(), "as many particles");
+    assert_eq!(a, b, "the same particles in the same order");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_device_a_miscounted_binary_stl_and_a_nan_vertex_are_refused_by_key() {
+    let dir = std::env::temp_dir().join(format!("mps-3d-stl-hostile-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (lo, hi) = ([0.06, 0.0, 0.03], [0.12, 0.05, 0.07]);
+    let facets = box_triangles(lo, hi);
+    std::fs::write(dir.join("box.stl"), binary_stl(&facets, 12)).unwrap();
+    std::fs::write(dir.join("count.stl"), binary_stl(&facets, 40_000_000)).unwrap();
+    let mut nan = facets.clone();
+    nan[4][1][2] = f64::NAN;
+    std::fs::write(dir.join("nan.stl"), binary_stl(&nan, 12)).unwrap();
+    let mut boxed = resting_water_3d(0.0, 0.01);
+    boxed.probes.clear();
+    let with = |file: &str| with_surface(&dir, &boxed, file);
+    assert_eq!(
+        points_of(&with("box.stl").unwrap()),
+        points_of(&boxed),
+        "binary reads"
+    );
+    let e = with("/dev/zero").unwrap_err();
+    assert!(
+        e.contains("geometry.surfaces[0].file") && e.contains("not a regular file"),
+        "{e}"
+    );
+    let e = with("count.stl").unwrap_err();
+    assert!(
+        e.contains("geometry.surfaces[0].file") && e.contains("40000000"),
+        "{e}"
+    );
+    let e = with("nan.stl").unwrap_err();
+    assert!(
+        e.contains("geometry.surfaces[0].file") && e.contains("facet 5"),
+        "{e}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn wall_probes_on_an_stl_box_read_what_they_read_on_the_same_obstacle() {
+    let dir = std::env::temp_dir().join(format!("mps-3d-stl-probes-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (lo, hi) = ([0.06, 0.0, 0.03], [0.12, 0.05, 0.07]);
+    std::fs::write(dir.join("box.stl"), box_stl(lo, hi, false)).unwrap();
+    let boxed = resting_water_3d(0.0, 0.03);
+    let surfaced = with_surface(&dir, &boxed, "box.stl").unwrap();
+    // The probes on the box's top and on its end across z now name the surface's faces.
+    for name in ["top", "end"] {
+        let p = surfaced.probes.iter().find(|p| p.name == name).unwrap();
+        let face = surfaced.wall_face_at(p.x, p.y, p.z);
+        assert!(
+            matches!(face, Some(mps_host::case::WallFace::Plane(_))),
+            "{name}: {face:?}"
+        );
+    }
+    let a = run(&boxed, &RunOptions::quiet(0.03)).unwrap();
+    let b = run(&surfaced, &RunOptions::quiet(0.03)).unwrap();
+    assert_eq!(a.summary.digest, b.summary.digest);
+    let (pa, pb) = (a.probes.unwrap(), b.probes.unwrap());
+    for c in ["p_top", "p_end", "p_back", "p_side"] {
+        let (va, vb) = (pa.column(c).unwrap(), pb.column(c).unwrap());
+        assert!(va.iter().any(|&v| v > 100.0), "{c} reads water: {va:?}");
+        assert_eq!(va, vb, "{c}");
+    }
+    // The load: the same facets, in f32 corners from the file.
+    let (fa, fb) = (pa.column("Fy_box").unwrap(), pb.column("Fy_box").unwrap());
+    let last = fa.len() - 1;
+    eprintln!(
+        "box load {} N as an obstacle, {} N as a surface",
+        fa[last], fb[last]
+    );
+    assert!(fa[last] < -1.0 && (fb[last] / fa[last] - 1.0).abs() < 1e-3);
+    // On the box's edge the facets disagree: no face, refused by key.
+    let mut edge = surfaced.clone();
+    let top = edge.probes.iter().position(|p| p.name == "top").unwrap();
+    edge.probes[top].x = 0.12;
+    let e = edge.validate().unwrap_err().to_string();
+    assert!(
+        e.contains(&format!("probe[{top}].on")) && e.contains("geometry.surfaces"),
+        "{e}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A wedge across z in `[0.02, 0.08]`: its section the triangle (0.05, 0), (0.15, 0),
+/// (0.15, 0.06), so its slope faces up and back at atan(0.6) = 31 degrees.
+fn wedge() -> Vec<[[f64; 3]; 3]> {
+    let sec = [[0.05, 0.0], [0.15, 0.0], [0.15, 0.06]];
+    let v = |k: usize, z: f64| [sec[k][0], sec[k][1], z];
+    let (z0, z1) = (0.02, 0.08);
+    let mut t = vec![
+        [v(0, z0), v(2, z0), v(1, z0)],
+        [v(0, z1), v(1, z1), v(2, z1)],
+    ];
+    for k in 0..3 {
+        let m = (k + 1) % 3;
+        t.push([v(k, z0), v(m, z0), v(m, z1)]);
+        t.push([v(k, z0), v(m, z1), v(k, z1)]);
+    }
+    t
+}
+
+#[test]
+fn still_water_over_an_stl_wedge_loads_its_slope_hydrostatically() {
+    let dir = std::env::temp_dir().join(format!("mps-3d-wedge-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("wedge.stl"), stl(&wedge())).unwrap();
+    // The resting tank with the wedge for the box, and one wall probe mid-slope.
+    let (settle, free) = (0.2, 0.1);
+    let mut boxed = resting_water_3d(settle, free);
+    boxed.probes.truncate(1);
+    boxed.solid_loads[0].name = "wedge".into();
+    boxed.probes[0].name = "slope".into();
+    (boxed.probes[0].x, boxed.probes[0].y, boxed.probes[0].z) = (0.1, 0.03, Some(0.05));
+    let e = boxed.validate().unwrap_err().to_string();
+    assert!(
+        e.contains("probe[0].on"),
+        "no face there without the wedge: {e}"
+    );
+    let case = with_surface(&dir, &boxed, "wedge.stl").unwrap();
+    let n = match case.wall_face_at(0.1, 0.03, Some(0.05)) {
+        Some(mps_host::case::WallFace::Plane(n)) => n,
+        f => panic!("the slope is no face: {f:?}"),
+    };
+    // (The file holds f32 corners.)
+    let slope = [-0.06, 0.1, 0.0].map(|c: f64| c / 0.0136f64.sqrt());
+    for (a, b) in n.iter().zip(slope) {
+        assert!((a.abs() - b.abs()).abs() < 1e-6, "{n:?}");
+    }
+    let out = run(&case, &RunOptions::quiet(free)).unwrap();
+    assert!(out.error.is_none(), "{:?}", out.error);
+    let probes = out.probes.unwrap();
+    let p = tail_mean(&probes, "p_slope", settle + free - 0.05);
+    // The first wall layer lies about l0/2 behind the face: rho g (h - y) there.
+    let (rho_g, h, l0) = (1000.0 * 9.81, 0.15, 0.01);
+    let exact = rho_g * (h - 0.03 + 0.5 * l0 * slope[1]);
+    eprintln!("slope probe {p:.1} Pa against {exact:.1} Pa");
+    assert!((p / exact - 1.0).abs() < 0.05, "slope {p} vs {exact}");
+    // The wedge's load: the water over the slope, down; its slope and its upright face
+    // push it each way along x with rho g (h y1 - y1^2 / 2) (depth 0.06 m), and cancel.
+    let f =
+        ["Fx_wedge", "Fy_wedge", "Fz_wedge"].map(|c| tail_mean(&probes, c, settle + free - 0.05));
+    let down = -rho_g * (h - 0.03) * 0.1 * 0.06;
+    let face = rho_g * (h * 0.06 - 0.06 * 0.06 / 2.0) * 0.06;
+    eprintln!("wedge load {f:?} N against (0, {down:.3}, 0); one face {face:.3} N along x");
+    assert!((f[1] / down - 1.0).abs() < 0.05, "wedge y {f:?}");
+    assert!(
+        f[0].abs() < 0.05 * face && f[2].abs() < 0.05 * face,
+        "{f:?}"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
