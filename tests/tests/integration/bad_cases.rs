@@ -1,10 +1,14 @@
 //! The corpus of bad case files in `tests/bad_cases/`: each must be refused by
 //! `Case::from_toml` with a message naming the offending key, and random mutations of
-//! the bundled case must never panic the parser, the checks or the particle count.
+//! the bundled case must never panic the parser, the checks or the particle count; the
+//! keys of one dimension are refused in the other, naming the key.
 
-use mps_host::case::{Case, BUNDLED};
+use super::solids::resting_water_3d;
+use mps_host::case::Case;
+use mps_host::case::BUNDLED;
 use proptest::prelude::*;
-use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::panic::catch_unwind;
+use std::panic::AssertUnwindSafe;
 use std::path::PathBuf;
 
 /// `(file stem, text the error message must contain)`.
@@ -341,4 +345,54 @@ fn edge_values_of_each_key_never_panic() {
     for k in 0..base.lines().count() {
         exercise(&apply(base, &[Mutation::Delete(k)]));
     }
+}
+
+/// The message of the case `text` with `edit` applied, which must be refused.
+fn refusal(case: &str, sets: &[&str]) -> String {
+    let text = Case::load(case)
+        .map(|c| toml::to_string(&c).unwrap())
+        .unwrap();
+    let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+    match Case::from_toml_with(&text, &sets) {
+        Ok(_) => panic!("{case} with {sets:?} was accepted"),
+        Err(e) => format!("{e:#}"),
+    }
+}
+
+#[test]
+fn keys_of_one_dimension_are_refused_in_the_other_naming_the_key() {
+    let text = toml::to_string(&resting_water_3d(0.0, 0.01)).unwrap();
+    let flat = text.replace("tank_depth = 0.1\n", "");
+    let e = format!("{:#}", Case::from_toml(&flat).unwrap_err());
+    assert!(e.contains("`geometry.obstacles[0].z` is a 3D key"), "{e}");
+    for (set, key) in [
+        ("model.boundary=mirror", "model.boundary"),
+        ("model.wall_pressure=extrapolated", "model.wall_pressure"),
+    ] {
+        let e = refusal("dam_break_dry_3d", &[set]);
+        assert!(e.contains(&format!("`{key}` is 2D only")), "{e}");
+    }
+    let e = refusal("dam_break_dry_3d", &["geometry.tank_depth=0.005"]);
+    assert!(e.contains("geometry.tank_depth / l0"), "{e}");
+    let e = refusal("kleefsman_2005", &["geometry.tank_depth=0.5"]);
+    assert!(
+        e.contains("geometry.columns[0].depth") || e.contains("geometry.obstacles[0]"),
+        "{e}"
+    );
+    // A gauge without z, and two boxes that overlap in 3D; boxes apart in z are fine
+    // even where their 2D outlines overlap.
+    let no_z = text.replace(
+        "name = \"over\"\nx = 0.09\nz = 0.05\n",
+        "name = \"over\"\nx = 0.09\n",
+    );
+    let e = format!("{:#}", Case::from_toml(&no_z).unwrap_err());
+    assert!(e.contains("`gauge[0].z` is missing"), "{e}");
+    let second = |z: f64| {
+        format!(
+            "{text}\n[[geometry.obstacles]]\nx = 0.08\ny = 0.0\nwidth = 0.02\nheight = 0.02\nz = {z}\ndepth = 0.02\n"
+        )
+    };
+    let e = format!("{:#}", Case::from_toml(&second(0.04)).unwrap_err());
+    assert!(e.contains("overlap"), "{e}");
+    assert!(Case::from_toml(&second(0.075)).is_ok());
 }

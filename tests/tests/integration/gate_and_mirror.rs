@@ -1,5 +1,6 @@
-//! The moving gate, the wet-floor dam break against Stoker (1957), the dry
-//! dam break released by the gate, mirror walls (eq. 16) and the fluid census, at
+//! The moving gate (in 2D and 3D), the wet-floor dam break against Stoker (1957), the
+//! dry dam break released by the gate, mirror walls (eq. 16) and the fluid census (a
+//! particle that escaped a 3D wall counted where it went), at
 //! coarse resolutions (l0 = 0.01 m or L/20) so that each runs in seconds; in 3D the
 //! mirror planes across the depth (`geometry.side_walls`): still water between them
 //! hydrostatic and the same at every z, nothing crossing them, the same bits on any
@@ -8,15 +9,29 @@
 //! key refused where it cannot hold. The default-resolution figures are in
 //! docs/validation.md.
 
-use super::three_d_cases::tail_mean;
-use mps_host::case::{Boundary, Case, Source};
+use super::physics::arenas;
+use super::physics::params_3d;
+use super::solids::resting_water_3d;
+use super::solids::tail_mean;
+use mps_host::case::Boundary;
+use mps_host::case::Case;
+use mps_host::case::Source;
 use mps_host::measure::census;
 use mps_host::output::read_snapshot;
-use mps_host::reference::front::{compare_front, front_speed, stoker_window};
-use mps_host::run::{run, Arenas, RunOptions};
+use mps_host::reference::front::compare_front;
+use mps_host::reference::front::front_speed;
+use mps_host::reference::front::stoker_window;
+use mps_host::run::run;
+use mps_host::run::Arenas;
+use mps_host::run::RunOptions;
 use mps_host::shallow_water::stoker;
+use mps_nostd::geometry::TankLayers;
+use mps_nostd::particles::boxes;
 use mps_nostd::AfterMotion;
+use mps_nostd::Capacity;
+use mps_nostd::Error;
 use mps_nostd::Kind;
+use mps_nostd::Solver;
 
 /// The gated dry column with the gate kept shut (it would open only at t = 10 s), for
 /// `boundary`: no fluid particle may pass the gate's face, the centre of mass must stay
@@ -562,4 +577,123 @@ fn a_half_tank_with_a_plane_of_symmetry_runs_as_the_whole_tank() {
     let hh = tail_mean(&ph, "h_centre", 0.0);
     eprintln!("centre gauge: whole {hw:.5} m, half {hh:.5} m");
     assert!(hw > 0.01 && (hw - hh).abs() < 1e-9, "{hw} {hh}");
+}
+
+/// A gate in 3D (section 4.1): the column of the dam break held 0.1 s behind a plate of
+/// wall particles across the whole depth, which then lifts at 1.5 m/s (a motion in the
+/// x-y plane, as in 2D). While it is closed no water passes its face and the column
+/// stays at rest (measured 0.020 sqrt(g H) at the lift); once it is lifted the water runs
+/// under it and on (0.203 m, past the plate's far face at 0.10 m, at 0.25 s).
+#[test]
+fn a_gate_holds_the_column_then_lifts_in_3d() {
+    let (l0, width, height, depth) = (0.01, 0.06, 0.12, 0.03);
+    let tank = [0.24, 0.16, depth];
+    let layers = TankLayers::filling(2, 3.1 * l0, l0);
+    let out = (layers.total() as f64 + 1.0) * l0;
+    let mut p = params_3d(l0, 5e-4, [-out; 3], [tank[0] + out, 0.5, depth + out]);
+    p.source = mps_nostd::PpeSource::mixed(0.01);
+    p.gradient_correction = true;
+    p.motions[0] = Some(mps_nostd::Motion {
+        start: 0.1,
+        end: 0.3,
+        velocity: [0.0, 1.5],
+        after: mps_nostd::AfterMotion::Hold,
+    });
+    let plate = 4.0 * l0;
+    let (gate, gate_size) = ([width, 0.0, 0.0], [plate, height + l0, depth]);
+    // The case's particles, the gate's last (`moving`).
+    let build = move |sink: &mut dyn FnMut(Kind, [f64; 3], bool) -> Result<(), Error>| {
+        let mut still = |k, r| sink(k, r, false);
+        boxes::dam_break([width, height, depth], tank, l0, layers, &mut still)?;
+        boxes::block(Kind::Wall, gate, gate_size, l0, &mut |k, r| {
+            sink(k, r, true)
+        })
+    };
+    let mut n = 0;
+    build(&mut |_, _, _| {
+        n += 1;
+        Ok(())
+    })
+    .unwrap();
+    let cap = Capacity::for_particles(n, &p);
+    let (mut fa, mut ua) = arenas(&cap);
+    let mut s = Solver::<3>::new(p, cap, &mut fa, &mut ua).unwrap();
+    build(&mut |k, r, moving| {
+        if moving {
+            s.add_in_motion_at(k, r, 0)
+        } else {
+            s.add_at(k, r, [0.0; 3])
+        }
+    })
+    .unwrap();
+    s.prepare().unwrap();
+    let furthest = |s: &Solver<3>| {
+        (0..s.len())
+            .filter(|&i| s.kind(i) == Kind::Fluid)
+            .map(|i| s.x()[i])
+            .fold(f64::MIN, f64::max)
+    };
+    while s.time() < 0.1 {
+        s.step().unwrap();
+        assert!(
+            furthest(&s) < width,
+            "t = {}: water past the closed gate",
+            s.time()
+        );
+    }
+    let v2: f64 = (0..s.len())
+        .filter(|&i| s.kind(i) == Kind::Fluid)
+        .map(|i| s.u()[i].powi(2) + s.v()[i].powi(2) + s.w()[i].powi(2))
+        .sum();
+    let n_fluid = (0..s.len()).filter(|&i| s.kind(i) == Kind::Fluid).count();
+    let vrms = (v2 / n_fluid as f64).sqrt() / (9.81 * height).sqrt();
+    while s.time() < 0.25 {
+        s.step().unwrap();
+    }
+    let front = furthest(&s);
+    eprintln!(
+        "3D gate: rms speed {vrms:.4} sqrt(g H) at the lift; furthest water {front:.3} m at 0.25 s"
+    );
+    assert!(vrms < 0.05, "the held column moves at {vrms} sqrt(g H)");
+    assert!(
+        front > width + plate + 2.0 * l0,
+        "the water did not pass the lifted gate: {front}"
+    );
+    assert_eq!(s.retired(), 0);
+}
+
+/// What the escape check says of one fluid particle at `at` in the 3D case `case`.
+fn escape_of(case: &Case, at: [f64; 3]) -> Option<String> {
+    let p = case.params();
+    let cap = mps_nostd::Capacity::for_particles(1, &p);
+    let (mut fa, mut ua) = (vec![0.0; cap.f64_words()], vec![0; cap.u32_words()]);
+    let mut s = mps_nostd::Solver::<3>::new(p, cap, &mut fa, &mut ua).unwrap();
+    s.add_at(Kind::Fluid, at, [0.0; 3]).unwrap();
+    mps_host::measure::census::escaped(&s, case)
+}
+
+/// A fluid particle inside a wall (below the rim, more than a spacing past the inner
+/// face) went through it; one outside the walls' outer faces came over the rim and is
+/// left to fly on.
+#[test]
+fn a_particle_inside_a_wall_escaped_one_past_its_outer_face_came_over_the_rim() {
+    let case = resting_water_3d(0.0, 0.01);
+    let l0 = case.geometry.l0;
+    let outer = case.layers().total() as f64 * l0;
+    let (w, d) = (case.geometry.tank_width, case.tank_depth_on_lattice());
+    let named = |at: [f64; 3]| escape_of(&case, at).unwrap_or_default();
+    assert!(named([w + 1.5 * l0, 0.1, 0.05]).contains("far wall"));
+    assert!(named([0.1, 0.1, -1.5 * l0]).contains("side wall"));
+    assert!(named([0.1, 0.1, d + 1.5 * l0]).contains("side wall"));
+    assert!(named([0.1, -1.5 * l0, 0.05]).contains("floor"));
+    assert!(named([-1.5 * l0, 0.1, 0.05]).contains("back wall"));
+    for outside in [
+        [w + outer + 0.5 * l0, 0.1, 0.05],
+        [0.1, 0.1, -outer - 0.5 * l0],
+        [0.1, 0.1, d + outer + 0.5 * l0],
+        [-outer - 0.5 * l0, 0.1, 0.05],
+        [0.1, 0.1, 0.5 * l0],
+    ] {
+        assert_eq!(escape_of(&case, outside), None, "at {outside:?}");
+    }
 }

@@ -2,9 +2,13 @@
 //! with the digest written in `tests/golden-case/golden_digest.txt`, in debug, release
 //! and `-C target-cpu=native` builds on the host as on the emulated Cortex-M4
 //! (`tests/firmware/run.sh`). A different digest means some operation changed its
-//! rounding (a fused multiply-add, a platform math function, a reordered sum).
+//! rounding (a fused multiply-add, a platform math function, a reordered sum). A 3D case
+//! file's run gives the same bits on two threads and when resumed.
 
+use super::solids::resting_water_3d;
 use mps_golden_case as golden;
+use mps_host::run::run;
+use mps_host::run::RunOptions;
 
 fn arenas() -> (Vec<f64>, Vec<u32>) {
     let capacity = golden::capacity();
@@ -97,4 +101,33 @@ fn golden_3d_case_digest_matches_on_this_build() {
         golden::three_d::GOLDEN_DIGEST,
         golden::three_d::particles(),
     );
+}
+
+#[test]
+fn a_3d_run_gives_the_same_bits_on_two_threads_and_when_resumed() {
+    let case = resting_water_3d(0.0, 0.02);
+    let one = run(&case, &RunOptions::quiet(0.02)).unwrap();
+    let mut opts = RunOptions::quiet(0.02);
+    opts.threads = Some(2);
+    let two = run(&case, &opts).unwrap();
+    assert_eq!(one.summary.digest, two.summary.digest);
+    let dir = std::env::temp_dir().join(format!("mps-3d-resume-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let mut opts = RunOptions::quiet(0.02);
+    opts.out = Some(dir.clone());
+    opts.checkpoint_every = Some(10);
+    let whole = run(&case, &opts).unwrap();
+    assert_eq!(whole.summary.digest, one.summary.digest);
+    std::fs::remove_file(dir.join("checkpoint_000020.bin")).unwrap();
+    let resumed = mps_host::run::resume(
+        &dir,
+        &mps_host::run::ResumeOptions {
+            quiet: true,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let _ = std::fs::remove_dir_all(&dir);
+    assert_eq!(resumed.summary.resumed_from_step, Some(10));
+    assert_eq!(resumed.summary.digest, one.summary.digest);
 }

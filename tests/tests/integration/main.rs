@@ -3,19 +3,15 @@
 //! - [`golden`] and [`digests`]: bit-identical results (the golden case and the digest
 //!   matrix of `tests/digest_matrix/`);
 //! - [`physics`]: exact results on lattices, brute force against the grid search,
-//!   capacities, hydrostatics; [`ppe`]: the pressure equation, CG against a direct
-//!   solve; [`higher_order`]: the Khayyer-Gotoh models and the extrapolated wall
-//!   pressure on the fields they are exact for; [`surface`]: the free surface and its
-//!   count and spray tests;
-//! - [`validation`], [`gate_and_mirror`], [`zhou`], [`noise`]: validation against data
-//!   and reference solutions at coarse resolutions;
+//!   capacities, hydrostatics, in 2D and 3D; [`ppe`]: the pressure equation, CG
+//!   against a direct solve; [`higher_order`]: the Khayyer-Gotoh models and the
+//!   extrapolated wall pressure on the fields they are exact for; [`surface`]: the free
+//!   surface and its count and spray tests;
+//! - [`validation`], [`gate_and_mirror`], [`zhou`], [`noise`], [`still_water`]:
+//!   validation against data and reference solutions at coarse resolutions (the 3D
+//!   dam break, the 3D gate and the mirror planes across the depth among them);
 //! - [`solids`]: obstacles, polygons and STL surfaces in the tank, from particles to
-//!   resting water, the probes on their faces and the SPHERIC Test 2 section;
-//! - [`three_d`] and [`three_d_flows`]: the solver in 3D, from the cubic lattice to
-//!   still water, a box obstacle and the dam break; [`three_d_cases`]: 3D case files,
-//!   their sensors and bundled cases (the mirror planes across the depth are with
-//!   the mirror walls in [`gate_and_mirror`], the STL solids with the others in
-//!   [`solids`]);
+//!   resting water, the probes on their faces and SPHERIC Test 2 in 2D and 3D;
 //! - [`bad_cases`]: the corpus of bad case files and random mutations of a good one;
 //! - [`library`]: the core's documented starting point against the CLI.
 
@@ -31,9 +27,6 @@ mod ppe;
 mod solids;
 mod still_water;
 mod surface;
-mod three_d;
-mod three_d_cases;
-mod three_d_flows;
 mod validation;
 mod zhou;
 

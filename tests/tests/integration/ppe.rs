@@ -16,8 +16,8 @@ use mps_nostd::particles::{Points, DUMMY, RETIRED};
 use mps_nostd::pressure::{assembly, surface};
 use mps_nostd::{Capacity, Params, Preconditioner, Solver};
 
+use super::physics::{small_dam_break, with_solver};
 use super::surface::with_densities;
-use super::three_d::{small_dam_break, with_solver};
 
 #[test]
 fn cg_solves_a_1d_poisson_problem() {

@@ -2,15 +2,17 @@
 //! `geometry.surfaces` from STL files): the particles they become (a closed surface
 //! the particles of the same box obstacle, bad files refused by key), still water
 //! resting on them with hydrostatic pressure and nothing getting inside, wall probes on
-//! a surface's faces reading what they read on a box's, and the bundled SPHERIC Test 2
-//! section against the measured heights.
+//! a surface's faces reading what they read on a box's, still water on a 3D box read by
+//! the 3D probes, gauges and wall loads, and SPHERIC Test 2 (the 2D section against the
+//! measured heights, the 3D case starting with the measured water).
 
-use super::three_d_cases::{resting_water_3d, tail_mean};
 use mps_host::case::wetted::box_triangles;
 use mps_host::case::Case;
 use mps_host::output::read_snapshot;
+use mps_host::output::vtu_read::read_vtu;
 use mps_host::reference::kleefsman;
-use mps_host::run::{run, RunOptions};
+use mps_host::run::run;
+use mps_host::run::RunOptions;
 use mps_nostd::Kind;
 use std::path::Path;
 
@@ -552,4 +554,218 @@ fn still_water_over_an_stl_wedge_loads_its_slope_hydrostatically() {
         "{f:?}"
     );
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Still water 0.15 m deep filling a tank 0.2 m x 0.1 m across (l0 = 0.01), over a box
+/// 0.06 m long, 0.05 m high and 0.04 m across in its middle; settled `settle` s, then
+/// left alone for `free` s. Wall probes on the box's top and the back wall, gauges over
+/// the box and beside it, the load on the far wall and on the box.
+pub(crate) fn resting_water_3d(settle: f64, free: f64) -> Case {
+    let text = format!(
+        r#"
+name = "resting_3d"
+[geometry]
+l0 = 0.01
+tank_width = 0.2
+tank_height = 0.25
+tank_depth = 0.1
+[[geometry.columns]]
+x = 0.0
+y = 0.0
+width = 0.2
+height = 0.15
+[[geometry.obstacles]]
+x = 0.06
+y = 0.0
+width = 0.06
+height = 0.05
+z = 0.03
+depth = 0.04
+[model]
+re_large = 3.1
+wall = "free-slip"
+[solver]
+preconditioner = "jacobi"
+[time]
+dt = 1.0e-3
+end = {free}
+settle = {settle}
+output_interval = 0.01
+snapshot_interval = {free}
+[[probe]]
+name = "top"
+x = 0.09
+y = 0.05
+z = 0.05
+radius = 0.015
+on = "wall"
+[[probe]]
+name = "back"
+x = 0.0
+y = 0.05
+z = 0.05
+radius = 0.015
+on = "wall"
+[[probe]]
+name = "side"
+x = 0.16
+y = 0.05
+z = 0.0
+radius = 0.015
+on = "wall"
+[[probe]]
+name = "end"
+x = 0.09
+y = 0.025
+z = 0.03
+radius = 0.015
+on = "wall"
+[[gauge]]
+name = "over"
+x = 0.09
+z = 0.05
+[[gauge]]
+name = "beside"
+x = 0.16
+z = 0.05
+[[wall_load]]
+name = "far"
+x0 = 0.2
+y0 = 0.0
+x1 = 0.2
+y1 = 0.15
+[[solid_load]]
+name = "box"
+solid = "geometry.obstacles[0]"
+"#
+    );
+    Case::from_toml(&text).unwrap()
+}
+
+/// The mean of `column` over the samples after `from` s.
+pub(crate) fn tail_mean(p: &mps_host::measure::monitor::Samples, column: &str, from: f64) -> f64 {
+    let (t, v) = (p.column("t").unwrap(), p.column(column).unwrap());
+    let tail: Vec<f64> = (0..t.len())
+        .filter(|&k| t[k] > from)
+        .map(|k| v[k])
+        .collect();
+    tail.iter().sum::<f64>() / tail.len() as f64
+}
+
+#[test]
+fn still_water_in_3d_rests_hydrostatic_and_the_3d_sensors_read_it() {
+    let (settle, free) = (0.2, 0.1);
+    let case = resting_water_3d(settle, free);
+    assert_eq!(case.dimension(), 3);
+    let (out, dir) = crate::run_into_temp(&case, free, "3d-rest");
+    let at_release = out.front.iter().rfind(|r| r.t_star <= 0.0).unwrap();
+    eprintln!("3D resting water at the release: {at_release:?}");
+    assert!(at_release.u_rms < 0.01, "{at_release:?}");
+    let p = out.probes.unwrap();
+    let from = settle + free - 0.05;
+    let (rho_g, h) = (1000.0 * 9.81, 0.15);
+    let top = tail_mean(&p, "p_top", from);
+    let back = tail_mean(&p, "p_back", from);
+    let far = tail_mean(&p, "F_far", from);
+    let (over, beside) = (
+        tail_mean(&p, "h_over", from),
+        tail_mean(&p, "h_beside", from),
+    );
+    eprintln!("box top {top:.1} Pa, back wall {back:.1} Pa, far wall {far:.2} N/m, depths {over:.4} / {beside:.4} m");
+    // The first layer of wall particles lies l0/2 behind the face.
+    let top_exact = rho_g * (h - 0.045);
+    assert!(
+        (top / top_exact - 1.0).abs() < 0.05,
+        "box top {top} vs {top_exact}"
+    );
+    let back_exact = rho_g * (h - 0.05);
+    assert!(
+        (back / back_exact - 1.0).abs() < 0.05,
+        "back {back} vs {back_exact}"
+    );
+    // Faces across z: the side wall z = 0, and the box's end at z = 0.03.
+    let side = tail_mean(&p, "p_side", from);
+    let end = tail_mean(&p, "p_end", from);
+    eprintln!("side wall {side:.1} Pa, box end {end:.1} Pa");
+    assert!((side / back_exact - 1.0).abs() < 0.05, "side {side}");
+    let end_exact = rho_g * (h - 0.025);
+    assert!(
+        (end / end_exact - 1.0).abs() < 0.05,
+        "box end {end} vs {end_exact}"
+    );
+    // rho g h^2 / 2 per metre across the tank.
+    let far_exact = rho_g * h * h / 2.0;
+    assert!(
+        (far / far_exact - 1.0).abs() < 0.05,
+        "far wall {far} vs {far_exact}"
+    );
+    assert!((over - (h - 0.05)).abs() < 0.01, "over the box {over}");
+    // The box carries the water over its top; its sides cancel, its bottom is on the
+    // floor. Within 5 % (its first wall layer reads half a spacing deeper).
+    let f = ["Fx_box", "Fy_box", "Fz_box"].map(|c| tail_mean(&p, c, from));
+    let top_load = -rho_g * (h - 0.05) * 0.06 * 0.04;
+    eprintln!("box load {f:?} N against (0, {top_load:.2}, 0)");
+    assert!((f[1] / top_load - 1.0).abs() < 0.05, "box y {f:?}");
+    assert!(
+        f[0].abs() < 0.02 * top_load.abs() && f[2].abs() < 0.02 * top_load.abs(),
+        "{f:?}"
+    );
+    assert!((beside - h).abs() < 0.01, "beside the box {beside}");
+    // The snapshots carry z: nothing entered the box, the VTU points are 3D.
+    let last = |ext: &str| {
+        std::fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .filter(|q| q.extension().is_some_and(|e| e == ext))
+            .filter(|q| {
+                q.file_name()
+                    .unwrap()
+                    .to_string_lossy()
+                    .starts_with("particles_")
+            })
+            .max()
+            .unwrap()
+    };
+    let snap = read_snapshot(&last("csv")).unwrap();
+    let vtu = read_vtu(&last("vtu")).unwrap();
+    let _ = std::fs::remove_dir_all(&dir);
+    assert_eq!(snap.z.len(), snap.len());
+    assert_eq!(vtu.z, snap.z);
+    for i in 0..snap.len() {
+        let (x, y, z) = (snap.x[i], snap.y[i], snap.z[i]);
+        let inside = x > 0.065 && x < 0.115 && y < 0.045 && z > 0.035 && z < 0.065;
+        assert!(
+            !(snap.kind[i] == Kind::Fluid && inside),
+            "fluid particle {i} at ({x}, {y}, {z}) is inside the box"
+        );
+    }
+    assert_eq!(out.summary.retired, 0);
+}
+
+#[test]
+fn spheric_test_2_in_3d_starts_with_the_measured_water() {
+    let case = Case::load("kleefsman_2005").unwrap();
+    let counts = case.counts();
+    assert_eq!(
+        counts.fluid,
+        38 * 17 * 31,
+        "the column fills 38 x 17 x 31 nodes"
+    );
+    let ap = mps_host::reference::applies::Applicable::of(Some(&case));
+    assert!(ap.kleefsman.is_ok(), "{:?}", ap.kleefsman);
+    let out = run(&case, &RunOptions::quiet(case.time.dt)).unwrap();
+    assert!(out.error.is_none(), "{:?}", out.error);
+    let p = out.probes.unwrap();
+    let at0 = |g: &str| p.column(&format!("h_{g}")).unwrap()[0];
+    eprintln!(
+        "H1-H4 at t = 0: {} {} {} {}",
+        at0("H1"),
+        at0("H2"),
+        at0("H3"),
+        at0("H4")
+    );
+    for g in ["H1", "H2", "H3"] {
+        assert_eq!(at0(g), 0.0, "{g} starts dry");
+    }
+    assert!((at0("H4") - 0.55).abs() < 0.01, "H4 = {}", at0("H4"));
 }

@@ -1,11 +1,27 @@
 //! Validation of the dry dam break against Koshizuka & Oka (1996) and Martin & Moyce
-//! (1952), at L/20 (seconds) or the bundled L/30 where the claim is about the bundled case.
+//! (1952), at L/20 (seconds) or the bundled L/30 where the claim is about the bundled case,
+//! and in 3D: the solver's front against the 2D run and the bundled 3D case against both.
 //! The default-resolution figures are in docs/validation.md (`mps compare`).
 
-use mps_host::case::{Case, Source};
+use super::physics::arenas;
+use super::physics::with_solver;
+use super::physics::Sink;
+use mps_host::case::Case;
+use mps_host::case::Source;
 use mps_host::reference::front::compare_front;
-use mps_host::reference::{koshizuka_oka_mps, martin_moyce_table2};
-use mps_host::run::{run, RunOptions};
+use mps_host::reference::interpolate;
+use mps_host::reference::koshizuka_oka_mps;
+use mps_host::reference::martin_moyce_table2;
+use mps_host::run::run;
+use mps_host::run::FrontRow;
+use mps_host::run::RunOptions;
+use mps_nostd::geometry::TankLayers;
+use mps_nostd::particles::boxes;
+use mps_nostd::Capacity;
+use mps_nostd::Kind;
+use mps_nostd::Params;
+use mps_nostd::Preconditioner;
+use mps_nostd::Solver;
 
 #[test]
 fn reference_data_is_bundled_and_parsed() {
@@ -142,3 +158,177 @@ fn settled_start_releases_a_column_at_rest_with_hydrostatic_pressure() {
     );
     assert!(c.mm_points >= 10);
 }
+
+/// The furthest x (in `l0` bins from x = 0) reached through contiguous bins of water at
+/// least one particle layer deep: `layers` particles per bin per layer of depth (1 in
+/// 2D, the tank's depth in `l0` in 3D).
+fn water_front(x: &[f64], fluid: &[bool], l0: f64, layers: usize) -> f64 {
+    let bins = 200;
+    let mut count = vec![0usize; bins];
+    for (i, &xi) in x.iter().enumerate() {
+        if fluid[i] && xi >= 0.0 {
+            let b = (xi / l0) as usize;
+            if b < bins {
+                count[b] += 1;
+            }
+        }
+    }
+    let reached = count.iter().take_while(|&&c| c >= layers).count();
+    reached as f64 * l0
+}
+
+/// The dry dam break (column L = 0.15 m by 2L, tank 4L, free-slip walls, the bundled
+/// scheme at 3.1 l0, Jacobi CG) at l0 = L/15 in 2D and as a 3D box 3 l0 deep (31k
+/// particles): at T = t sqrt(2g/L) = 1, 1.5, 2 and 2.5 the 3D water front is within
+/// 0.15 L of Koshizuka & Oka's MPS curve, and up to T = 2 within one bin (l0 = 0.067 L)
+/// of the 2D one. Measured: 3D 1.467 / 2.000 / 2.600 / 3.200 L, 2D 1.533 / 2.067 /
+/// 2.667 / 3.400 L, K&O 1.550 / 2.053 / 2.629 / 3.321 L. At T = 2.5 the 3D front is
+/// 0.20 L behind the 2D one (0.13 L with the box 6 l0 deep): the side walls of a narrow
+/// box still hold it back.
+#[test]
+fn the_3d_dam_break_front_follows_the_2d_one() {
+    let (l0, width, height, tank, depth) = (0.01, 0.15f64, 0.30, [0.6, 0.45], 0.03);
+    let layers = TankLayers::filling(2, 3.1 * l0, l0);
+    let out = (layers.total() as f64 + 1.0) * l0;
+    let mut p2 = Params::water(l0, 5e-4, [-out, -out], [tank[0] + out, tank[1] + 0.1]);
+    p2.re_large_ratio = 3.1;
+    p2.source = mps_nostd::PpeSource::mixed(0.01);
+    p2.gradient_correction = true;
+    p2.adaptive_dt = true;
+    p2.wall = mps_nostd::WallCondition::FreeSlip;
+    p2.preconditioner = Preconditioner::Jacobi;
+    let p3 = Params {
+        depth: Some([-out, depth + out]),
+        ..p2
+    };
+    let scale = (2.0 * 9.81 / width).sqrt();
+    let marks = [1.0, 1.5, 2.0, 2.5];
+    let fronts_2d: Vec<f64> = {
+        let cap_n = {
+            let mut n = 0;
+            mps_nostd::geometry::dam_break(
+                width,
+                height,
+                tank[0],
+                tank[1],
+                l0,
+                layers,
+                &mut |_, _, _| {
+                    n += 1;
+                    Ok(())
+                },
+            )
+            .unwrap();
+            n
+        };
+        let cap = Capacity::for_particles(cap_n, &p2);
+        let (mut fa, mut ua) = arenas(&cap);
+        let mut s = Solver::<2>::new(p2, cap, &mut fa, &mut ua).unwrap();
+        mps_nostd::geometry::dam_break(
+            width,
+            height,
+            tank[0],
+            tank[1],
+            l0,
+            layers,
+            &mut |k, x, y| s.add(k, x, y),
+        )
+        .unwrap();
+        s.prepare().unwrap();
+        marks
+            .iter()
+            .map(|&t| {
+                while s.time() * scale < t {
+                    s.step().unwrap();
+                }
+                let fluid: Vec<bool> = (0..s.len()).map(|i| s.kind(i) == Kind::Fluid).collect();
+                water_front(s.x(), &fluid, l0, 1)
+            })
+            .collect()
+    };
+    let build = move |sink: &mut Sink| {
+        boxes::dam_break(
+            [width, height, depth],
+            [tank[0], tank[1], depth],
+            l0,
+            layers,
+            &mut |k, r| sink(k, r),
+        )
+    };
+    let nz = (depth / l0).round() as usize;
+    let fronts_3d: Vec<f64> = with_solver(p3, build, |s| {
+        marks
+            .iter()
+            .map(|&t| {
+                while s.time() * scale < t {
+                    s.step().unwrap();
+                }
+                let fluid: Vec<bool> = (0..s.len()).map(|i| s.kind(i) == Kind::Fluid).collect();
+                water_front(s.x(), &fluid, l0, nz)
+            })
+            .collect()
+    });
+    let ko = mps_host::reference::koshizuka_oka_mps();
+    let (t_ko, z_ko): (Vec<f64>, Vec<f64>) = ko.into_iter().unzip();
+    for k in 0..marks.len() {
+        let (z2, z3) = (fronts_2d[k] / width, fronts_3d[k] / width);
+        let z = mps_host::reference::interpolate(&t_ko, &z_ko, marks[k]).unwrap();
+        eprintln!(
+            "T = {}: water front 2D {z2:.3} L, 3D {z3:.3} L, K&O {z:.3} L",
+            marks[k]
+        );
+        if marks[k] <= 2.0 {
+            let bin = l0 / width + 1e-9;
+            assert!(
+                (z3 - z2).abs() <= bin,
+                "T = {}: 3D {z3} L, 2D {z2} L",
+                marks[k]
+            );
+        }
+        assert!(
+            (z3 - z).abs() <= 0.15,
+            "T = {}: 3D {z3} L, K&O {z} L",
+            marks[k]
+        );
+    }
+}
+
+/// The front of `front.csv` rows at `t_star`, interpolated.
+fn front_at(rows: &[FrontRow], t_star: f64) -> f64 {
+    let (t, z): (Vec<f64>, Vec<f64>) = rows.iter().map(|r| (r.t_star, r.z_over_l)).unzip();
+    interpolate(&t, &z, t_star).unwrap()
+}
+
+/// The bundled 3D dry dam break (l0 = L/15, 0.06 m = 6 l0 deep, 33k particles) against
+/// Koshizuka & Oka and the 2D run at the same spacing and scheme (free slip, 3.1 l0):
+/// the tolerances and measured figures of docs/validation.md.
+#[test]
+fn the_bundled_3d_dam_break_follows_koshizuka_oka_and_the_2d_run() {
+    let case = Case::load("dam_break_dry_3d").unwrap();
+    let ap = mps_host::reference::applies::Applicable::of(Some(&case));
+    assert!(ap.dry_column.is_ok() && ap.kleefsman.is_err(), "{ap:?}");
+    let end = case.time.end;
+    let out = run(&case, &RunOptions::quiet(end)).unwrap();
+    assert!(out.error.is_none(), "{:?}", out.error);
+    let c = compare_front(&out.front, 0.5, 2.8);
+    eprintln!("3D: {c:?}");
+    assert!(
+        c.max_abs_vs_ko <= 0.15,
+        "max |Z - Z_KO| = {}",
+        c.max_abs_vs_ko
+    );
+    let flat = ["model.re_large=3.1", "model.wall=free-slip"].map(String::from);
+    let mut plane = Case::load_with("dam_break_dry", &flat).unwrap();
+    plane.refine(case.geometry.l0).unwrap();
+    let out2 = run(&plane, &RunOptions::quiet(end)).unwrap();
+    let worst = (0..=46)
+        .map(|k| 0.5 + 0.05 * k as f64)
+        .map(|t| (front_at(&out.front, t) - front_at(&out2.front, t)).abs())
+        .fold(0.0, f64::max);
+    eprintln!("max |Z_3D - Z_2D| on T in [0.5, 2.8] = {worst:.3} L");
+    assert!(worst <= MAX_3D_VS_2D, "{worst}");
+    assert_eq!(out.summary.fluid_at_end.in_tank, out.summary.counts.fluid);
+}
+
+/// The largest gap between the bundled 3D front and the 2D one (L), measured 0.070.
+const MAX_3D_VS_2D: f64 = 0.08;

@@ -137,7 +137,7 @@ impl Default for ModelSpec {
 /// particle fired at a face (P = 0, so only the collision and the wall's own pressure
 /// stop it) goes through the whole wall at 0.5-0.7 l0 when it aims at a gap, stops
 /// between the first two wall rows at 0.75-0.8 l0, and stays in front of the face from
-/// every aim at 0.85 l0 (`tests/tests/integration/three_d.rs`).
+/// every aim at 0.85 l0 (`tests/tests/integration/physics.rs`).
 pub const WALL_COLLISION_3D: f64 = 0.85;
 
 /// `model.source`.
