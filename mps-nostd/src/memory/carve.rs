@@ -23,10 +23,10 @@ pub(crate) struct Fields<'a> {
 }
 
 /// Particle-length vectors: the PPE's right-hand side `b`, the CG vectors and the
-/// solution `xs` (dense over the unknowns during the solve), which the other phases
-/// borrow as scratch (`u*` and the correction in `b`, `r`; collided velocities in `z`,
-/// `d`; the positions in cell order of the list build in `b`, `r`, `z`), and the
-/// inverse diagonal of the Jacobi preconditioner.
+/// solution `xs` (dense over the unknowns during the solve), and the inverse diagonal of
+/// the Jacobi preconditioner. The other phases borrow them as scratch through the lease
+/// methods below, each named for the job it lends them to, so that which phase holds
+/// which vector is read in one place.
 pub(crate) struct Vectors<'a> {
     pub b: &'a mut [f64],
     pub r: &'a mut [f64],
@@ -35,6 +35,41 @@ pub(crate) struct Vectors<'a> {
     pub q: &'a mut [f64],
     pub inv_diag: &'a mut [f64],
     pub xs: &'a mut [f64],
+}
+
+impl Vectors<'_> {
+    /// A per-particle vector phase's three components (`b`, `r`, `z`): the viscous
+    /// `u*`, the pressure correction `u'`, the stabilisation's shift, and the list
+    /// build's positions in cell order; each consumed before the next phase.
+    pub fn components(&mut self) -> [&mut [f64]; 3] {
+        [&mut *self.b, &mut *self.r, &mut *self.z]
+    }
+
+    /// The collision's velocities (`z`, `d`, `b`), consumed within the phase.
+    pub fn collided(&mut self) -> [&mut [f64]; 3] {
+        [&mut *self.z, &mut *self.d, &mut *self.b]
+    }
+
+    /// `n^k` and `(Dn/Dt)^k` at the start of the step (`q`, `inv_diag`), held from
+    /// the start of the step to the assembly (the error-compensating source).
+    pub fn start_of_step(&mut self) -> [&mut [f64]; 2] {
+        [&mut *self.q, &mut *self.inv_diag]
+    }
+
+    /// The wall extrapolation's weighted sums (`z`, `d`).
+    pub fn extrapolation_sums(&mut self) -> [&mut [f64]; 2] {
+        [&mut *self.z, &mut *self.d]
+    }
+
+    /// The assembly's right-hand side `b`, the divergence's parts from the real
+    /// neighbours and from the mirror ghosts (`r`, `z`: the mixed source computes them
+    /// beside the pair loop), and the start of the step's `n^k` and `(Dn/Dt)^k` that
+    /// [`Self::start_of_step`] left (`q`, `inv_diag`: the error-compensating source).
+    pub fn assembly(&mut self) -> (&mut [f64], [&mut [f64]; 2], [&[f64]; 2]) {
+        let rhs = &mut *self.b;
+        let parts = [&mut *self.r, &mut *self.z];
+        (rhs, parts, [&*self.q, &*self.inv_diag])
+    }
 }
 
 /// The assembled PPE in unknown numbering and the work lists of the unknowns and of the

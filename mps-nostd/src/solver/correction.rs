@@ -24,27 +24,25 @@ impl<const D: usize> Solver<'_, D> {
             corrected_surface: prm.gc_surface,
         };
         let view = view!(self.f, n);
-        let v = &mut self.vec;
-        let out = [&mut v.b[..n], &mut v.r[..n], &mut v.z[..n]];
+        let out = self.vec.components().map(|c| &mut c[..n]);
         let (walls, lists) = (&self.walls, &self.lists);
         each_vector::<D>(exec, out, |i| {
             (view.kind[i] == FLUID).then(|| {
                 gradient::at(i, &gk, model, walls, &view, lists).map(|g| -dt / prm.density * g)
             })
         });
-        let corr = [&*self.vec.b, &*self.vec.r, &*self.vec.z];
+        let corr = self.vec.components().map(|c| &*c);
         let corr2 = add_scaled::<D>(&mut self.f, n, (1.0, dt), corr);
         self.moved += dt * libm::sqrt(corr2);
         if let Some(s) = prm.stabilization {
             let view = view!(self.f, n);
             let lists = &self.lists;
-            let v = &mut self.vec;
-            let out = [&mut v.b[..n], &mut v.r[..n], &mut v.z[..n]];
+            let out = self.vec.components().map(|c| &mut c[..n]);
             let d = s * prm.l0;
             each_vector::<D>(exec, out, |i| {
                 (view.kind[i] == FLUID).then(|| stabilization::displacement(i, d, &view, lists))
             });
-            let shift = [&*self.vec.b, &*self.vec.r, &*self.vec.z];
+            let shift = self.vec.components().map(|c| &*c);
             let moved2 = add_scaled::<D>(&mut self.f, n, (1.0 / dt, 1.0), shift);
             self.moved += libm::sqrt(moved2);
         }

@@ -18,8 +18,7 @@ impl<const D: usize> Solver<'_, D> {
         let f = &mut self.f;
         update_masks::<D>(&self.walls, [f.x, f.y, f.z], &f.kind[..n], f.flags);
         let view = view!(self.f, n);
-        let v = &mut self.vec;
-        let out = [&mut v.b[..n], &mut v.r[..n], &mut v.z[..n]];
+        let out = self.vec.components().map(|c| &mut c[..n]);
         let (small, walls, lists) = (&self.small, &self.walls, &self.lists);
         each_vector::<D>(exec, out, |i| {
             (view.kind[i] == FLUID).then(|| {
@@ -42,7 +41,7 @@ impl<const D: usize> Solver<'_, D> {
                 ]
             })
         });
-        let us = [&*self.vec.b, &*self.vec.r, &*self.vec.z];
+        let us = self.vec.components().map(|c| &*c);
         let step_move2 = take_velocity::<D>(&mut self.f, n, dt, us);
         self.moved += dt * libm::sqrt(step_move2);
     }
@@ -60,8 +59,7 @@ impl<const D: usize> Solver<'_, D> {
         let f = &mut self.f;
         update_masks::<D>(&self.walls, [f.x, f.y, f.z], &f.kind[..n], f.flags);
         let view = view!(self.f, n);
-        let v = &mut self.vec;
-        let out = [&mut v.z[..n], &mut v.d[..n], &mut v.b[..n]];
+        let out = self.vec.collided().map(|c| &mut c[..n]);
         let (walls, lists) = (&self.walls, &self.lists);
         each_vector::<D>(exec, out, |i| {
             (view.kind[i] == FLUID).then(|| {
@@ -75,7 +73,7 @@ impl<const D: usize> Solver<'_, D> {
                 )
             })
         });
-        let after = [&*self.vec.z, &*self.vec.d, &*self.vec.b];
+        let after = self.vec.collided().map(|c| &*c);
         let moved2 = change_velocity::<D>(&mut self.f, n, dt, after);
         self.moved += dt * libm::sqrt(moved2);
     }

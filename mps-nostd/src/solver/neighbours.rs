@@ -85,12 +85,13 @@ impl<const D: usize> Solver<'_, D> {
     }
 
     /// The counting sort into cells, and the positions in cell order
-    /// ([`lists::positions_by_cell`]) in the scratch vectors `b`, `r`, `z`.
+    /// ([`lists::positions_by_cell`]) in the scratch vectors of
+    /// [`crate::memory::Vectors::components`].
     fn sort_into_cells(&mut self) {
-        let (n, f, s, v) = (self.n, &self.f, &mut self.sort, &mut self.vec);
+        let (n, f, s) = (self.n, &self.f, &mut self.sort);
         lists::sort_into_cells(&s.cell_of[..n], s.cell_start, &mut s.sorted[..n]);
         let listed = s.cell_start[s.cell_start.len() - 1] as usize;
-        let by_cell = [&mut v.b[..listed], &mut v.r[..listed], &mut v.z[..listed]];
+        let by_cell = self.vec.components().map(|c| &mut c[..listed]);
         lists::positions_by_cell(&points!(f, n), &s.sorted[..listed], by_cell);
     }
 
@@ -128,10 +129,10 @@ impl<const D: usize> Solver<'_, D> {
 
     /// Builds the rows of `pass` from the sort of [`Solver::sort_into_cells`].
     fn build_rows(&mut self, exec: &dyn Executor, pass: Pass) -> Result<(), Error> {
-        let (n, f, s, v) = (self.n, &self.f, &self.sort, &self.vec);
+        let (n, f, s) = (self.n, &self.f, &self.sort);
         let (kind, flags, mark) = (&*f.kind, &*f.flags, &self.ppe.label[..n]);
         let listed = s.cell_start[s.cell_start.len() - 1] as usize;
-        let by_cell = [&v.b[..listed], &v.r[..listed], &v.z[..listed]];
+        let by_cell = self.vec.components().map(|c| &c[..listed]);
         let keeps = |i: usize| match pass {
             Pass::Every => false,
             Pass::AllButStill => still(kind, flags, i) && mark[i] == 0,

@@ -58,7 +58,7 @@ impl<const D: usize> Solver<'_, D> {
             kind: &f.kind[..n],
             flags: &f.flags[..n],
         };
-        let (num, den) = (&mut *self.vec.z, &mut *self.vec.d);
+        let [num, den] = self.vec.extrapolation_sums();
         walls::extrapolate(
             self.large.re,
             ctx.rho_dt,
@@ -94,7 +94,7 @@ impl<const D: usize> Solver<'_, D> {
         update_masks::<D>(&self.walls, [f.x, f.y, f.z], &f.kind[..n], f.flags);
         let view = view!(self.f, n);
         let (re, walls, lists) = (self.large.re, &self.walls, &self.lists);
-        let (q, rate) = (&mut self.vec.q[..n], &mut self.vec.inv_diag[..n]);
+        let [q, rate] = self.vec.start_of_step().map(|c| &mut c[..n]);
         each_particle2(exec, q, rate, |i, q, rate| {
             *q = number_density::with_ghosts(i, re, walls, &view, lists);
             *rate = number_density::rate_of_particle(i, re, walls, &view, lists);
@@ -160,12 +160,13 @@ impl<const D: usize> Solver<'_, D> {
             nd: f.nd,
             interior_only: prm.density_interior.then_some(self.small.re),
         };
+        let (rhs, [real, ghosts], [n_start, rate_start]) = self.vec.assembly();
         let mut sys = Assembled {
             diag: &mut *ppe.diag,
             start: &mut *ppe.start,
             col: &mut *ppe.col,
             val: &mut *ppe.val,
-            b: &mut *self.vec.b,
+            b: rhs,
         };
         let pts = points!(f, n);
         let neumann = (!walls).then_some(Neumann {
@@ -188,7 +189,7 @@ impl<const D: usize> Solver<'_, D> {
         if let PpeSource::Mixed { .. } = prm.source {
             // The pair loop runs on one thread; the velocity part, apart from `b`,
             // beside it on the others.
-            let (real, ghosts) = (&mut self.vec.r[..m], &mut self.vec.z[..m]);
+            let (real, ghosts) = (&mut real[..m], &mut ghosts[..m]);
             let div = source::Divergence {
                 rho_dt: ctx.rho_dt,
                 large,
@@ -205,8 +206,8 @@ impl<const D: usize> Solver<'_, D> {
             assemble();
             assembled?;
             let start = prm.source.needs_start_of_step().then_some(StartOfStep {
-                n: &*self.vec.q,
-                rate: &*self.vec.inv_diag,
+                n: n_start,
+                rate: rate_start,
             });
             let b = &mut *sys.b;
             let terms = (b, exec);
