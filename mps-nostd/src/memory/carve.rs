@@ -39,15 +39,11 @@ pub(crate) struct Vectors<'a> {
 
 impl Vectors<'_> {
     /// A per-particle vector phase's three components (`b`, `r`, `z`): the viscous
-    /// `u*`, the pressure correction `u'`, the stabilisation's shift, and the list
-    /// build's positions in cell order; each consumed before the next phase.
+    /// `u*`, the collided velocities, the pressure correction `u'`, the stabilisation's
+    /// shift, and the list build's positions in cell order; each consumed before the
+    /// next phase.
     pub fn components(&mut self) -> [&mut [f64]; 3] {
         [&mut *self.b, &mut *self.r, &mut *self.z]
-    }
-
-    /// The collision's velocities (`z`, `d`, `b`), consumed within the phase.
-    pub fn collided(&mut self) -> [&mut [f64]; 3] {
-        [&mut *self.z, &mut *self.d, &mut *self.b]
     }
 
     /// `n^k` and `(Dn/Dt)^k` at the start of the step (`q`, `inv_diag`), held from

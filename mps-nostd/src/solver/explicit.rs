@@ -47,8 +47,9 @@ impl<const D: usize> Solver<'_, D> {
     }
 
     /// The collision model on `u*`, `r*`: every fluid particle's velocity after its
-    /// collisions is computed from the velocities before any of them (gathered in `z`,
-    /// `d`, `b`), so the result does not depend on the particle order; positions move
+    /// collisions is computed from the velocities before any of them (gathered in the
+    /// [`crate::memory::Vectors::components`] lease), so the result does not depend on
+    /// the particle order; positions move
     /// by `dt` times the velocity change.
     pub(super) fn collide(&mut self, c: Collision, dt: f64, exec: &dyn Executor) {
         let n = self.n;
@@ -59,7 +60,7 @@ impl<const D: usize> Solver<'_, D> {
         let f = &mut self.f;
         update_masks::<D>(&self.walls, [f.x, f.y, f.z], &f.kind[..n], f.flags);
         let view = view!(self.f, n);
-        let out = self.vec.collided().map(|c| &mut c[..n]);
+        let out = self.vec.components().map(|c| &mut c[..n]);
         let (walls, lists) = (&self.walls, &self.lists);
         each_vector::<D>(exec, out, |i| {
             (view.kind[i] == FLUID).then(|| {
@@ -73,7 +74,7 @@ impl<const D: usize> Solver<'_, D> {
                 )
             })
         });
-        let after = self.vec.collided().map(|c| &*c);
+        let after = self.vec.components().map(|c| &*c);
         let moved2 = change_velocity::<D>(&mut self.f, n, dt, after);
         self.moved += dt * libm::sqrt(moved2);
     }
