@@ -2,9 +2,10 @@
 //!
 //! Runs `mps_golden_case::run` and `mps_golden_case::three_d::run` (the same code as the
 //! host test `tests/tests/integration/golden.rs`) inside static arenas on an emulated
-//! Cortex-M4 (qemu `-machine mps2-an386`), prints each digest, the static memory and a
-//! `N passed, N failed` line, and exits through semihosting with code 0 when both
-//! digests equal their golden values, non-zero otherwise (also on an error or a panic).
+//! Cortex-M4 (qemu `-machine mps2-an386`), prints each digest, its instructions per step
+//! (the SysTick under qemu `-icount shift=0`), the static memory and a `N passed, N
+//! failed` line, and exits through semihosting with code 0 when both digests equal their
+//! golden values, non-zero otherwise (also on an error or a panic).
 //!
 //! The Cortex-M4's FPU is single precision only, so every `f64` operation here is a
 //! software routine of compiler-builtins: this checks that the core's results do not
@@ -14,6 +15,8 @@
 
 use core::fmt::{self, Write as _};
 
+use cortex_m::peripheral::syst::SystClkSource;
+use cortex_m::peripheral::SYST;
 use cortex_m_rt::entry;
 use heapless::String;
 use mps_golden_case as golden;
@@ -72,11 +75,66 @@ fn span(start: *const u32, end: *const u32) -> usize {
     end as usize - start as usize
 }
 
-/// Prints a case's digest against its golden value; whether they match.
-fn check(name: &str, result: Result<u64, mps_nostd::Error>, golden: u64) -> bool {
+/// Instructions per SysTick tick under qemu `-icount shift=0` (one instruction per
+/// nanosecond of virtual time; the AN386's SysTick runs on its 25 MHz processor clock).
+const INSTRUCTIONS_PER_TICK: u64 = 40;
+
+/// The SysTick as a count of instructions that does not go back: the 24-bit down
+/// counter is read at least once a wrap (2^24 ticks, 671 million instructions; a step
+/// of either golden case is far less) and its decrements summed.
+struct Clock {
+    syst: SYST,
+    last: u32,
+    ticks: u64,
+}
+
+impl Clock {
+    /// Starts the SysTick from its top on the processor clock.
+    fn start(mut syst: SYST) -> Self {
+        syst.set_clock_source(SystClkSource::Core);
+        syst.set_reload(0x00FF_FFFF);
+        syst.clear_current();
+        syst.enable_counter();
+        Clock {
+            syst,
+            last: SYST::get_current(),
+            ticks: 0,
+        }
+    }
+
+    /// Instructions since [`Clock::start`].
+    fn instructions(&mut self) -> u64 {
+        let now = SYST::get_current();
+        self.ticks += u64::from(self.last.wrapping_sub(now) & 0x00FF_FFFF);
+        self.last = now;
+        self.ticks * INSTRUCTIONS_PER_TICK
+    }
+
+    /// Stops the counter and hands the peripheral back.
+    fn stop(mut self) -> SYST {
+        self.syst.disable_counter();
+        self.syst
+    }
+}
+
+/// Prints a case's digest against its golden value and its instructions per step and
+/// per particle-step; whether the digest matches.
+fn check(
+    name: &str,
+    result: Result<(u64, u64), mps_nostd::Error>,
+    golden: u64,
+    (particles, steps): (usize, u64),
+) -> bool {
     match result {
-        Ok(digest) => {
+        Ok((digest, instructions)) => {
             say!("{}: digest {:016x}, golden {:016x}", name, digest, golden);
+            let per_step = instructions / steps.max(1);
+            say!(
+                "{}: {} instructions per step, {} per particle-step (f64, qemu -icount)",
+                name,
+                per_step,
+                per_step / (particles as u64).max(1)
+            );
             digest == golden
         }
         Err(e) => {
@@ -112,10 +170,20 @@ fn main() -> ! {
         span(&raw const __sdata, &raw const __edata)
     );
 
-    let run_2d = golden::run(F64S.take(), U32S.take());
-    let ok_2d = check("2D", run_2d, golden::GOLDEN_DIGEST);
-    let run_3d = golden::three_d::run(F64S_3D.take(), U32S_3D.take());
-    let ok_3d = check("3D", run_3d, golden::three_d::GOLDEN_DIGEST);
+    // `take` is `None` only on a second call, and this is the only one.
+    let Some(core) = cortex_m::Peripherals::take() else {
+        say!("the core peripherals were taken before main");
+        semihosting::process::exit(1)
+    };
+    let mut clock = Clock::start(core.SYST);
+    let mut count = || clock.instructions();
+    let run_2d = golden::run_timed(F64S.take(), U32S.take(), &mut count);
+    let sizes = (golden::particles(), golden::STEPS);
+    let ok_2d = check("2D", run_2d, golden::GOLDEN_DIGEST, sizes);
+    let run_3d = golden::three_d::run_timed(F64S_3D.take(), U32S_3D.take(), &mut count);
+    let sizes = (golden::three_d::particles(), golden::three_d::STEPS);
+    let ok_3d = check("3D", run_3d, golden::three_d::GOLDEN_DIGEST, sizes);
+    let _ = clock.stop();
     let passed = usize::from(ok_2d) + usize::from(ok_3d);
     say!("{} passed, {} failed", passed, 2 - passed);
     semihosting::process::exit(if passed == 2 { 0 } else { 1 })

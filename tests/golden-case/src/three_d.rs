@@ -89,11 +89,25 @@ pub fn capacity() -> Capacity {
 /// Runs the case inside the arenas (at least the words of [`capacity`]) and returns the
 /// digest of the state after [`STEPS`] steps.
 pub fn run(f64s: &mut [f64], u32s: &mut [u32]) -> Result<u64, Error> {
+    run_timed(f64s, u32s, &mut || 0).map(|(digest, _)| digest)
+}
+
+/// [`run`] with `clock()` (any count that does not go back, such as cycles) read before
+/// and after every step: returns the digest and the count the steps took, set-up left
+/// out (the firmware's instructions per step under qemu `-icount`).
+pub fn run_timed(
+    f64s: &mut [f64],
+    u32s: &mut [u32],
+    clock: &mut dyn FnMut() -> u64,
+) -> Result<(u64, u64), Error> {
     let mut solver = Solver::<3>::new(params(), capacity(), f64s, u32s)?;
     build(&mut |kind, r| solver.add_at(kind, r, [0.0; 3]))?;
     solver.prepare()?;
+    let mut spent = 0;
     for _ in 0..STEPS {
+        let before = clock();
         solver.step()?;
+        spent += clock() - before;
     }
-    Ok(solver.digest())
+    Ok((solver.digest(), spent))
 }
