@@ -1,5 +1,6 @@
 //! FNV-1a digest of the state, for bit-for-bit comparison of runs.
 
+use crate::real::Real;
 /// 64-bit FNV-1a, fed eight bytes at a time in little-endian order.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Fnv1a(pub u64);
@@ -20,9 +21,9 @@ impl Fnv1a {
         }
     }
 
-    /// Feeds the bits of an `f64` (so `-0.0` and `0.0` differ, as they should here).
+    /// Feeds the bits of a `Real` (so `-0.0` and `0.0` differ, as they should here).
     #[inline]
-    pub fn float(&mut self, x: f64) {
-        self.word(x.to_bits());
+    pub fn float(&mut self, x: Real) {
+        self.word(crate::real::to_word(x));
     }
 }

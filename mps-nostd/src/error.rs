@@ -1,6 +1,7 @@
 //! Error values of the core. Nothing in the core panics on bad input or on a run that
 //! goes wrong: every failure is one of these, naming what failed and its limit.
 
+use crate::real::Real;
 use core::fmt;
 
 /// A fixed capacity that a case needs more of than the buffers hold.
@@ -12,7 +13,7 @@ pub enum Resource {
     NeighboursPerParticle,
     /// Cells of the uniform neighbour grid.
     Cells,
-    /// Words of the `f64` arena handed to [`crate::Solver::new`].
+    /// Words of the `Real` arena handed to [`crate::Solver::new`].
     F64Words,
     /// Words of the `u32` arena handed to [`crate::Solver::new`].
     U32Words,
@@ -27,7 +28,7 @@ impl Resource {
             Resource::Particles => "particles",
             Resource::NeighboursPerParticle => "neighbours per particle",
             Resource::Cells => "grid cells",
-            Resource::F64Words => "f64 arena words",
+            Resource::F64Words => "Real arena words",
             Resource::U32Words => "u32 arena words",
             Resource::CoarseSlots => "coarse slots per particle of the deflation",
         }
@@ -61,7 +62,7 @@ impl Quantity {
 
 /// A number in a message: plain between 1e-4 and 1e6 (and 0), else in exponent form, so
 /// that `1e-300` does not print as three hundred digits.
-struct Num(f64);
+struct Num(Real);
 
 impl fmt::Display for Num {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -240,6 +241,9 @@ named! {
         Checksum => "checksum mismatch (corrupted file)",
         /// Words follow the checksum.
         TrailingWords => "words after the checksum",
+        /// A value word that no [`crate::Real`] of this build writes (a stream of the
+        /// other precision).
+        Precision => "a value of another floating-point precision than this build's",
     }
 }
 
@@ -260,11 +264,11 @@ pub enum Error {
         /// The parameter.
         name: Param,
         /// The offending value.
-        value: f64,
+        value: Real,
         /// Smallest allowed value.
-        min: f64,
+        min: Real,
         /// Largest allowed value.
-        max: f64,
+        max: Real,
     },
     /// The Courant number `dt |u|max / l0` exceeded its limit at the start of a step.
     Courant {
@@ -276,9 +280,9 @@ pub enum Error {
         /// the Courant number.
         moving_wall: bool,
         /// Its Courant number.
-        courant: f64,
+        courant: Real,
         /// The limit.
-        limit: f64,
+        limit: Real,
     },
     /// A non-finite value appeared.
     NonFinite {
@@ -298,9 +302,9 @@ pub enum Error {
         /// Iterations done.
         iterations: usize,
         /// Relative residual reached.
-        residual: f64,
+        residual: Real,
         /// Tolerance asked for.
-        tolerance: f64,
+        tolerance: Real,
     },
     /// A particle was added outside the neighbour-grid domain.
     OutsideDomain {

@@ -83,6 +83,7 @@ pub mod error;
 pub mod parallel;
 pub mod params;
 pub mod particles;
+pub mod real;
 pub mod solver;
 
 pub use boundary::mirror::{Across, Plane};
@@ -99,4 +100,5 @@ pub use particles::solids::{Solid, Solids};
 pub use particles::{geometry, Kind};
 pub use pressure::source::{DensityWeight, PpeSource, DEFAULT_GAMMA};
 pub use pressure::walls::WallPressure;
+pub use real::Real;
 pub use solver::{Phase, Solver, StepStats};

@@ -12,6 +12,7 @@
 //! The core owns no threads and allocates nothing: the host brings the executor (a
 //! thread pool); [`Sequential`] runs every block in order on the calling thread.
 
+use crate::real::Real;
 /// Particles per block of a parallel phase (fixed: the partition must not depend on
 /// the number of threads).
 pub const BLOCK: usize = 256;
@@ -125,8 +126,8 @@ pub fn each_block3<A: Send>(
 /// the pressure correction) in any dimension.
 pub fn each_vector<const D: usize>(
     exec: &dyn Executor,
-    [a, b, c]: [&mut [f64]; 3],
-    f: impl Fn(usize) -> Option<[f64; 3]> + Sync,
+    [a, b, c]: [&mut [Real]; 3],
+    f: impl Fn(usize) -> Option<[Real; 3]> + Sync,
 ) {
     if D == 3 {
         each_block3(exec, 0, [a, b, c], &|first, a, b, c| {

@@ -12,27 +12,28 @@ use crate::neighbours::Grid;
 use crate::particles::geometry::TankLayers;
 use crate::pressure::source::{DensityWeight, PpeSource};
 use crate::pressure::walls::WallPressure;
+use crate::real::Real;
 
 /// Every parameter of a run. Lengths in metres, times in seconds, SI throughout.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Params {
     /// Initial particle spacing `l0`.
-    pub l0: f64,
+    pub l0: Real,
     /// Kernel radius for the gradient, viscosity and free-surface detection, in `l0`.
-    pub re_small_ratio: f64,
+    pub re_small_ratio: Real,
     /// Kernel radius for the pressure Poisson equation, in `l0`.
-    pub re_large_ratio: f64,
+    pub re_large_ratio: Real,
     /// Extra reach of the neighbour list beyond the larger radius, in `l0` (a Verlet
     /// skin: the list is rebuilt only when particles may have moved half of it).
-    pub skin_ratio: f64,
+    pub skin_ratio: Real,
     /// Density `rho` (kg/m^3).
-    pub density: f64,
+    pub density: Real,
     /// Kinematic viscosity `nu` (m^2/s).
-    pub viscosity: f64,
+    pub viscosity: Real,
     /// Gravity (m/s^2), x and y.
-    pub gravity: [f64; 2],
+    pub gravity: [Real; 2],
     /// Free-surface threshold `beta` of eq. (17).
-    pub beta: f64,
+    pub beta: Real,
     /// Auxiliary neighbour-count test of the free surface, or `None` for eq. (17)
     /// alone (the paper). With `Some(ratio)`, a particle that eq. (17) flags stays an
     /// interior particle when it has at least `ratio * N0` neighbours within `re_small`
@@ -40,19 +41,19 @@ pub struct Params {
     /// [`crate::pressure::surface::keep_crowded_interior`]). Meant for
     /// [`PpeSource::Mixed`]: with the eq. (12) source the particles it keeps get the full
     /// negative source of an expanded flow.
-    pub surface_count_ratio: Option<f64>,
+    pub surface_count_ratio: Option<Real>,
     /// Spray test of the free surface, or `None` (the paper): a fluid particle with fewer
     /// than this many fluid neighbours within `re_small` is on the surface whatever its
     /// `n*`, after the count test ([`crate::pressure::surface::flag_spray`]).
     pub spray_count: Option<u32>,
     /// The scan test of the free surface, or `None`: its radius `h` in `l0`
     /// ([`crate::pressure::surface::keep_covered_interior`]).
-    pub surface_scan: Option<f64>,
+    pub surface_scan: Option<Real>,
     /// The gradient correction on free-surface particles too.
     pub gc_surface: bool,
     /// Dynamic stabilisation: the distance (in `l0`) below which pairs are pushed apart
     /// after the correction ([`crate::models::stabilization`]), or `None`.
-    pub stabilization: Option<f64>,
+    pub stabilization: Option<Real>,
     /// The density part of the source only away from the free surface.
     pub density_interior: bool,
     /// Fluid-solid pairs of the divergence along the wall normal.
@@ -64,15 +65,15 @@ pub struct Params {
     /// eq. (9) ([`crate::pressure::laplacian`]).
     pub higher_order_laplacian: bool,
     /// Time step.
-    pub dt: f64,
+    pub dt: Real,
     /// Largest Courant number `dt |u|max / l0` allowed at the start of a step.
-    pub courant_max: f64,
+    pub courant_max: Real,
     /// When set, a step whose Courant number would exceed `courant_max` runs with the
     /// time step that meets it exactly (`dt` is then the largest step); when clear, such
     /// a step is an [`Error::Courant`].
     pub adaptive_dt: bool,
     /// Relative residual `|b - Ax| / |b|` at which CG stops.
-    pub cg_tolerance: f64,
+    pub cg_tolerance: Real,
     /// CG iteration cap; reaching it is an error.
     pub cg_max_iterations: usize,
     /// Preconditioner of CG.
@@ -98,17 +99,17 @@ pub struct Params {
     pub wall: WallCondition,
     /// The Smagorinsky constant `C_s` of the sub-particle-scale eddy viscosity
     /// ([`crate::models::turbulence`]), or `None` for laminar viscosity only.
-    pub smagorinsky: Option<f64>,
+    pub smagorinsky: Option<Real>,
     /// Collision model, or `None` for none.
     pub collision: Option<Collision>,
     /// Lower-left corner of the neighbour-grid domain; particles leaving it are retired.
-    pub domain_min: [f64; 2],
+    pub domain_min: [Real; 2],
     /// Upper-right corner of the neighbour-grid domain.
-    pub domain_max: [f64; 2],
+    pub domain_max: [Real; 2],
     /// The domain's extent along z, `[min, max]`, in 3D; `None` in 2D. It fixes the
     /// dimension of the run ([`Params::dimension`]): a [`crate::Solver`] of the other
     /// dimension refuses the parameters.
-    pub depth: Option<[f64; 2]>,
+    pub depth: Option<[Real; 2]>,
     /// Prescribed wall motions (the moving gate of section 4.1); wall and dummy particles
     /// join one with [`crate::Solver::add_in_motion`], mirror walls name one.
     pub motions: [Option<Motion>; MAX_MOTIONS],
@@ -121,24 +122,24 @@ pub struct Params {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Damping {
     /// Damping applies to steps that start before this time (s).
-    pub until: f64,
+    pub until: Real,
     /// Time constant of the exponential decay of the velocity (s).
-    pub time_constant: f64,
+    pub time_constant: Real,
 }
 
 /// Largest diffusion number `nu dt / l0^2` of the explicit viscous step.
-pub const VISCOUS_LIMIT: f64 = 0.125;
+pub const VISCOUS_LIMIT: Real = 0.125;
 
 impl Params {
     /// The weight of the source's density term at step `dt`
     /// ([`PpeSource::density_weight`]).
-    pub fn density_weight(&self, dt: f64) -> f64 {
+    pub fn density_weight(&self, dt: Real) -> Real {
         self.source.density_weight(dt)
     }
 
     /// The paper's settings for water with spacing `l0`, time step `dt` and grid domain
     /// `[min, max]`: radii 2.1 l0 and 4.0 l0, beta 0.97, rho 1000, nu 1e-6, g = 9.81.
-    pub fn water(l0: f64, dt: f64, domain_min: [f64; 2], domain_max: [f64; 2]) -> Self {
+    pub fn water(l0: Real, dt: Real, domain_min: [Real; 2], domain_max: [Real; 2]) -> Self {
         Params {
             l0,
             re_small_ratio: 2.1,
@@ -160,7 +161,7 @@ impl Params {
             dt,
             courant_max: 0.2,
             adaptive_dt: false,
-            cg_tolerance: 1.0e-9,
+            cg_tolerance: crate::real::DEFAULT_CG_TOLERANCE,
             cg_max_iterations: 2000,
             preconditioner: Preconditioner::Deflation,
             source: PpeSource::NUMBER_DENSITY,
@@ -216,7 +217,7 @@ impl Params {
     /// assert!(s.time() > 0.0 && s.digest() != 0);
     /// # Ok::<(), mps_nostd::Error>(())
     /// ```
-    pub fn bundled(l0: f64, dt: f64, domain_min: [f64; 2], domain_max: [f64; 2]) -> Self {
+    pub fn bundled(l0: Real, dt: Real, domain_min: [Real; 2], domain_max: [Real; 2]) -> Self {
         let mut p = Params::water(l0, dt, domain_min, domain_max);
         p.source = PpeSource::mixed(0.01);
         p.gradient_correction = true;
@@ -230,26 +231,26 @@ impl Params {
     /// at the sides and the floor, `4 l0` above the rim (a particle leaving it is
     /// retired).
     pub fn tank_domain(
-        l0: f64,
-        [width, height]: [f64; 2],
+        l0: Real,
+        [width, height]: [Real; 2],
         layers: TankLayers,
-    ) -> ([f64; 2], [f64; 2]) {
-        let depth = (layers.total() as f64 + 1.0) * l0;
+    ) -> ([Real; 2], [Real; 2]) {
+        let depth = (layers.total() as Real + 1.0) * l0;
         ([-depth, -depth], [width + depth, height + 4.0 * l0])
     }
 
     /// Small kernel radius `re` (m).
-    pub fn re_small(&self) -> f64 {
+    pub fn re_small(&self) -> Real {
         self.re_small_ratio * self.l0
     }
 
     /// Large kernel radius (m).
-    pub fn re_large(&self) -> f64 {
+    pub fn re_large(&self) -> Real {
         self.re_large_ratio * self.l0
     }
 
     /// Reach of the neighbour list (m): the larger radius plus the skin.
-    pub fn list_radius(&self) -> f64 {
+    pub fn list_radius(&self) -> Real {
         let re = if self.re_large_ratio > self.re_small_ratio {
             self.re_large_ratio
         } else {
@@ -260,7 +261,7 @@ impl Params {
 
     /// Reach of the near part of the neighbour list (m): the smaller radius plus the
     /// skin (see [`crate::neighbours::NeighbourLists::within`]).
-    pub fn near_radius(&self) -> f64 {
+    pub fn near_radius(&self) -> Real {
         let re = if self.re_large_ratio < self.re_small_ratio {
             self.re_large_ratio
         } else {
@@ -290,13 +291,13 @@ impl Params {
     /// `rho / dt` at step `dt`: the factor of the projection's divergence source and of
     /// its wall condition (eqs. 12-15), written once so that every phase takes the same
     /// bits.
-    pub fn rho_over_dt(&self, dt: f64) -> f64 {
+    pub fn rho_over_dt(&self, dt: Real) -> Real {
         self.density / dt
     }
 
     /// `rho g` (Pa/m per component): the hydrostatic gradient of the wall condition and
     /// of the mirror walls' ghosts, written once.
-    pub fn rho_g(&self) -> [f64; 2] {
+    pub fn rho_g(&self) -> [Real; 2] {
         [
             self.density * self.gravity[0],
             self.density * self.gravity[1],
@@ -334,12 +335,12 @@ impl Params {
             range(Param::SurfaceCountRatio, r, 0.0, 1.0)?;
         }
         if let Some(c) = self.spray_count {
-            range(Param::SprayCount, c as f64, 1.0, 64.0)?;
+            range(Param::SprayCount, c as Real, 1.0, 64.0)?;
         }
         range(Param::Dt, self.dt, 1e-12, 1e3)?;
         range(Param::CourantMax, self.courant_max, 1e-6, 1.0)?;
         range(Param::CgTolerance, self.cg_tolerance, 1e-15, 0.1)?;
-        let iterations = self.cg_max_iterations as f64;
+        let iterations = self.cg_max_iterations as Real;
         range(Param::CgMaxIterations, iterations, 1.0, 1e9)?;
         match self.source {
             PpeSource::NumberDensity { relaxation } => {
@@ -415,7 +416,7 @@ impl Params {
             let n2 = c.normal_z * c.normal_z;
             range(Param::PlaneAcrossNormal, n2, 1.0 - 1e-9, 1.0 + 1e-9)?;
             // A plane across the depth stands still.
-            let k = p.motion.map_or(0.0, |k| k as f64 + 1.0);
+            let k = p.motion.map_or(0.0, |k| k as Real + 1.0);
             return range(Param::PlaneMotion, k, 0.0, 0.0);
         }
         for c in [p.a[0], p.a[1], p.b[0], p.b[1]] {
@@ -427,27 +428,27 @@ impl Params {
         let dy = p.b[1] - p.a[1];
         range(
             Param::PlaneLength,
-            libm::sqrt(dx * dx + dy * dy),
+            crate::real::sqrt(dx * dx + dy * dy),
             1e-12,
             FAR,
         )?;
         // The normal must be perpendicular to the segment.
-        let along = (dx * p.normal[0] + dy * p.normal[1]) / libm::sqrt(dx * dx + dy * dy);
+        let along = (dx * p.normal[0] + dy * p.normal[1]) / crate::real::sqrt(dx * dx + dy * dy);
         range(Param::PlaneNormalDirection, along, -1e-9, 1e-9)?;
         if let Some(k) = p.motion {
             let defined = k < MAX_MOTIONS && self.motions[k].is_some();
-            let max = if defined { MAX_MOTIONS as f64 } else { -1.0 };
-            range(Param::PlaneMotion, k as f64, 0.0, max)?;
+            let max = if defined { MAX_MOTIONS as Real } else { -1.0 };
+            range(Param::PlaneMotion, k as Real, 0.0, max)?;
         }
         Ok(())
     }
 }
 
 /// The bound on coordinates: the grid needs a finite domain.
-const FAR: f64 = 1e9;
+const FAR: Real = 1e9;
 
 /// `Ok` when `min <= value <= max`; written so that NaN fails too.
-fn range(name: Param, value: f64, min: f64, max: f64) -> Result<(), Error> {
+fn range(name: Param, value: Real, min: Real, max: Real) -> Result<(), Error> {
     if value >= min && value <= max {
         Ok(())
     } else {

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The golden cases (tests/golden-case, 2D and 3D) on two more architectures, in release
-# and debug: aarch64 Linux (a static musl build linked by rust-lld, run under
+# The golden cases (tests/golden-case, 2D and 3D), in f64 and in f32 (`--features
+# f32`), release and debug: f32 on this machine (also `-C target-cpu=native`), and
+# both precisions on two more architectures: aarch64 Linux (a static musl build linked by rust-lld, run under
 # qemu-user) and wasm32-wasip1 (run under node's WASI). Each run prints its digests
 # beside the recorded ones and fails on a difference. Exit status 0 when all pass.
 #
@@ -30,19 +31,34 @@ have() {
 }
 
 status=0
+# `run_on TARGET RUNNER`: both precisions of the core, release and debug.
 run_on() {
     local target=$1 runner=$2
     rustup target list --installed | grep -qx "$target" || rustup target add "$target"
-    for profile in release dev; do
-        cargo build --quiet -p mps-golden-case --example digests --target "$target" --profile "$profile"
-        local dir=$profile
-        [ "$profile" = dev ] && dir=debug
-        local bin="target/$target/$dir/examples/digests"
-        [ "$target" = wasm32-wasip1 ] && bin="$bin.wasm"
-        echo "-- $target, $profile"
-        $runner "$bin" || status=1
+    for features in "" "--features f32"; do
+        for profile in release dev; do
+            cargo build --quiet -p mps-golden-case --example digests --target "$target" \
+                --profile "$profile" $features
+            local dir=$profile
+            [ "$profile" = dev ] && dir=debug
+            local bin="target/$target/$dir/examples/digests"
+            [ "$target" = wasm32-wasip1 ] && bin="$bin.wasm"
+            echo "-- $target, $profile ${features:-(f64)}"
+            $runner "$bin" || status=1
+        done
     done
 }
+
+# The host's own target in f32 (the f64 golden cases are in `cargo test --workspace`),
+# release, debug and `-C target-cpu=native`, in a target folder of their own so the
+# native flags rebuild nothing else.
+for flags in "" "-C target-cpu=native"; do
+    for profile in release dev; do
+        echo "-- host, $profile f32 ${flags}"
+        RUSTFLAGS="$flags" CARGO_TARGET_DIR=target/cross-host cargo run --quiet \
+            -p mps-golden-case --example digests --profile "$profile" --features f32 || status=1
+    done
+done
 
 if have qemu-aarch64 qemu-user aarch64; then
     run_on aarch64-unknown-linux-musl qemu-aarch64

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds the firmware for thumbv7em-none-eabihf and runs it under qemu (mps2-an386,
-# Cortex-M4). Exit status: the firmware's (0 when the golden digest matches).
+# Cortex-M4), once with the core in f64 and once in f32 (`--features f32`). Exit
+# status: 0 when every golden digest matches, else the failing run's.
 #
 # Without qemu-system-arm: on CI ($CI set) it is installed with apt-get, never
 # skipped; locally the test is skipped with a message and exit 0.
@@ -29,11 +30,17 @@ cd "$here"
 # `-Tlink.x`. A RUSTFLAGS variable would replace those rustflags (and host flags such
 # as `-C target-cpu=native` mean nothing here), so it is dropped for this build.
 unset RUSTFLAGS CARGO_ENCODED_RUSTFLAGS
-cargo build --release
 status=0
-# A HardFault makes the firmware loop forever: the timeout turns that into a failure.
-timeout 300 cargo run --release || status=$?
-if [ "$status" -eq 124 ]; then
-    echo "firmware test FAILED: timed out after 300 s"
-fi
+# Both precisions of the core: `f64` (software float) and `f32` (the M4's FPU).
+for features in "" "--features f32"; do
+    echo "-- firmware ${features:-(f64)}"
+    cargo build --release $features
+    # A HardFault makes the firmware loop forever: the timeout turns that into a failure.
+    run=0
+    timeout 300 cargo run --release $features || run=$?
+    if [ "$run" -eq 124 ]; then
+        echo "firmware test FAILED: timed out after 300 s"
+    fi
+    [ "$run" -eq 0 ] || status=$run
+done
 exit "$status"

@@ -101,12 +101,13 @@ pub(super) fn check(a: CheckArgs) -> Result<()> {
     );
     let bytes = crate::run::arenas::check_memory(&cap, c.memory_limit())?;
     println!(
-        "capacity: {} neighbours/particle, {} grid cells; memory {} ({} bytes per particle; limit {})",
+        "capacity: {} neighbours/particle, {} grid cells; memory {} ({} bytes per particle; limit {}; a core built in f32: {})",
         cap.neighbours,
         cap.cells,
         crate::run::arenas::gigabytes(bytes),
         bytes / n.total.max(1) as u64,
-        crate::run::arenas::gigabytes(c.memory_limit())
+        crate::run::arenas::gigabytes(c.memory_limit()),
+        crate::run::arenas::gigabytes(cap.bytes_in(4) as u64)
     );
     if bytes <= REHEARSE_BYTES {
         // What `run` does before its first step: particles into the solver, lists, n*.

@@ -43,6 +43,7 @@
 //! spacing) is put back by reflection ([`super::put_back::keep_inside`]); the solver
 //! counts these.
 
+use crate::real::Real;
 use super::motion::{Motion, MAX_MOTIONS};
 use crate::neighbours::NeighbourLists;
 use crate::particles::flags::{walls_of, with_walls};
@@ -57,11 +58,11 @@ pub const MAX_PLANES: usize = 8;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Plane {
     /// One end of the wall segment at t = 0 (m).
-    pub a: [f64; 2],
+    pub a: [Real; 2],
     /// The other end (m).
-    pub b: [f64; 2],
+    pub b: [Real; 2],
     /// Unit normal into the fluid.
-    pub normal: [f64; 2],
+    pub normal: [Real; 2],
     /// Index into [`crate::Params::motions`] of the motion the wall follows.
     pub motion: Option<usize>,
     /// In 3D, the plane across the depth this wall is (`a`, `b` and `normal` unused).
@@ -74,9 +75,9 @@ pub struct Plane {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Across {
     /// z of the plane (m).
-    pub z: f64,
+    pub z: Real,
     /// z component of the unit normal into the fluid, 1 or -1.
-    pub normal_z: f64,
+    pub normal_z: Real,
 }
 
 /// A mirror wall at one time: position, normal and wall velocity `u_surf` of eq. (16),
@@ -100,7 +101,7 @@ pub struct PlaneState {
 
 /// `(p - a) . n` over the first `D` components, in component order.
 #[inline(always)]
-fn along<const D: usize>(p: &Vec3, a: &Vec3, n: &Vec3) -> f64 {
+fn along<const D: usize>(p: &Vec3, a: &Vec3, n: &Vec3) -> Real {
     let s = (p[0] - a[0]) * n[0] + (p[1] - a[1]) * n[1];
     if D == 3 {
         s + (p[2] - a[2]) * n[2]
@@ -112,7 +113,7 @@ fn along<const D: usize>(p: &Vec3, a: &Vec3, n: &Vec3) -> f64 {
 impl PlaneState {
     /// Signed distance of `p` from the wall, positive on the fluid side.
     #[inline]
-    pub fn distance<const D: usize>(&self, p: &Vec3) -> f64 {
+    pub fn distance<const D: usize>(&self, p: &Vec3) -> Real {
         along::<D>(p, &self.a, &self.n)
     }
 
@@ -165,10 +166,10 @@ pub struct Walls {
     /// Walls in use.
     pub count: usize,
     /// Distance from a wall within which a particle sees it (the larger kernel radius).
-    pub reach: f64,
+    pub reach: Real,
     /// `rho g` (the vector; gravity has no z component), for the hydrostatic term of
     /// `P_dum`.
-    pub hydro: [f64; 2],
+    pub hydro: [Real; 2],
 }
 
 impl Walls {
@@ -177,10 +178,10 @@ impl Walls {
     pub fn at(
         planes: &[Option<Plane>; MAX_PLANES],
         motions: &[Option<Motion>; MAX_MOTIONS],
-        t: f64,
-        dt: f64,
-        reach: f64,
-        hydro: [f64; 2],
+        t: Real,
+        dt: Real,
+        reach: Real,
+        hydro: [Real; 2],
         no_slip: bool,
     ) -> Self {
         let mut w = Walls {
@@ -253,7 +254,7 @@ impl Walls {
                     continue;
                 }
                 let q = &self.planes[k2];
-                if libm::fabs(dot::<D>(&p.n, &q.n)) > 1e-9 {
+                if crate::real::fabs(dot::<D>(&p.n, &q.n)) > 1e-9 {
                     continue;
                 }
                 f(q.reflect::<D>(&g), q.reflect_velocity::<D>(&gu));
@@ -264,7 +265,7 @@ impl Walls {
     /// `rho g . (r' - r)`: the hydrostatic pressure difference between a ghost at `r'`
     /// and its source at `r` (`rho g h` of eq. 16).
     #[inline]
-    pub fn hydrostatic(&self, ghost: &Vec3, source: &Vec3) -> f64 {
+    pub fn hydrostatic(&self, ghost: &Vec3, source: &Vec3) -> Real {
         self.hydro[0] * (ghost[0] - source[0]) + self.hydro[1] * (ghost[1] - source[1])
     }
 
@@ -276,7 +277,7 @@ impl Walls {
     pub fn for_each_ghost<const D: usize>(
         &self,
         i: usize,
-        re: f64,
+        re: Real,
         view: &View<D>,
         lists: &NeighbourLists,
         mut f: impl FnMut(usize, Vec3, Vec3),
@@ -295,7 +296,7 @@ impl Walls {
 /// walls nothing is written (no particle can have a wall set then). `z` is empty in 2D.
 pub fn update_masks<const D: usize>(
     w: &Walls,
-    [x, y, z]: [&[f64]; 3],
+    [x, y, z]: [&[Real]; 3],
     kind: &[u32],
     flags: &mut [u32],
 ) {
@@ -330,7 +331,7 @@ pub fn update_masks<const D: usize>(
 #[inline]
 pub fn for_each_source<const D: usize>(
     i: usize,
-    re: f64,
+    re: Real,
     view: &View<D>,
     lists: &NeighbourLists,
     mut f: impl FnMut(Option<usize>, usize, u32),

@@ -13,6 +13,7 @@
 //! moving wall), the PPE of eq. (12) through the particle's position, and the collision
 //! model, like the velocity of any wall particle.
 
+use crate::real::Real;
 /// Largest number of motion groups.
 pub const MAX_MOTIONS: usize = 4;
 
@@ -39,11 +40,11 @@ pub enum AfterMotion {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Motion {
     /// Time the motion begins (s).
-    pub start: f64,
+    pub start: Real,
     /// Time it ends (s), `>= start`.
-    pub end: f64,
+    pub end: Real,
     /// Velocity during the motion (m/s).
-    pub velocity: [f64; 2],
+    pub velocity: [Real; 2],
     /// What happens after `end`.
     pub after: AfterMotion,
 }
@@ -51,7 +52,7 @@ pub struct Motion {
 impl Motion {
     /// Displacement of the walls between times `t0 <= t1`: the velocity times the part
     /// of `[t0, t1]` that lies inside `[start, end]`.
-    pub fn displacement(&self, t0: f64, t1: f64) -> [f64; 2] {
+    pub fn displacement(&self, t0: Real, t1: Real) -> [Real; 2] {
         let a = if t0 > self.start { t0 } else { self.start };
         let b = if t1 < self.end { t1 } else { self.end };
         let span = if b > a { b - a } else { 0.0 };
@@ -59,12 +60,12 @@ impl Motion {
     }
 
     /// Displacement from the initial position at time `t`.
-    pub fn offset(&self, t: f64) -> [f64; 2] {
+    pub fn offset(&self, t: Real) -> [Real; 2] {
         self.displacement(self.start, t)
     }
 
     /// Whether the walls are gone at time `t` (after the end of a `Remove` motion).
-    pub fn removed_at(&self, t: f64) -> bool {
+    pub fn removed_at(&self, t: Real) -> bool {
         self.after == AfterMotion::Remove && t >= self.end
     }
 }
@@ -83,9 +84,9 @@ mod tests {
         };
         assert_eq!(m.displacement(0.0, 0.05), [0.0, 0.0]);
         let d = m.displacement(0.0, 0.2);
-        assert!(libm::fabs(d[1] - 0.15) < 1e-15);
+        assert!(crate::real::fabs(d[1] - 0.15) < 1e-15);
         let d = m.offset(1.0);
-        assert!(libm::fabs(d[1] - 0.3) < 1e-15);
+        assert!(crate::real::fabs(d[1] - 0.3) < 1e-15);
         assert!(!m.removed_at(1.0));
         let r = Motion {
             after: AfterMotion::Remove,

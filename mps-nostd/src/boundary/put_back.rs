@@ -1,6 +1,7 @@
 //! Putting back the fluid particles that crossed a mirror wall of eq. (16)
 //! ([`super::mirror`]): by less than half a spacing, within the wall's extent.
 
+use crate::real::Real;
 use super::mirror::Walls;
 use crate::particles::{dot, FLUID};
 
@@ -11,17 +12,17 @@ use crate::particles::{dot, FLUID};
 /// particles put back and the largest displacement.
 pub fn keep_inside<const D: usize>(
     w: &Walls,
-    depth: f64,
-    pos: [&mut [f64]; 3],
-    vel: [&mut [f64]; 3],
+    depth: Real,
+    pos: [&mut [Real]; 3],
+    vel: [&mut [Real]; 3],
     kind: &[u32],
-) -> (usize, f64) {
+) -> (usize, Real) {
     if !w.any() {
         return (0, 0.0);
     }
     let ([x, y, z], [u, v, wz]) = (pos, vel);
     let mut count = 0;
-    let mut largest: f64 = 0.0;
+    let mut largest: Real = 0.0;
     for i in 0..kind.len() {
         if kind[i] != FLUID {
             continue;

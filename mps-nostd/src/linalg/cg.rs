@@ -14,6 +14,7 @@
 //! Every reduction is a plain sequential sum in unknown order, so the result is the same
 //! bits everywhere.
 
+use crate::real::Real;
 use super::deflation::CoarseSpace;
 use super::upper::Upper;
 
@@ -37,15 +38,15 @@ pub enum Preconditioner {
 /// Work vectors of CG, `m` entries each (dense, unknown numbering).
 pub struct Work<'a> {
     /// Residual.
-    pub r: &'a mut [f64],
+    pub r: &'a mut [Real],
     /// Preconditioned residual.
-    pub z: &'a mut [f64],
+    pub z: &'a mut [Real],
     /// Search direction.
-    pub d: &'a mut [f64],
+    pub d: &'a mut [Real],
     /// `A d`.
-    pub q: &'a mut [f64],
+    pub q: &'a mut [Real],
     /// Inverse diagonal (the Jacobi preconditioner).
-    pub inv_diag: &'a mut [f64],
+    pub inv_diag: &'a mut [Real],
 }
 
 /// What one solve did.
@@ -54,16 +55,16 @@ pub struct Report {
     /// Iterations done.
     pub iterations: usize,
     /// Final relative residual `|b - A x| / |b|` (the recurrence residual).
-    pub residual: f64,
+    pub residual: Real,
     /// Whether the tolerance was met.
     pub converged: bool,
     /// `|b - A x| / |b|` recomputed from `x` after the last iteration (one extra
     /// product): the check that the recurrence did not drift.
-    pub true_residual: f64,
+    pub true_residual: Real,
 }
 
 #[inline]
-fn dot(a: &[f64], b: &[f64]) -> f64 {
+fn dot(a: &[Real], b: &[Real]) -> Real {
     let mut s = 0.0;
     for (x, y) in a.iter().zip(b) {
         s += x * y;
@@ -77,11 +78,11 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
 /// (and was set up for `a`).
 pub fn solve<const D: usize>(
     a: &Upper,
-    b: &[f64],
-    x: &mut [f64],
+    b: &[Real],
+    x: &mut [Real],
     w: &mut Work,
     mut coarse: Option<&mut CoarseSpace<D>>,
-    tol: f64,
+    tol: Real,
     max_iter: usize,
 ) -> Report {
     let m = a.len();
@@ -91,7 +92,7 @@ pub fn solve<const D: usize>(
     let d = &mut w.d[..m];
     let q = &mut w.q[..m];
     let inv = &mut w.inv_diag[..m];
-    let bnorm = libm::sqrt(dot(b, b));
+    let bnorm = crate::real::sqrt(dot(b, b));
     if m == 0 || bnorm == 0.0 {
         x.fill(0.0);
         return Report {
@@ -123,7 +124,7 @@ pub fn solve<const D: usize>(
         c.project(z, d);
     }
     let mut rz = dot(r, z);
-    let mut residual = libm::sqrt(dot(r, r)) / bnorm;
+    let mut residual = crate::real::sqrt(dot(r, r)) / bnorm;
     let mut iterations = 0;
     while residual > tol && iterations < max_iter {
         let dq = a.apply_dot(d, q);
@@ -149,7 +150,7 @@ pub fn solve<const D: usize>(
             c.project(z, d);
         }
         iterations += 1;
-        residual = libm::sqrt(rr) / bnorm;
+        residual = crate::real::sqrt(rr) / bnorm;
     }
     a.apply(x, q);
     let mut t = 0.0;
@@ -160,6 +161,6 @@ pub fn solve<const D: usize>(
         iterations,
         residual,
         converged: residual <= tol,
-        true_residual: libm::sqrt(t) / bnorm,
+        true_residual: crate::real::sqrt(t) / bnorm,
     }
 }

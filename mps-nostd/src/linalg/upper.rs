@@ -3,17 +3,18 @@
 //! One product streams each stored coupling once and uses it twice (`y_k += a x_j`,
 //! `y_j += a x_k`), half the memory traffic of full rows.
 
+use crate::real::Real;
 /// A symmetric matrix of `m` unknowns: the diagonal and, for each row `k`, the entries
 /// `(k, j)` with `j > k`.
 pub struct Upper<'a> {
     /// Diagonal, `m` entries.
-    pub diag: &'a [f64],
+    pub diag: &'a [Real],
     /// Row `k` owns entries `start[k]..start[k + 1]`; `m + 1` entries.
     pub start: &'a [u32],
     /// Column of each entry.
     pub col: &'a [u32],
     /// Value of each entry.
-    pub val: &'a [f64],
+    pub val: &'a [Real],
 }
 
 impl Upper<'_> {
@@ -34,7 +35,7 @@ impl Upper<'_> {
 
     /// `y = A x` over the `m` unknowns.
     #[inline]
-    pub fn apply(&self, x: &[f64], y: &mut [f64]) {
+    pub fn apply(&self, x: &[Real], y: &mut [Real]) {
         self.apply_dot(x, y);
     }
 
@@ -42,7 +43,7 @@ impl Upper<'_> {
     /// each row's `y_k` is complete (row `k` is the last to add to `y_k`), the same
     /// bits as a dot product after the product.
     #[inline]
-    pub fn apply_dot(&self, x: &[f64], y: &mut [f64]) -> f64 {
+    pub fn apply_dot(&self, x: &[Real], y: &mut [Real]) -> Real {
         let m = self.len();
         let (x, y) = (&x[..m], &mut y[..m]);
         y.fill(0.0);
@@ -99,9 +100,9 @@ mod tests {
                 .map_or(0.0, |e| val[e as usize])
         };
         for (i, yi) in y.iter().enumerate() {
-            let want: f64 = (0..5).map(|j| full(i, j) * x[j]).sum();
+            let want: Real = (0..5).map(|j| full(i, j) * x[j]).sum();
             assert!(
-                libm::fabs(yi - want) < 1e-14,
+                crate::real::fabs(yi - want) < 1e-14,
                 "row {i}: {yi} against {want}"
             );
         }

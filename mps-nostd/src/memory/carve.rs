@@ -1,23 +1,24 @@
 //! The buffers of a solver, carved from its two arenas in the order of the memory
 //! formula ([`super`]).
 
+use crate::real::Real;
 use super::Capacity;
 use crate::linalg::deflation::CoarseBuffers;
 use crate::neighbours::{Grid, NeighbourLists};
 
 /// The particle fields that carry state from one step to the next.
 pub(crate) struct Fields<'a> {
-    pub x: &'a mut [f64],
-    pub y: &'a mut [f64],
+    pub x: &'a mut [Real],
+    pub y: &'a mut [Real],
     /// Empty in 2D.
-    pub z: &'a mut [f64],
-    pub u: &'a mut [f64],
-    pub v: &'a mut [f64],
+    pub z: &'a mut [Real],
+    pub u: &'a mut [Real],
+    pub v: &'a mut [Real],
     /// Empty in 2D.
-    pub w: &'a mut [f64],
-    pub p: &'a mut [f64],
+    pub w: &'a mut [Real],
+    pub p: &'a mut [Real],
     /// `n*` of the last step (small radius).
-    pub nd: &'a mut [f64],
+    pub nd: &'a mut [Real],
     pub kind: &'a mut [u32],
     pub flags: &'a mut [u32],
 }
@@ -28,13 +29,13 @@ pub(crate) struct Fields<'a> {
 /// methods below, each named for the job it lends them to, so that which phase holds
 /// which vector is read in one place.
 pub(crate) struct Vectors<'a> {
-    pub b: &'a mut [f64],
-    pub r: &'a mut [f64],
-    pub z: &'a mut [f64],
-    pub d: &'a mut [f64],
-    pub q: &'a mut [f64],
-    pub inv_diag: &'a mut [f64],
-    pub xs: &'a mut [f64],
+    pub b: &'a mut [Real],
+    pub r: &'a mut [Real],
+    pub z: &'a mut [Real],
+    pub d: &'a mut [Real],
+    pub q: &'a mut [Real],
+    pub inv_diag: &'a mut [Real],
+    pub xs: &'a mut [Real],
 }
 
 impl Vectors<'_> {
@@ -42,18 +43,18 @@ impl Vectors<'_> {
     /// `u*`, the collided velocities, the pressure correction `u'`, the stabilisation's
     /// shift, and the list build's positions in cell order; each consumed before the
     /// next phase.
-    pub fn components(&mut self) -> [&mut [f64]; 3] {
+    pub fn components(&mut self) -> [&mut [Real]; 3] {
         [&mut *self.b, &mut *self.r, &mut *self.z]
     }
 
     /// `n^k` and `(Dn/Dt)^k` at the start of the step (`q`, `inv_diag`), held from
     /// the start of the step to the assembly (the error-compensating source).
-    pub fn start_of_step(&mut self) -> [&mut [f64]; 2] {
+    pub fn start_of_step(&mut self) -> [&mut [Real]; 2] {
         [&mut *self.q, &mut *self.inv_diag]
     }
 
     /// The wall extrapolation's weighted sums (`z`, `d`).
-    pub fn extrapolation_sums(&mut self) -> [&mut [f64]; 2] {
+    pub fn extrapolation_sums(&mut self) -> [&mut [Real]; 2] {
         [&mut *self.z, &mut *self.d]
     }
 
@@ -61,7 +62,7 @@ impl Vectors<'_> {
     /// neighbours and from the mirror ghosts (`r`, `z`: the mixed source computes them
     /// beside the pair loop), and the start of the step's `n^k` and `(Dn/Dt)^k` that
     /// [`Self::start_of_step`] left (`q`, `inv_diag`: the error-compensating source).
-    pub fn assembly(&mut self) -> (&mut [f64], [&mut [f64]; 2], [&[f64]; 2]) {
+    pub fn assembly(&mut self) -> (&mut [Real], [&mut [Real]; 2], [&[Real]; 2]) {
         let rhs = &mut *self.b;
         let parts = [&mut *self.r, &mut *self.z];
         (rhs, parts, [&*self.q, &*self.inv_diag])
@@ -71,9 +72,9 @@ impl Vectors<'_> {
 /// The assembled PPE in unknown numbering and the work lists of the unknowns and of the
 /// group search.
 pub(crate) struct PpeBuffers<'a> {
-    pub diag: &'a mut [f64],
+    pub diag: &'a mut [Real],
     /// Values of the stored upper-triangle entries.
-    pub val: &'a mut [f64],
+    pub val: &'a mut [Real],
     pub col: &'a mut [u32],
     pub start: &'a mut [u32],
     /// The particle of each unknown.
@@ -109,8 +110,8 @@ pub(crate) struct Buffers<'a> {
 pub(crate) fn carve<'a>(
     capacity: &Capacity,
     grid: &Grid,
-    near_radius: f64,
-    f64s: &'a mut [f64],
+    near_radius: Real,
+    f64s: &'a mut [Real],
     u32s: &'a mut [u32],
 ) -> Buffers<'a> {
     let np = capacity.particles;

@@ -1,21 +1,22 @@
 //! Fixed memory: the capacities of a run and the exact arena sizes they need.
 //!
-//! The caller hands the solver two arenas, `&mut [f64]` and `&mut [u32]` (smoltcp
+//! The caller hands the solver two arenas, `&mut [Real]` and `&mut [u32]` (smoltcp
 //! style: statics on a microcontroller, `Vec`s sized once on a host). The solver splits
 //! them into its fields and never asks for more. With `N` particle slots, `K` neighbour
 //! slots per particle, `C` grid cells and, with the deflation's coarse space, `S` coarse
 //! slots per particle (9 in 2D, 27 in 3D; 0 without it) the sizes are
 //!
 //! ```text
-//! f64 words = N * (F + S) + ceil(N K / 2) + [coarse] (B(C) + C + 1)
-//! u32 words = N * (U + K + S) + ceil(N K / 2) + N + 1 + C + 1 + [coarse] C
-//! bytes     = 8 * f64 words + 4 * u32 words
+//! Real words = N * (F + S) + ceil(N K / 2) + [coarse] (B(C) + C + 1)
+//! u32 words  = N * (U + K + S) + ceil(N K / 2) + N + 1 + C + 1 + [coarse] C
+//! bytes      = R * Real words + 4 * u32 words
 //! ```
 //!
 //! with `F` = [`F64_PER_PARTICLE`] (2D) or [`F64_PER_PARTICLE_3D`], `U` =
 //! [`U32_PER_PARTICLE`], and the band `B(C)` = `C (isqrt(C) + 2)` in 2D and `C
 //! (isqrt(C q) + q + 2)`, `q = icbrt(C)`, in 3D ([`deflation::band_words`],
-//! [`deflation::band_words_3d`]). The f64 terms are the particle fields, CG vectors and
+//! [`deflation::band_words_3d`]), and `R` the bytes of a [`Real`] (8, or 4 with the
+//! `f32` feature). The Real terms are the particle fields, CG vectors and
 //! the coarse values `AZ`, the values of the compressed PPE (its upper triangle holds
 //! at most half of all neighbour slots), then the banded coarse matrix of the
 //! deflation ([`crate::linalg::deflation`]) and its coarse vector. The u32 terms are
@@ -25,6 +26,10 @@
 //!
 //! `carve` (in `memory/carve.rs`) is the one place that splits the arenas.
 
+use crate::real::Real;
+
+/// Bytes of a [`Real`].
+pub const REAL_BYTES: usize = core::mem::size_of::<Real>();
 use crate::error::{Error, Resource};
 use crate::linalg::cg::Preconditioner;
 use crate::linalg::deflation;
@@ -34,7 +39,7 @@ mod carve;
 
 pub(crate) use carve::{carve, Fields, PpeBuffers, Sort, Vectors};
 
-/// `f64` words per particle slot in 2D besides the neighbour row and the coarse slots:
+/// `Real` words per particle slot in 2D besides the neighbour row and the coarse slots:
 /// x, y, u, v, p, n, the CG vectors (b, r, z, d, q, the inverse diagonal, the
 /// solution) and the PPE diagonal.
 pub const F64_PER_PARTICLE: usize = 14;
@@ -42,23 +47,23 @@ pub const F64_PER_PARTICLE: usize = 14;
 /// flags, cell, sorted index, neighbour count, near-neighbour count, unknown list and
 /// two work lists of the cluster search.
 pub const U32_PER_PARTICLE: usize = 9;
-/// `f64` words per particle slot in 3D: those of 2D with `z` and `w`.
+/// `Real` words per particle slot in 3D: those of 2D with `z` and `w`.
 pub const F64_PER_PARTICLE_3D: usize = F64_PER_PARTICLE + 2;
 
 /// The bytes of [`Capacity::bytes`] by what they hold.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct MemoryTerms {
     /// Particle fields, CG vectors, coarse slots and per-particle lists:
-    /// `N (8 (F + S) + 4 (U + S) + 4) + 8`.
+    /// `N (R (F + S) + 4 (U + S) + 4) + 8`.
     pub particles: usize,
     /// Neighbour rows and the compressed PPE (columns and values of the upper
-    /// triangle): `4 N K + 12 ceil(N K / 2)`.
+    /// triangle): `4 N K + (4 + R) ceil(N K / 2)`.
     pub neighbour_lists: usize,
-    /// The banded coarse matrix of the deflation: `8 B(C)`, which grows as `C^1.5` with
+    /// The banded coarse matrix of the deflation: `R B(C)`, which grows as `C^1.5` with
     /// a 2D grid and `C^(5/3)` with a 3D one (0 without the coarse space).
     pub coarse_band: usize,
     /// Cell starts, and with the coarse space the active-cell numbering and the coarse
-    /// vector: `4 C` or `16 C + 8`.
+    /// vector: `4 C` or `(8 + R) C + R`.
     pub grid: usize,
 }
 
@@ -108,7 +113,7 @@ impl Capacity {
         self.dimension == 3
     }
 
-    /// `f64` and `u32` words per particle slot besides the neighbour row and the coarse
+    /// `Real` and `u32` words per particle slot besides the neighbour row and the coarse
     /// slots.
     const fn per_particle(&self) -> (usize, usize) {
         if self.three_d() {
@@ -143,7 +148,7 @@ impl Capacity {
         }
     }
 
-    /// Words of the coarse space's `f64` band and vector.
+    /// Words of the coarse space's `Real` band and vector.
     pub(crate) const fn coarse_f64_words(&self) -> usize {
         if self.coarse {
             self.band_words().saturating_add(self.cells + 1)
@@ -152,7 +157,7 @@ impl Capacity {
         }
     }
 
-    /// Words of the `f64` arena.
+    /// Words of the `Real` arena.
     pub const fn f64_words(&self) -> usize {
         let per = self.per_particle().0 + self.coarse_slots();
         self.particles * per + self.ppe_columns() + self.coarse_f64_words()
@@ -175,24 +180,35 @@ impl Capacity {
             + 1
     }
 
-    /// Exact bytes of both arenas.
+    /// Exact bytes of both arenas in this build's precision.
     pub const fn bytes(&self) -> usize {
-        8 * self.f64_words() + 4 * self.u32_words()
+        self.bytes_in(REAL_BYTES)
+    }
+
+    /// Exact bytes of both arenas in a build whose [`Real`] takes `real_bytes` (8 for
+    /// `f64`, 4 for `f32`): what the other precision would need.
+    pub const fn bytes_in(&self, real_bytes: usize) -> usize {
+        real_bytes * self.f64_words() + 4 * self.u32_words()
     }
 
     /// The bytes of both arenas by what they hold, or `None` when the sum does not fit
     /// a `usize` (a forged or absurd capacity): checked arithmetic, never an overflow.
     pub fn terms(&self) -> Option<MemoryTerms> {
+        self.terms_in(REAL_BYTES)
+    }
+
+    /// [`Capacity::terms`] for a build whose [`Real`] takes `real_bytes`.
+    pub fn terms_in(&self, real_bytes: usize) -> Option<MemoryTerms> {
         let (p, k, c) = (self.particles, self.neighbours, self.cells);
         let (f, u) = self.per_particle();
         let s = self.coarse_slots();
         let pk = p.checked_mul(k)?;
         let per_particle = p
-            .checked_mul(8 * (f + s) + 4 * (u + s) + 4)?
+            .checked_mul(real_bytes * (f + s) + 4 * (u + s) + 4)?
             .checked_add(8)?;
         let lists = pk
             .checked_mul(4)?
-            .checked_add(pk.div_ceil(2).checked_mul(12)?)?;
+            .checked_add(pk.div_ceil(2).checked_mul(4 + real_bytes)?)?;
         let (band, grid) = match (self.coarse, self.three_d()) {
             (false, _) => (0, c.checked_mul(4)?),
             (true, three_d) => {
@@ -201,7 +217,8 @@ impl Capacity {
                 } else {
                     c.checked_mul(deflation::isqrt(c).checked_add(2)?)?
                 };
-                (words.checked_mul(8)?, c.checked_mul(16)?.checked_add(8)?)
+                let grid = c.checked_mul(8 + real_bytes)?.checked_add(real_bytes)?;
+                (words.checked_mul(real_bytes)?, grid)
             }
         };
         let t = MemoryTerms {
@@ -226,11 +243,11 @@ impl Capacity {
         let r = params.list_radius() / params.l0;
         let dimension = params.dimension();
         let lattice = if dimension == 3 {
-            4.0 / 3.0 * core::f64::consts::PI * r * r * r
+            4.0 / 3.0 * crate::real::consts::PI * r * r * r
         } else {
-            core::f64::consts::PI * r * r
+            crate::real::consts::PI * r * r
         };
-        let neighbours = libm::ceil(1.5 * lattice) as usize + 8;
+        let neighbours = crate::real::ceil(1.5 * lattice) as usize + 8;
         let cells = params.grid().cells();
         Capacity {
             particles,
@@ -288,6 +305,11 @@ mod tests {
             coarse: true,
         };
         assert_eq!(c.terms().unwrap().total(), c.bytes());
+        for real_bytes in [4, 8] {
+            assert_eq!(c.terms_in(real_bytes).unwrap().total(), c.bytes_in(real_bytes));
+        }
+        // The other precision moves only the floating-point words.
+        assert_eq!(c.bytes_in(8) - c.bytes_in(4), 4 * c.f64_words());
         let absurd = Capacity {
             particles: usize::MAX / 3,
             neighbours: 96,
@@ -332,7 +354,7 @@ mod tests {
             } else {
                 deflation::band_words(5148)
             };
-            let extra = 5000 * 12 * s + 8 * (band + 5148 + 1) + 4 * 5148;
+            let extra = 5000 * (4 + REAL_BYTES) * s + REAL_BYTES * (band + 5148 + 1) + 4 * 5148;
             assert_eq!(with.bytes() - without.bytes(), extra, "{dimension}D");
             assert_eq!(without.terms().unwrap().coarse_band, 0);
         }

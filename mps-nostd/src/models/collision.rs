@@ -19,6 +19,7 @@
 //! a convex edge (a tank's rim, where the normal tilts out of both faces), so closer
 //! than [`pair_reach`] the contact stays pair by pair.
 
+use crate::real::Real;
 use crate::boundary::mirror::Walls;
 use crate::models::wall_side::wall_normal;
 use crate::neighbours::NeighbourLists;
@@ -29,15 +30,15 @@ use crate::particles::{dot, offset, Vec3, View, FLUID, RETIRED};
 pub struct Collision {
     /// Collision distance between fluid particles as a multiple of `l0` (textbook
     /// value 0.5).
-    pub distance_ratio: f64,
+    pub distance_ratio: Real,
     /// Collision distance of a fluid particle from a wall or dummy particle, a multiple
     /// of `l0`. In 2D the wall's pressure turns a spray particle back at 0.5; in 3D a
     /// spray particle aimed at a gap passes the wall below 0.85, the host's 3D default.
-    pub wall_distance_ratio: f64,
+    pub wall_distance_ratio: Real,
     /// How contact with wall and dummy particles acts.
     pub wall_contact: WallContact,
     /// Coefficient of restitution (textbook value 0.2).
-    pub restitution: f64,
+    pub restitution: Real,
 }
 
 /// How a fluid particle collides with wall and dummy particles (see the module notes).
@@ -70,9 +71,9 @@ pub enum WallContact {
 /// crossing a face, at a gap or at an edge the normal does not hold, meets a wall
 /// particle there, while fluid sliding along a flat wall (0.8-1 l0 from its first row)
 /// keeps clear of it.
-pub fn pair_reach<const D: usize>(wall_distance_ratio: f64) -> f64 {
+pub fn pair_reach<const D: usize>(wall_distance_ratio: Real) -> Real {
     let gap = if D == 3 {
-        core::f64::consts::FRAC_1_SQRT_2
+        crate::real::consts::FRAC_1_SQRT_2
     } else {
         0.5
     };
@@ -90,8 +91,8 @@ pub fn pair_reach<const D: usize>(wall_distance_ratio: f64) -> f64 {
 #[inline]
 pub fn velocity_after<const D: usize>(
     i: usize,
-    (distances, contact, normal_radius): ([f64; 3], WallContact, f64),
-    restitution: f64,
+    (distances, contact, normal_radius): ([Real; 3], WallContact, Real),
+    restitution: Real,
     walls: &Walls,
     view: &View<D>,
     lists: &NeighbourLists,
@@ -103,7 +104,7 @@ pub fn velocity_after<const D: usize>(
     let solid_reach2 = if pairs_with_walls { wall_d2 } else { inner2 };
     let reach = (d2, solid_reach2, fluid.max(wall));
     let mut out = ghosts(i, reach, restitution, walls, view, lists, vel);
-    let mut nearest_wall: Option<(f64, usize)> = None;
+    let mut nearest_wall: Option<(Real, usize)> = None;
     let mut paired_with_wall = false;
     for &j in lists.within(i, fluid.max(wall)) {
         let j = j as usize;
@@ -164,10 +165,10 @@ fn bounce_off<const D: usize>(
     out: &mut Vec3,
     vel: Vec3,
     vj: Vec3,
-    (d, r2): (Vec3, f64),
-    restitution: f64,
+    (d, r2): (Vec3, Real),
+    restitution: Real,
 ) {
-    let r = libm::sqrt(r2);
+    let r = crate::real::sqrt(r2);
     let closing = [vel[0] - vj[0], vel[1] - vj[1], vel[2] - vj[2]];
     let approach = dot::<D>(&closing, &d) / r;
     if approach > 0.0 {
@@ -187,8 +188,8 @@ fn bounce_off<const D: usize>(
 /// of the two distances), in 2D (fluid sources only) within `sqrt(d2)`.
 fn ghosts<const D: usize>(
     i: usize,
-    (d2, solid2, radius): (f64, f64, f64),
-    restitution: f64,
+    (d2, solid2, radius): (Real, Real, Real),
+    restitution: Real,
     walls: &Walls,
     view: &View<D>,
     lists: &NeighbourLists,
@@ -196,7 +197,7 @@ fn ghosts<const D: usize>(
 ) -> Vec3 {
     let mut out = velocity;
     let (xi, ui) = (view.points().at(i), view.velocity(i));
-    let radius = if D == 3 { radius } else { libm::sqrt(d2) };
+    let radius = if D == 3 { radius } else { crate::real::sqrt(d2) };
     walls.for_each_ghost(i, radius, view, lists, |j, g, gu| {
         let d = offset::<D>(&g, &xi);
         let r2 = dot::<D>(&d, &d);
@@ -204,7 +205,7 @@ fn ghosts<const D: usize>(
         if r2 >= reach2 || r2 == 0.0 {
             return;
         }
-        let r = libm::sqrt(r2);
+        let r = crate::real::sqrt(r2);
         let approach = dot::<D>(&offset::<D>(&ui, &gu), &d) / r;
         if approach > 0.0 {
             let dv = 0.5 * (1.0 + restitution) * approach;

@@ -4,6 +4,7 @@
 //! over every neighbour but retired ones (wall and dummy particles carry the wall
 //! velocity) and, separately, the mirror ghosts of eq. (16) with their velocity.
 
+use crate::real::Real;
 use crate::boundary::mirror::Walls;
 use crate::models::kernel::{weight, KernelConstants};
 use crate::neighbours::NeighbourLists;
@@ -18,7 +19,7 @@ pub fn at<const D: usize>(
     k: &KernelConstants,
     view: &View<D>,
     lists: &NeighbourLists,
-) -> f64 {
+) -> Real {
     at_with(i, k, (None, false), view, lists)
 }
 
@@ -35,7 +36,7 @@ pub fn at_with<const D: usize>(
     (normal, push_only): (Option<Vec3>, bool),
     view: &View<D>,
     lists: &NeighbourLists,
-) -> f64 {
+) -> Real {
     let fluid_i = view.kind[i] == FLUID;
     let re2 = k.re * k.re;
     let mut s = 0.0;
@@ -64,7 +65,7 @@ pub fn at_with<const D: usize>(
         if r2 >= re2 || r2 == 0.0 {
             continue;
         }
-        let w = weight(libm::sqrt(r2), k.re);
+        let w = weight(crate::real::sqrt(r2), k.re);
         s += dot::<D>(&du, &d) * w / r2;
     }
     k.gradient_coefficient() * s
@@ -99,7 +100,7 @@ pub fn ghosts<const D: usize>(
     walls: &Walls,
     view: &View<D>,
     lists: &NeighbourLists,
-) -> f64 {
+) -> Real {
     let (xi, ui) = (view.points().at(i), view.velocity(i));
     let re2 = k.re * k.re;
     let mut s = 0.0;
@@ -107,7 +108,7 @@ pub fn ghosts<const D: usize>(
         let (d, du) = (offset::<D>(&g, &xi), offset::<D>(&gu, &ui));
         let r2 = dot::<D>(&d, &d);
         if r2 < re2 && r2 > 0.0 {
-            let wt = weight(libm::sqrt(r2), k.re);
+            let wt = weight(crate::real::sqrt(r2), k.re);
             s += dot::<D>(&du, &d) * wt / r2;
         }
     });

@@ -13,6 +13,7 @@
 //! arrangement the plain form is exact for linear fields. It is applied to particles off
 //! the free surface whose matrix is well conditioned; the others keep `d/n0`.
 
+use crate::real::Real;
 use crate::boundary::mirror::Walls;
 use crate::models::kernel::{weight, KernelConstants};
 use crate::models::wall_side::WallSide;
@@ -48,7 +49,7 @@ pub struct GradientModel {
     /// `Some((rho / dt, rho g))` when wall and dummy particles are Neumann walls: they
     /// carry the pressure of the PPE's wall condition (see the module notes); `None`:
     /// wall particles carry their solved pressure, dummies none.
-    pub reflect_solids: Option<(f64, [f64; 2])>,
+    pub reflect_solids: Option<(Real, [Real; 2])>,
     /// Apply the correction on the free surface too.
     pub corrected_surface: bool,
 }
@@ -80,8 +81,8 @@ impl GradientModel {
         side: Option<&WallSide>,
         i: usize,
         j: usize,
-        (dx, dy): (f64, f64),
-    ) -> f64 {
+        (dx, dy): (Real, Real),
+    ) -> Real {
         match side {
             Some(side) if view.kind[j] != FLUID => {
                 let du = [view.u[i] - view.u[j], view.v[i] - view.v[j]];
@@ -100,7 +101,7 @@ impl GradientModel {
 
 /// The smallest `det / (trace/2)^2` of the moment matrix for which the correction is
 /// applied: 1 on an isotropic neighbourhood, 0 when all neighbours lie on one line.
-const WELL_CONDITIONED: f64 = 0.25;
+const WELL_CONDITIONED: Real = 0.25;
 
 /// Gradient of the scalar `view.p` at particle `i`, eq. (4), over the real neighbours
 /// with pressure and then the mirror ghosts `i` sees (into the same sums), with
@@ -165,7 +166,7 @@ pub fn neighbour_min<const D: usize>(
     side: Option<&WallSide>,
     view: &View<D>,
     lists: &NeighbourLists,
-) -> f64 {
+) -> Real {
     let re2 = k.re * k.re;
     let (pts, ri) = (view.points(), view.points().at(i));
     let mut pmin = view.p[i];
@@ -195,15 +196,15 @@ pub fn neighbour_min<const D: usize>(
 #[derive(Clone, Copy, Debug, Default)]
 struct Sums {
     g: Vec3,
-    m: [f64; 6],
+    m: [Real; 6],
 }
 
 impl Sums {
     /// Adds the neighbour at `d`, `r2` away, whose pressure exceeds the base by `dp`;
     /// its moments too when `moments`.
     #[inline]
-    fn add<const D: usize>(&mut self, (d, r2): (Vec3, f64), re: f64, dp: f64, moments: bool) {
-        let w = weight(libm::sqrt(r2), re);
+    fn add<const D: usize>(&mut self, (d, r2): (Vec3, Real), re: Real, dp: Real, moments: bool) {
+        let w = weight(crate::real::sqrt(r2), re);
         let f = dp * w / r2;
         self.g[0] += f * d[0];
         self.g[1] += f * d[1];
@@ -234,7 +235,7 @@ fn sums<const D: usize>(
     side: Option<&WallSide>,
     view: &View<D>,
     lists: &NeighbourLists,
-    (base, moments): (f64, bool),
+    (base, moments): (Real, bool),
 ) -> Sums {
     let re2 = k.re * k.re;
     let (pts, ri) = (view.points(), view.points().at(i));
@@ -264,8 +265,8 @@ fn ghost_min<const D: usize>(
     walls: &Walls,
     view: &View<D>,
     lists: &NeighbourLists,
-    mut pmin: f64,
-) -> f64 {
+    mut pmin: Real,
+) -> Real {
     let (pts, p) = (view.points(), view.p);
     let xi = pts.at(i);
     let re2 = k.re * k.re;
@@ -293,7 +294,7 @@ fn ghost_sums<const D: usize>(
     view: &View<D>,
     lists: &NeighbourLists,
     mut s: Sums,
-    (base, moments): (f64, bool),
+    (base, moments): (Real, bool),
 ) -> Sums {
     let (pts, p) = (view.points(), view.p);
     let xi = pts.at(i);
@@ -316,7 +317,7 @@ fn ghost_sums<const D: usize>(
 /// `C_i = [(1/n0) m]^{-1}` as `[cxx, cxy, cyy]` from the moment sums `m` of [`Sums`]
 /// (the real neighbours with pressure and the ghosts); `None` when the moment matrix is
 /// not well conditioned ([`WELL_CONDITIONED`]).
-fn corrective_matrix(m: [f64; 6], k: &KernelConstants) -> Option<[f64; 6]> {
+fn corrective_matrix(m: [Real; 6], k: &KernelConstants) -> Option<[Real; 6]> {
     let [a, b, c] = [m[0] / k.n0, m[1] / k.n0, m[2] / k.n0];
     let det = a * c - b * b;
     let half_trace = 0.5 * (a + c);
@@ -329,7 +330,7 @@ fn corrective_matrix(m: [f64; 6], k: &KernelConstants) -> Option<[f64; 6]> {
 
 /// The 3D [`corrective_matrix`], `[cxx, cxy, cyy, cxz, cyz, czz]` by cofactors; `None`
 /// when `det / (trace/3)^3` is below [`WELL_CONDITIONED`].
-fn corrective_matrix_3d(m: [f64; 6], k: &KernelConstants) -> Option<[f64; 6]> {
+fn corrective_matrix_3d(m: [Real; 6], k: &KernelConstants) -> Option<[Real; 6]> {
     let [xx, xy, yy, xz, yz, zz] = m.map(|v| v / k.n0);
     let cxx = yy * zz - yz * yz;
     let cxy = xz * yz - xy * zz;

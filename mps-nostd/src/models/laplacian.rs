@@ -54,7 +54,7 @@ pub fn velocity_at<const D: usize>(
             continue;
         }
         let d = view.offset(i, j);
-        let w = weight(libm::sqrt(dot::<D>(&d, &d)), k.re);
+        let w = weight(crate::real::sqrt(dot::<D>(&d, &d)), k.re);
         let du = view.relative_velocity(i, j);
         l[0] += du[0] * w;
         l[1] += du[1] * w;
@@ -84,7 +84,7 @@ pub fn ghosts<const D: usize>(
             return;
         }
         let d = offset::<D>(&g, &xi);
-        let wt = weight(libm::sqrt(dot::<D>(&d, &d)), k.re);
+        let wt = weight(crate::real::sqrt(dot::<D>(&d, &d)), k.re);
         l[0] += (gu[0] - ui[0]) * wt;
         l[1] += (gu[1] - ui[1]) * wt;
         if D == 3 {

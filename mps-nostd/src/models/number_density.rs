@@ -1,5 +1,6 @@
 //! Particle number density, eq. (5): `n_i = sum_{j != i} w(|r_j - r_i|)`.
 
+use crate::real::Real;
 use crate::boundary::mirror::Walls;
 use crate::models::kernel::weight;
 use crate::neighbours::NeighbourLists;
@@ -9,7 +10,7 @@ use crate::particles::{dot, offset, Points, View, FLUID, RETIRED, WALL};
 /// Number density of particle `i` with kernel radius `re`, summed over its neighbour list
 /// (every kind but retired particles counts: dummies exist to fill it near walls).
 #[inline]
-pub fn at<const D: usize>(i: usize, re: f64, pts: &Points<D>, lists: &NeighbourLists) -> f64 {
+pub fn at<const D: usize>(i: usize, re: Real, pts: &Points<D>, lists: &NeighbourLists) -> Real {
     let mut n = 0.0;
     for &j in lists.within(i, re) {
         let j = j as usize;
@@ -17,7 +18,7 @@ pub fn at<const D: usize>(i: usize, re: f64, pts: &Points<D>, lists: &NeighbourL
             continue;
         }
         let d = pts.offset(i, j);
-        n += weight(libm::sqrt(dot::<D>(&d, &d)), re);
+        n += weight(crate::real::sqrt(dot::<D>(&d, &d)), re);
     }
     n
 }
@@ -26,16 +27,16 @@ pub fn at<const D: usize>(i: usize, re: f64, pts: &Points<D>, lists: &NeighbourL
 /// eq. (16) as neighbours, summed on its own (the caller adds it to [`at`]).
 pub fn ghosts<const D: usize>(
     i: usize,
-    re: f64,
+    re: Real,
     walls: &Walls,
     view: &View<D>,
     lists: &NeighbourLists,
-) -> f64 {
+) -> Real {
     let xi = view.points().at(i);
     let mut n = 0.0;
     walls.for_each_ghost(i, re, view, lists, |_, g, _| {
         let d = offset::<D>(&g, &xi);
-        n += weight(libm::sqrt(dot::<D>(&d, &d)), re);
+        n += weight(crate::real::sqrt(dot::<D>(&d, &d)), re);
     });
     n
 }
@@ -45,11 +46,11 @@ pub fn ghosts<const D: usize>(
 #[inline]
 pub fn of_particle<const D: usize>(
     i: usize,
-    re: f64,
+    re: Real,
     walls: &Walls,
     view: &View<D>,
     lists: &NeighbourLists,
-) -> f64 {
+) -> Real {
     let k = view.kind[i];
     if k != FLUID && k != WALL {
         return 0.0;
@@ -68,7 +69,7 @@ pub fn of_particle<const D: usize>(
 #[inline]
 pub fn count_within<const D: usize>(
     i: usize,
-    re: f64,
+    re: Real,
     pts: &Points<D>,
     lists: &NeighbourLists,
 ) -> u32 {
@@ -79,7 +80,7 @@ pub fn count_within<const D: usize>(
 /// spray test of [`crate::pressure::surface::flag_spray`].
 pub fn fluid_count_within<const D: usize>(
     i: usize,
-    re: f64,
+    re: Real,
     pts: &Points<D>,
     lists: &NeighbourLists,
 ) -> u32 {
@@ -90,7 +91,7 @@ pub fn fluid_count_within<const D: usize>(
 /// code passes `counted`.
 fn count_kinds_within<const D: usize>(
     i: usize,
-    re: f64,
+    re: Real,
     pts: &Points<D>,
     lists: &NeighbourLists,
     counted: impl Fn(u32) -> bool,
@@ -118,7 +119,7 @@ fn count_kinds_within<const D: usize>(
 /// the discrete number density, the operator of the higher-order source of Khayyer &
 /// Gotoh (2009).
 #[inline]
-pub fn rate_at<const D: usize>(i: usize, re: f64, view: &View<D>, lists: &NeighbourLists) -> f64 {
+pub fn rate_at<const D: usize>(i: usize, re: Real, view: &View<D>, lists: &NeighbourLists) -> Real {
     let re2 = re * re;
     let mut s = 0.0;
     for &j in lists.within(i, re) {
@@ -132,7 +133,7 @@ pub fn rate_at<const D: usize>(i: usize, re: f64, view: &View<D>, lists: &Neighb
             continue;
         }
         let du = view.relative_velocity(i, j);
-        s += re * dot::<D>(&du, &d) / (r2 * libm::sqrt(r2));
+        s += re * dot::<D>(&du, &d) / (r2 * crate::real::sqrt(r2));
     }
     -s
 }
@@ -140,11 +141,11 @@ pub fn rate_at<const D: usize>(i: usize, re: f64, view: &View<D>, lists: &Neighb
 /// The mirror ghosts' part of [`rate_at`], summed on its own.
 pub fn rate_ghosts<const D: usize>(
     i: usize,
-    re: f64,
+    re: Real,
     walls: &Walls,
     view: &View<D>,
     lists: &NeighbourLists,
-) -> f64 {
+) -> Real {
     let (xi, ui) = (view.points().at(i), view.velocity(i));
     let re2 = re * re;
     let mut s = 0.0;
@@ -152,7 +153,7 @@ pub fn rate_ghosts<const D: usize>(
         let (d, du) = (offset::<D>(&g, &xi), offset::<D>(&gu, &ui));
         let r2 = dot::<D>(&d, &d);
         if r2 < re2 && r2 > 0.0 {
-            s += re * dot::<D>(&du, &d) / (r2 * libm::sqrt(r2));
+            s += re * dot::<D>(&du, &d) / (r2 * crate::real::sqrt(r2));
         }
     });
     -s
@@ -162,11 +163,11 @@ pub fn rate_ghosts<const D: usize>(
 #[inline]
 pub fn rate_of_particle<const D: usize>(
     i: usize,
-    re: f64,
+    re: Real,
     walls: &Walls,
     view: &View<D>,
     lists: &NeighbourLists,
-) -> f64 {
+) -> Real {
     let rate = rate_at(i, re, view, lists);
     if walls_of(view.flags[i]) != 0 {
         rate + rate_ghosts(i, re, walls, view, lists)
@@ -180,11 +181,11 @@ pub fn rate_of_particle<const D: usize>(
 #[inline]
 pub fn with_ghosts<const D: usize>(
     i: usize,
-    re: f64,
+    re: Real,
     walls: &Walls,
     view: &View<D>,
     lists: &NeighbourLists,
-) -> f64 {
+) -> Real {
     let n = at(i, re, &view.points(), lists);
     if walls_of(view.flags[i]) != 0 {
         n + ghosts(i, re, walls, view, lists)

@@ -5,6 +5,7 @@
 //! consistent gradient `(P_j - P_i)` run without the repulsion that `P_min` adds to
 //! every pair.
 
+use crate::real::Real;
 use crate::neighbours::NeighbourLists;
 use crate::particles::{dot, Vec3, View, FLUID, RETIRED};
 
@@ -14,7 +15,7 @@ use crate::particles::{dot, Vec3, View, FLUID, RETIRED};
 #[inline]
 pub fn displacement<const D: usize>(
     i: usize,
-    d: f64,
+    d: Real,
     view: &View<D>,
     lists: &NeighbourLists,
 ) -> Vec3 {
@@ -33,7 +34,7 @@ pub fn displacement<const D: usize>(
             continue;
         }
         let share = if kj == FLUID { 0.5 } else { 1.0 };
-        let r = libm::sqrt(r2);
+        let r = crate::real::sqrt(r2);
         let f = share * (d - r) / r;
         for (sk, ok) in s.iter_mut().zip(o).take(D) {
             *sk -= f * ok;

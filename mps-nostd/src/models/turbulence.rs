@@ -16,6 +16,7 @@
 //! no-slip wall the eddy viscosity of a layer sliding at `u` is about `C_s^2 l0 u`, so
 //! the wall shear stress is about `rho C_s^2 u^2` at every spacing: a bed friction.
 
+use crate::real::Real;
 use crate::models::kernel::{weight, KernelConstants};
 use crate::models::laplacian::{self, WallCondition};
 use crate::neighbours::NeighbourLists;
@@ -30,7 +31,7 @@ pub fn strain_rate_at<const D: usize>(
     wall: WallCondition,
     view: &View<D>,
     lists: &NeighbourLists,
-) -> f64 {
+) -> Real {
     let re2 = k.re * k.re;
     // g[a][b] = d u_a / d x_b, before the factor d / n0.
     let mut g = [[0.0; 3]; 3];
@@ -41,7 +42,7 @@ pub fn strain_rate_at<const D: usize>(
         if !laplacian::takes(wall, view.kind[j]) || r2 >= re2 || r2 == 0.0 {
             continue;
         }
-        let f = weight(libm::sqrt(r2), k.re) / r2;
+        let f = weight(crate::real::sqrt(r2), k.re) / r2;
         let du = view.relative_velocity(i, j);
         for (ga, dua) in g.iter_mut().zip(du).take(D) {
             for (gab, db) in ga.iter_mut().zip(d).take(D) {
@@ -57,13 +58,13 @@ pub fn strain_rate_at<const D: usize>(
             ss += s * s;
         }
     }
-    libm::sqrt(2.0 * ss)
+    crate::real::sqrt(2.0 * ss)
 }
 
 /// The eddy viscosity `(C_s l0)^2 |S|` (m^2/s) of Smagorinsky constant `cs` at spacing
 /// `l0` for the strain rate `strain` (1/s).
 #[inline]
-pub fn eddy_viscosity(cs: f64, l0: f64, strain: f64) -> f64 {
+pub fn eddy_viscosity(cs: Real, l0: Real, strain: Real) -> Real {
     let delta = cs * l0;
     delta * delta * strain
 }

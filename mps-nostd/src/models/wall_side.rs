@@ -4,6 +4,7 @@
 //! pressure jump of the wall condition to a wall neighbour
 //! ([`crate::pressure::walls`] has the condition and where it enters the PPE).
 
+use crate::real::Real;
 use crate::models::kernel::weight;
 use crate::neighbours::NeighbourLists;
 use crate::particles::{dot, Points, Vec3, DUMMY, WALL};
@@ -15,11 +16,11 @@ use crate::particles::{dot, Points, Vec3, DUMMY, WALL};
 pub struct WallSide {
     /// Unit normal into the fluid: the weighted mean direction from `i`'s wall and dummy
     /// neighbours to `i`.
-    pub normal: [f64; 2],
+    pub normal: [Real; 2],
     /// `rho / dt`.
-    pub rho_dt: f64,
+    pub rho_dt: Real,
     /// `rho g`.
-    pub rho_g: [f64; 2],
+    pub rho_g: [Real; 2],
 }
 
 /// The unit normal of the walls at particle `i`, pointing away from them: the mean
@@ -28,7 +29,7 @@ pub struct WallSide {
 /// surround it evenly.
 pub fn wall_normal<const D: usize>(
     i: usize,
-    re: f64,
+    re: Real,
     pts: &Points<D>,
     lists: &NeighbourLists,
 ) -> Option<Vec3> {
@@ -42,14 +43,14 @@ pub fn wall_normal<const D: usize>(
         let d = pts.offset(i, j);
         let r2 = dot::<D>(&d, &d);
         if r2 < re2 && r2 > 0.0 {
-            let r = libm::sqrt(r2);
+            let r = crate::real::sqrt(r2);
             let w = weight(r, re) / r;
             for (nk, dk) in n.iter_mut().zip(d).take(D) {
                 *nk -= w * dk;
             }
         }
     }
-    let len = libm::sqrt(dot::<D>(&n, &n));
+    let len = crate::real::sqrt(dot::<D>(&n, &n));
     (len > 1e-9).then(|| n.map(|c| c / len))
 }
 
@@ -60,9 +61,9 @@ impl WallSide {
     /// in 3D.
     pub fn of<const D: usize>(
         i: usize,
-        re: f64,
-        rho_dt: f64,
-        rho_g: [f64; 2],
+        re: Real,
+        rho_dt: Real,
+        rho_g: [Real; 2],
         pts: &Points<D>,
         lists: &NeighbourLists,
     ) -> Option<Self> {
@@ -78,7 +79,7 @@ impl WallSide {
     /// part is the projection's condition (it stops the approach to the wall), the
     /// tangential part hydrostatics; at rest (`du = g dt`) it is `rho g . d`.
     #[inline]
-    pub fn jump(&self, du: [f64; 2], dx: f64, dy: f64) -> f64 {
+    pub fn jump(&self, du: [Real; 2], dx: Real, dy: Real) -> Real {
         let n = self.normal;
         let dn = dx * n[0] + dy * n[1];
         let un = du[0] * n[0] + du[1] * n[1];

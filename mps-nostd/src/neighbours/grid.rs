@@ -1,5 +1,6 @@
 //! The uniform grid of the neighbour search, in two or three dimensions.
 
+use crate::real::Real;
 use crate::particles::Vec3;
 
 /// Marks a particle that is in no cell (retired, or a dummy not listed).
@@ -12,11 +13,11 @@ pub const NO_CELL: u32 = u32::MAX;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Grid {
     /// Lower-left corner.
-    pub origin: [f64; 2],
+    pub origin: [Real; 2],
     /// Lower z bound (0 in 2D).
-    pub origin_z: f64,
+    pub origin_z: Real,
     /// Cell width (the neighbour-list radius).
-    pub cell: f64,
+    pub cell: Real,
     /// Cells along x.
     pub nx: usize,
     /// Cells along y.
@@ -26,13 +27,13 @@ pub struct Grid {
 }
 
 /// Cells along one axis of length `extent`.
-fn cells_along(extent: f64, cell: f64) -> usize {
-    (libm::floor(extent / cell) as usize).saturating_add(1)
+fn cells_along(extent: Real, cell: Real) -> usize {
+    (crate::real::floor(extent / cell) as usize).saturating_add(1)
 }
 
 impl Grid {
     /// The 2D grid covering the domain `min..max` with square cells of width `cell`.
-    pub fn new(min: [f64; 2], max: [f64; 2], cell: f64) -> Self {
+    pub fn new(min: [Real; 2], max: [Real; 2], cell: Real) -> Self {
         Grid {
             origin: min,
             origin_z: 0.0,
@@ -44,7 +45,7 @@ impl Grid {
     }
 
     /// This grid made three-dimensional over `z0..z1`, with cubic cells.
-    pub fn with_depth(self, z0: f64, z1: f64) -> Self {
+    pub fn with_depth(self, z0: Real, z1: Real) -> Self {
         Grid {
             origin_z: z0,
             nz: cells_along(z1 - z0, self.cell),
@@ -60,23 +61,23 @@ impl Grid {
     /// The cell of point `(x, y)` in the grid's first layer, or `None` outside the grid
     /// (or for NaN).
     #[inline]
-    pub fn cell_of(&self, x: f64, y: f64) -> Option<usize> {
+    pub fn cell_of(&self, x: Real, y: Real) -> Option<usize> {
         self.cell_of_point(x, y, self.origin_z)
     }
 
     /// The cell of point `(x, y, z)` (`z` = 0 in 2D), or `None` outside the grid (or for
     /// NaN). Cells are numbered x fastest, then y, then z.
     #[inline]
-    pub fn cell_of_point(&self, x: f64, y: f64, z: f64) -> Option<usize> {
+    pub fn cell_of_point(&self, x: Real, y: Real, z: Real) -> Option<usize> {
         let fx = (x - self.origin[0]) / self.cell;
         let fy = (y - self.origin[1]) / self.cell;
         let fz = (z - self.origin_z) / self.cell;
         if !(fx >= 0.0 && fy >= 0.0 && fz >= 0.0) {
             return None;
         }
-        let cx = libm::floor(fx) as usize;
-        let cy = libm::floor(fy) as usize;
-        let cz = libm::floor(fz) as usize;
+        let cx = crate::real::floor(fx) as usize;
+        let cy = crate::real::floor(fy) as usize;
+        let cz = crate::real::floor(fz) as usize;
         if cx < self.nx && cy < self.ny && cz < self.nz {
             Some((cz * self.ny + cy) * self.nx + cx)
         } else {
@@ -92,14 +93,14 @@ impl Grid {
     /// cells as wide as the radius this leaves out about a quarter of the 27 cells in
     /// 3D (a tenth of the 9 in 2D).
     #[inline]
-    pub fn for_each_cell_within(&self, c: usize, p: Vec3, radius: f64, mut f: impl FnMut(usize)) {
+    pub fn for_each_cell_within(&self, c: usize, p: Vec3, radius: Real, mut f: impl FnMut(usize)) {
         let (nx, ny, nz) = (self.nx as isize, self.ny as isize, self.nz as isize);
         let (cx, cy) = ((c % self.nx) as isize, (c / self.nx % self.ny) as isize);
         let cz = (c / (self.nx * self.ny)) as isize;
         let lo = [
-            self.origin[0] + cx as f64 * self.cell,
-            self.origin[1] + cy as f64 * self.cell,
-            self.origin_z + cz as f64 * self.cell,
+            self.origin[0] + cx as Real * self.cell,
+            self.origin[1] + cy as Real * self.cell,
+            self.origin_z + cz as Real * self.cell,
         ];
         // The gap from p to the next cell down (index 0) and up (index 2) each axis.
         let gaps = |a: usize| {
@@ -140,7 +141,7 @@ mod tests {
             seed = seed
                 .wrapping_mul(6364136223846793005)
                 .wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64
+            (seed >> 11) as Real / (1u64 << 53) as Real
         };
         let mut skipped = 0;
         for _ in 0..2000 {
@@ -167,7 +168,7 @@ mod tests {
                 let ijk = [k % grid.nx, k / grid.nx % grid.ny, k / (grid.nx * grid.ny)];
                 let mut sum = 0.0;
                 for a in 0..3 {
-                    let lo = ijk[a] as f64 * grid.cell;
+                    let lo = ijk[a] as Real * grid.cell;
                     let gap = (lo - p[a]).max(p[a] - lo - grid.cell).max(0.0);
                     sum += gap * gap;
                 }

@@ -6,6 +6,7 @@
 //! left out): the lists, and so every sum over them, are the same on every run and
 //! target.
 
+use crate::real::Real;
 use super::grid::{Grid, NO_CELL};
 use crate::error::{Error, Resource};
 use crate::parallel::{Executor, BLOCK};
@@ -21,7 +22,7 @@ pub struct NeighbourLists<'a> {
     /// How many of them, listed first, lie within [`NeighbourLists::near_radius`].
     pub near: &'a mut [u32],
     /// Radius of the near part of every list (the small kernel radius plus the skin).
-    pub near_radius: f64,
+    pub near_radius: Real,
     /// Neighbour indices, `width` slots per particle.
     pub index: &'a mut [u32],
 }
@@ -38,7 +39,7 @@ impl NeighbourLists<'_> {
     /// the list when `re` fits in it, else the whole list. Both keep the visiting order
     /// of the cells, so sums over them do not depend on which part was stored where.
     #[inline]
-    pub fn within(&self, i: usize, re: f64) -> &[u32] {
+    pub fn within(&self, i: usize, re: Real) -> &[u32] {
         let start = i * self.width;
         let n = if re <= self.near_radius {
             self.near[i]
@@ -85,7 +86,7 @@ pub fn sort_into_cells(cell_of: &[u32], cell_start: &mut [u32], sorted: &mut [u3
 pub fn positions_by_cell<const D: usize>(
     pts: &Points<D>,
     sorted: &[u32],
-    by_cell: [&mut [f64]; 3],
+    by_cell: [&mut [Real]; 3],
 ) {
     let [xs, ys, zs] = by_cell;
     for (k, &j) in sorted.iter().enumerate() {
@@ -102,13 +103,13 @@ struct Sources<'s, const D: usize, W, K> {
     grid: &'s Grid,
     pts: &'s Points<'s, D>,
     /// The positions of [`positions_by_cell`].
-    by_cell: [&'s [f64]; 3],
+    by_cell: [&'s [Real]; 3],
     cell_of: &'s [u32],
     cell_start: &'s [u32],
     sorted: &'s [u32],
-    radius: f64,
-    r2max: f64,
-    r2near: f64,
+    radius: Real,
+    r2max: Real,
+    r2near: Real,
     wants_list: W,
     /// A row that is still current and is left as it is.
     keeps: K,
@@ -244,9 +245,9 @@ fn fill_rows<const D: usize, W: Fn(usize) -> bool + Sync, K: Fn(usize) -> bool +
 pub fn build_lists<const D: usize>(
     exec: &dyn Executor,
     grid: &Grid,
-    (pts, by_cell): (&Points<D>, [&[f64]; 3]),
+    (pts, by_cell): (&Points<D>, [&[Real]; 3]),
     (cell_of, cell_start, sorted): (&[u32], &[u32], &[u32]),
-    radius: f64,
+    radius: Real,
     wants_list: impl Fn(usize) -> bool + Sync,
     keeps: impl Fn(usize) -> bool + Sync,
     lists: &mut NeighbourLists<'_>,

@@ -10,13 +10,14 @@ use crate::error::Error;
 use crate::particles::geometry::{lattice_count, TankLayers};
 use crate::particles::solids::node;
 use crate::particles::{Kind, Vec3};
+use crate::real::Real;
 
 /// Fluid particles filling the box `[min, min + size]`, one per lattice cell, at the
 /// cell centres `min + (i + 1/2, j + 1/2, k + 1/2) l0`; x fastest, then y, then z.
 pub fn fluid_box(
     min: Vec3,
     size: Vec3,
-    l0: f64,
+    l0: Real,
     sink: &mut impl FnMut(Kind, Vec3) -> Result<(), Error>,
 ) -> Result<(), Error> {
     block(Kind::Fluid, min, size, l0, sink)
@@ -29,14 +30,14 @@ pub fn block(
     kind: Kind,
     min: Vec3,
     size: Vec3,
-    l0: f64,
+    l0: Real,
     sink: &mut impl FnMut(Kind, Vec3) -> Result<(), Error>,
 ) -> Result<(), Error> {
     let [nx, ny, nz] = size.map(|s| lattice_count(s, l0));
     for k in 0..nz {
         for j in 0..ny {
             for i in 0..nx {
-                let c = [i, j, k].map(|c| c as f64 + 0.5);
+                let c = [i, j, k].map(|c| c as Real + 0.5);
                 sink(
                     kind,
                     [min[0] + c[0] * l0, min[1] + c[1] * l0, min[2] + c[2] * l0],
@@ -68,7 +69,7 @@ fn outside(i: i64, n: i64) -> i64 {
 /// and end walls stop at the plane, whose ghosts mirror them too.
 pub fn tank(
     size: Vec3,
-    l0: f64,
+    l0: Real,
     layers: TankLayers,
     mirror: [bool; 2],
     sink: &mut impl FnMut(Kind, Vec3) -> Result<(), Error>,
@@ -83,7 +84,7 @@ pub fn tank(
                 if m == 0 {
                     continue;
                 }
-                let p = [i, j, k].map(|c| (c as f64 + 0.5) * l0);
+                let p = [i, j, k].map(|c| (c as Real + 0.5) * l0);
                 sink(layers.kind(m as usize - 1), p)?;
             }
         }
@@ -97,7 +98,7 @@ pub fn tank(
 pub fn dam_break(
     column: Vec3,
     tank_size: Vec3,
-    l0: f64,
+    l0: Real,
     layers: TankLayers,
     sink: &mut impl FnMut(Kind, Vec3) -> Result<(), Error>,
 ) -> Result<(), Error> {
@@ -139,15 +140,15 @@ impl BoxSolid {
     pub fn contains(&self, p: Vec3) -> bool {
         let extent = (0..3)
             .map(|c| self.max[c] - self.min[c])
-            .fold(0.0, f64::max);
+            .fold(0.0, Real::max);
         let slack = 1e-9 * extent;
         (0..3).all(|c| p[c] >= self.min[c] - slack && p[c] <= self.max[c] + slack)
     }
 
     /// The lattice cells `[first, last]` along each axis that hold its nodes (a
     /// superset: the caller tests each node).
-    pub fn cells(&self, l0: f64) -> [[i64; 2]; 3] {
-        let cell = |c: f64| libm::floor(c / l0) as i64;
+    pub fn cells(&self, l0: Real) -> [[i64; 2]; 3] {
+        let cell = |c: Real| crate::real::floor(c / l0) as i64;
         [0, 1, 2].map(|c| [cell(self.min[c]), cell(self.max[c])])
     }
 }
@@ -164,7 +165,7 @@ pub struct BoxSolids<'a> {
     /// The tank's inside `[width, height, depth]`: open nodes lie in it (and above it).
     pub tank: Vec3,
     /// Lattice spacing `l0` (m).
-    pub l0: f64,
+    pub l0: Real,
 }
 
 impl BoxSolids<'_> {
@@ -230,7 +231,7 @@ where
     pub fn particles(
         &self,
         layers: TankLayers,
-        l0: f64,
+        l0: Real,
         sink: &mut impl FnMut(Kind, Vec3) -> Result<(), Error>,
     ) -> Result<(), Error> {
         let reach = layers.total() as i64;

@@ -7,10 +7,11 @@
 
 use crate::error::Error;
 use crate::particles::Kind;
+use crate::real::Real;
 
 /// Number of lattice points of spacing `l0` across `length` (rounded to nearest).
-pub fn lattice_count(length: f64, l0: f64) -> usize {
-    let n = libm::round(length / l0);
+pub fn lattice_count(length: Real, l0: Real) -> usize {
+    let n = crate::real::round(length / l0);
     if n > 0.0 {
         n as usize
     } else {
@@ -22,12 +23,12 @@ pub fn lattice_count(length: f64, l0: f64) -> usize {
 /// lattice cell, at the cell centres `(x0 + (i+1/2) l0, y0 + (j+1/2) l0)`; rows from the
 /// bottom.
 pub fn fluid_block(
-    x0: f64,
-    y0: f64,
-    width: f64,
-    height: f64,
-    l0: f64,
-    sink: &mut impl FnMut(Kind, f64, f64) -> Result<(), Error>,
+    x0: Real,
+    y0: Real,
+    width: Real,
+    height: Real,
+    l0: Real,
+    sink: &mut impl FnMut(Kind, Real, Real) -> Result<(), Error>,
 ) -> Result<(), Error> {
     let nx = lattice_count(width, l0);
     let ny = lattice_count(height, l0);
@@ -35,8 +36,8 @@ pub fn fluid_block(
         for i in 0..nx {
             sink(
                 Kind::Fluid,
-                x0 + (i as f64 + 0.5) * l0,
-                y0 + (j as f64 + 0.5) * l0,
+                x0 + (i as Real + 0.5) * l0,
+                y0 + (j as Real + 0.5) * l0,
             )?;
         }
     }
@@ -56,8 +57,8 @@ pub struct TankLayers {
 impl TankLayers {
     /// `wall` wall layers plus enough dummy layers that the wall reaches `reach` (the
     /// largest kernel radius) beyond the fluid: `wall + dummy = ceil(reach / l0)`.
-    pub fn filling(wall: usize, reach: f64, l0: f64) -> Self {
-        let total = libm::ceil(reach / l0 - 1e-9) as usize;
+    pub fn filling(wall: usize, reach: Real, l0: Real) -> Self {
+        let total = crate::real::ceil(reach / l0 - 1e-9) as usize;
         TankLayers {
             wall,
             dummy: total.saturating_sub(wall),
@@ -84,20 +85,20 @@ impl TankLayers {
 /// `(k + 1/2) l0` outside the fluid region, so a fluid particle at `l0/2` from the wall
 /// sees wall particles at `l0`, `2 l0`, ... like lattice neighbours.
 pub fn tank(
-    width: f64,
-    height: f64,
-    l0: f64,
+    width: Real,
+    height: Real,
+    l0: Real,
     layers: TankLayers,
-    sink: &mut impl FnMut(Kind, f64, f64) -> Result<(), Error>,
+    sink: &mut impl FnMut(Kind, Real, Real) -> Result<(), Error>,
 ) -> Result<(), Error> {
     let nx = lattice_count(width, l0);
     let ny = lattice_count(height, l0);
     let nl = layers.total();
     // Floor, including the corners: columns -nl..nx+nl, rows -1..-nl.
     for k in 0..nl {
-        let y = -(k as f64 + 0.5) * l0;
+        let y = -(k as Real + 0.5) * l0;
         for i in 0..nx + 2 * nl {
-            let x = (i as f64 - nl as f64 + 0.5) * l0;
+            let x = (i as Real - nl as Real + 0.5) * l0;
             let layer = if i < nl {
                 core::cmp::max(k, nl - 1 - i)
             } else if i >= nx + nl {
@@ -110,10 +111,10 @@ pub fn tank(
     }
     // Side walls above the floor.
     for j in 0..ny {
-        let y = (j as f64 + 0.5) * l0;
+        let y = (j as Real + 0.5) * l0;
         for k in 0..nl {
-            sink(layers.kind(k), -(k as f64 + 0.5) * l0, y)?;
-            sink(layers.kind(k), width + (k as f64 + 0.5) * l0, y)?;
+            sink(layers.kind(k), -(k as Real + 0.5) * l0, y)?;
+            sink(layers.kind(k), width + (k as Real + 0.5) * l0, y)?;
         }
     }
     Ok(())
@@ -122,20 +123,20 @@ pub fn tank(
 /// A vertical wall of `layers` rows with its fluid-side face at `x_face`, from `y0` to
 /// `y0 + height`, extending towards `+x` when `towards_positive` (fluid on its left).
 pub fn vertical_wall(
-    x_face: f64,
-    y0: f64,
-    height: f64,
-    l0: f64,
+    x_face: Real,
+    y0: Real,
+    height: Real,
+    l0: Real,
     layers: TankLayers,
     towards_positive: bool,
-    sink: &mut impl FnMut(Kind, f64, f64) -> Result<(), Error>,
+    sink: &mut impl FnMut(Kind, Real, Real) -> Result<(), Error>,
 ) -> Result<(), Error> {
     let ny = lattice_count(height, l0);
     let sign = if towards_positive { 1.0 } else { -1.0 };
     for j in 0..ny {
-        let y = y0 + (j as f64 + 0.5) * l0;
+        let y = y0 + (j as Real + 0.5) * l0;
         for k in 0..layers.total() {
-            sink(layers.kind(k), x_face + sign * (k as f64 + 0.5) * l0, y)?;
+            sink(layers.kind(k), x_face + sign * (k as Real + 0.5) * l0, y)?;
         }
     }
     Ok(())
@@ -145,13 +146,13 @@ pub fn vertical_wall(
 /// `column_width` x `column_height` against its left wall.
 #[allow(clippy::too_many_arguments)]
 pub fn dam_break(
-    column_width: f64,
-    column_height: f64,
-    tank_width: f64,
-    tank_height: f64,
-    l0: f64,
+    column_width: Real,
+    column_height: Real,
+    tank_width: Real,
+    tank_height: Real,
+    l0: Real,
     layers: TankLayers,
-    sink: &mut impl FnMut(Kind, f64, f64) -> Result<(), Error>,
+    sink: &mut impl FnMut(Kind, Real, Real) -> Result<(), Error>,
 ) -> Result<(), Error> {
     fluid_block(0.0, 0.0, column_width, column_height, l0, sink)?;
     tank(tank_width, tank_height, l0, layers, sink)

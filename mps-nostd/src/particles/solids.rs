@@ -15,6 +15,7 @@
 use crate::error::Error;
 use crate::particles::geometry::TankLayers;
 use crate::particles::Kind;
+use crate::real::Real;
 
 /// A solid body.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -22,24 +23,24 @@ pub enum Solid<'a> {
     /// The rectangle `[x0, x1] x [y0, y1]` (an obstacle).
     Rect {
         /// Left edge (m).
-        x0: f64,
+        x0: Real,
         /// Bottom edge (m).
-        y0: f64,
+        y0: Real,
         /// Right edge (m).
-        x1: f64,
+        x1: Real,
         /// Top edge (m).
-        y1: f64,
+        y1: Real,
     },
     /// The inside of the closed polygon through `vertices` (the last joins the first),
     /// by the even-odd rule.
-    Polygon(&'a [[f64; 2]]),
+    Polygon(&'a [[Real; 2]]),
 }
 
 impl Solid<'_> {
     /// Whether `(x, y)` lies in the solid. Rectangles are closed; a polygon takes each
     /// edge half-open in `y` (the crossing rule), so two polygons that share an edge
     /// never both contain a point of it.
-    pub fn contains(&self, x: f64, y: f64) -> bool {
+    pub fn contains(&self, x: Real, y: Real) -> bool {
         match *self {
             Solid::Rect { x0, y0, x1, y1 } => x >= x0 && x <= x1 && y >= y0 && y <= y1,
             Solid::Polygon(v) => {
@@ -60,23 +61,23 @@ impl Solid<'_> {
 
     /// The lattice cells `(i, j)` of spacing `l0` that cover the bounding box, rows from
     /// the bottom; their nodes are at [`node`]`(i, l0)`, [`node`]`(j, l0)`.
-    pub fn cells(&self, l0: f64) -> impl Iterator<Item = (i64, i64)> {
+    pub fn cells(&self, l0: Real) -> impl Iterator<Item = (i64, i64)> {
         let [x0, y0, x1, y1] = self.bounds();
-        let cell = |c: f64| libm::floor(c / l0) as i64;
+        let cell = |c: Real| crate::real::floor(c / l0) as i64;
         let (i0, i1, j0, j1) = (cell(x0), cell(x1), cell(y0), cell(y1));
         (j0..=j1).flat_map(move |j| (i0..=i1).map(move |i| (i, j)))
     }
 
     /// The bounding box `[xmin, ymin, xmax, ymax]`.
-    pub fn bounds(&self) -> [f64; 4] {
+    pub fn bounds(&self) -> [Real; 4] {
         match *self {
             Solid::Rect { x0, y0, x1, y1 } => [x0, y0, x1, y1],
             Solid::Polygon(v) => v.iter().fold(
                 [
-                    f64::INFINITY,
-                    f64::INFINITY,
-                    f64::NEG_INFINITY,
-                    f64::NEG_INFINITY,
+                    Real::INFINITY,
+                    Real::INFINITY,
+                    Real::NEG_INFINITY,
+                    Real::NEG_INFINITY,
                 ],
                 |b, p| {
                     [
@@ -98,29 +99,29 @@ pub struct Solids<'a> {
     pub bodies: &'a [Solid<'a>],
     /// The tank's inner region `[0, width] x [0, height]`: the open nodes lie inside
     /// it (and above it, where the tank is open).
-    pub tank: [f64; 2],
+    pub tank: [Real; 2],
     /// Lattice spacing `l0` (m).
-    pub l0: f64,
+    pub l0: Real,
 }
 
 impl Solids<'_> {
     /// The first solid containing `(x, y)`.
-    pub fn owner(&self, x: f64, y: f64) -> Option<usize> {
+    pub fn owner(&self, x: Real, y: Real) -> Option<usize> {
         self.bodies.iter().position(|s| s.contains(x, y))
     }
 
     /// Whether `(x, y)` lies in any solid: a fluid block leaves such nodes empty.
-    pub fn occupied(&self, x: f64, y: f64) -> bool {
+    pub fn occupied(&self, x: Real, y: Real) -> bool {
         self.owner(x, y).is_some()
     }
 
     /// Whether the node `(x, y)` is open: inside the tank's walls and in no solid.
-    fn open(&self, x: f64, y: f64) -> bool {
+    fn open(&self, x: Real, y: Real) -> bool {
         x > 0.0 && x < self.tank[0] && y > 0.0 && !self.occupied(x, y)
     }
 
     /// The centre of lattice cell `i` along an axis.
-    fn node(&self, i: i64) -> f64 {
+    fn node(&self, i: i64) -> Real {
         node(i, self.l0)
     }
 
@@ -142,7 +143,7 @@ impl Solids<'_> {
     pub fn particles(
         &self,
         layers: TankLayers,
-        sink: &mut impl FnMut(Kind, f64, f64) -> Result<(), Error>,
+        sink: &mut impl FnMut(Kind, Real, Real) -> Result<(), Error>,
     ) -> Result<(), Error> {
         let reach = layers.total() as i64;
         for (k, s) in self.bodies.iter().enumerate() {
@@ -168,21 +169,21 @@ impl Solids<'_> {
 
 /// The centre `(i + 1/2) l0` of lattice cell `i` along an axis: where the fluid blocks,
 /// the tank and the solids put their particles.
-pub fn node(i: i64, l0: f64) -> f64 {
-    (i as f64 + 0.5) * l0
+pub fn node(i: i64, l0: Real) -> Real {
+    (i as Real + 0.5) * l0
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    fn collect(s: &Solids, layers: TankLayers) -> ([usize; 3], [f64; 4]) {
+    fn collect(s: &Solids, layers: TankLayers) -> ([usize; 3], [Real; 4]) {
         let mut count = [0usize; 3];
         let mut b = [
-            f64::INFINITY,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            f64::NEG_INFINITY,
+            Real::INFINITY,
+            Real::INFINITY,
+            Real::NEG_INFINITY,
+            Real::NEG_INFINITY,
         ];
         s.particles(layers, &mut |k, x, y| {
             count[k.code() as usize] += 1;
@@ -214,7 +215,7 @@ mod tests {
         // (2 x 2 x 4); dummies: the next ring, rows 3-4 from the top (2 x 6) and columns
         // 3-4 on each side below (2 x 2 x 2); the 2 x 2 core is deeper than 4 layers.
         assert_eq!(count, [0, 20 + 16, 12 + 8]);
-        let close = |a: f64, e: f64| libm::fabs(a - e) < 1e-12;
+        let close = |a: Real, e: Real| crate::real::fabs(a - e) < 1e-12;
         assert!(close(b[0], 1.05) && close(b[1], 0.05) && close(b[2], 1.95) && close(b[3], 0.55));
     }
 

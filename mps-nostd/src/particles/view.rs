@@ -5,12 +5,13 @@
 //! those of a 2D-only solver (the same bits) and the hot loops carry no run-time
 //! dimension test.
 
+use crate::real::Real;
 /// A point or vector with up to three components; the third is 0 in 2D.
-pub type Vec3 = [f64; 3];
+pub type Vec3 = [Real; 3];
 
 /// `a . b` over the first `D` components, summed in component order.
 #[inline(always)]
-pub fn dot<const D: usize>(a: &Vec3, b: &Vec3) -> f64 {
+pub fn dot<const D: usize>(a: &Vec3, b: &Vec3) -> Real {
     let s = a[0] * b[0] + a[1] * b[1];
     if D == 3 {
         s + a[2] * b[2]
@@ -32,11 +33,11 @@ pub fn offset<const D: usize>(a: &Vec3, b: &Vec3) -> Vec3 {
 #[derive(Clone, Copy, Debug)]
 pub struct Points<'a, const D: usize = 2> {
     /// x positions (m).
-    pub x: &'a [f64],
+    pub x: &'a [Real],
     /// y positions (m), the vertical (gravity acts along y).
-    pub y: &'a [f64],
+    pub y: &'a [Real],
     /// z positions (m) in 3D; empty in 2D.
-    pub z: &'a [f64],
+    pub z: &'a [Real],
     /// Kind codes ([`crate::Kind::code`]).
     pub kind: &'a [u32],
 }
@@ -72,19 +73,19 @@ impl<const D: usize> Points<'_, D> {
 #[derive(Clone, Copy, Debug)]
 pub struct View<'a, const D: usize = 2> {
     /// x positions (m).
-    pub x: &'a [f64],
+    pub x: &'a [Real],
     /// y positions (m).
-    pub y: &'a [f64],
+    pub y: &'a [Real],
     /// z positions (m) in 3D; empty in 2D.
-    pub z: &'a [f64],
+    pub z: &'a [Real],
     /// x velocities (m/s).
-    pub u: &'a [f64],
+    pub u: &'a [Real],
     /// y velocities (m/s).
-    pub v: &'a [f64],
+    pub v: &'a [Real],
     /// z velocities (m/s) in 3D; empty in 2D.
-    pub w: &'a [f64],
+    pub w: &'a [Real],
     /// Pressures (Pa), or any scalar field a gradient is taken of.
-    pub p: &'a [f64],
+    pub p: &'a [Real],
     /// Kind codes ([`crate::Kind::code`]).
     pub kind: &'a [u32],
     /// Flag words ([`crate::particles::flags`]).

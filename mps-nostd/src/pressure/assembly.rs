@@ -16,6 +16,7 @@
 //! ([`super::pinning`] sees to the others). Mirror ghosts (eq. 16) add their part in
 //! [`add_mirror_ghosts`].
 
+use crate::real::Real;
 use crate::boundary::mirror::{for_each_source, Walls};
 use crate::error::{Error, Resource, StateError};
 use crate::models::wall_side::WallSide;
@@ -29,29 +30,29 @@ use crate::pressure::laplacian::PpeLaplacian;
 #[derive(Clone, Copy, Debug)]
 pub struct DensitySource<'a> {
     /// `weight rho / dt^2` ([`super::source::PpeSource::density_weight`]).
-    pub factor: f64,
+    pub factor: Real,
     /// `n0` of the radius `nd` was computed with (the small one).
-    pub n0: f64,
+    pub n0: Real,
     /// `n*` of every particle.
-    pub nd: &'a [f64],
+    pub nd: &'a [Real],
     /// The density part only for unknowns with no `P = 0` neighbour closer than this
     /// (m), or everywhere with `None`.
-    pub interior_only: Option<f64>,
+    pub interior_only: Option<Real>,
 }
 
 /// The PPE of eq. (12) assembled straight into the compressed upper triangle
 /// ([`crate::linalg::Upper`]) of the unknowns, `0..m` in the order of `unknowns`.
 pub struct Assembled<'a> {
     /// Diagonal, `m` entries.
-    pub diag: &'a mut [f64],
+    pub diag: &'a mut [Real],
     /// Row starts, `m + 1` entries.
     pub start: &'a mut [u32],
     /// Columns of the stored entries (half of all neighbour slots is enough).
     pub col: &'a mut [u32],
     /// Values of the stored entries.
-    pub val: &'a mut [f64],
+    pub val: &'a mut [Real],
     /// Right-hand side, `m` entries.
-    pub b: &'a mut [f64],
+    pub b: &'a mut [Real],
 }
 
 /// `pos` of a particle that is not an unknown and carries `P = 0` (on the free surface).
@@ -142,7 +143,7 @@ pub fn assemble_upper<const D: usize>(
             if r2 > beyond {
                 continue;
             }
-            let cw = k.at(libm::sqrt(r2));
+            let cw = k.at(crate::real::sqrt(r2));
             if cw == 0.0 {
                 continue;
             }
@@ -199,13 +200,13 @@ pub fn mark_touches(unknowns: &[u32], touched: &[u32], flags: &mut [u32]) {
 #[derive(Clone, Copy, Debug)]
 pub struct Neumann<'a> {
     /// `rho / dt`.
-    pub rho_dt: f64,
+    pub rho_dt: Real,
     /// `rho g`.
-    pub rho_g: [f64; 2],
+    pub rho_g: [Real; 2],
     /// x velocities `u*`.
-    pub u: &'a [f64],
+    pub u: &'a [Real],
     /// y velocities `v*`.
-    pub v: &'a [f64],
+    pub v: &'a [Real],
 }
 
 impl Neumann<'_> {
@@ -213,7 +214,7 @@ impl Neumann<'_> {
     fn side<const D: usize>(
         &self,
         i: usize,
-        re: f64,
+        re: Real,
         pts: &Points<D>,
         lists: &NeighbourLists,
     ) -> Option<WallSide> {
@@ -223,13 +224,13 @@ impl Neumann<'_> {
     /// `c w(r)` times the pressure jump to wall particle `j` at offset `(dx, dy)` from
     /// `i` (0 beyond the radius).
     #[inline]
-    fn term(&self, k: &PpeLaplacian, side: &WallSide, i: usize, j: usize, dx: f64, dy: f64) -> f64 {
+    fn term(&self, k: &PpeLaplacian, side: &WallSide, i: usize, j: usize, dx: Real, dy: Real) -> Real {
         let r2 = dx * dx + dy * dy;
         if r2 >= k.re * k.re {
             return 0.0;
         }
         let du = [self.u[i] - self.u[j], self.v[i] - self.v[j]];
-        k.at(libm::sqrt(r2)) * side.jump(du, dx, dy)
+        k.at(crate::real::sqrt(r2)) * side.jump(du, dx, dy)
     }
 }
 
@@ -271,7 +272,7 @@ pub fn add_mirror_ghosts<const D: usize>(
             let mut off = 0.0;
             walls.for_each_image::<D>(common, &xj, &[0.0; 3], |g, _| {
                 let d = offset::<D>(&g, &xi);
-                let cw = k.at(libm::sqrt(dot::<D>(&d, &d)));
+                let cw = k.at(crate::real::sqrt(dot::<D>(&d, &d)));
                 if cw == 0.0 {
                     return;
                 }

@@ -6,14 +6,15 @@
 //! the Neumann walls' right-hand side and the mirror ghosts take the same weight, so the
 //! matrix stays symmetric either way.
 
+use crate::real::Real;
 use crate::models::kernel::{higher_order_weight, weight, KernelConstants};
 
 /// The PPE's pair weight `c w(r)`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PpeLaplacian {
     /// The radius `re` of the PPE (m).
-    pub re: f64,
-    c: f64,
+    pub re: Real,
+    c: Real,
     higher_order: bool,
 }
 
@@ -35,7 +36,7 @@ impl PpeLaplacian {
 
     /// `c w(r)` of a pair at distance `r`: zero outside `(0, re)`.
     #[inline]
-    pub fn at(&self, r: f64) -> f64 {
+    pub fn at(&self, r: Real) -> Real {
         let w = if self.higher_order {
             higher_order_weight(r, self.re)
         } else {
@@ -51,17 +52,17 @@ mod tests {
 
     /// `sum_j c w(r_ij) (phi_j - phi_i)` at a lattice point of spacing `l0` for the field
     /// `phi = a x^2 + b y + z^2`, summed over the offsets themselves.
-    fn lattice_laplacian<const D: usize>(lap: &PpeLaplacian, l0: f64) -> f64 {
-        let reach = libm::ceil(lap.re / l0) as i64;
+    fn lattice_laplacian<const D: usize>(lap: &PpeLaplacian, l0: Real) -> Real {
+        let reach = crate::real::ceil(lap.re / l0) as i64;
         let depth = if D == 3 { reach } else { 0 };
-        let phi = |x: f64, y: f64, z: f64| 1.5 * x * x + 0.7 * y + z * z;
+        let phi = |x: Real, y: Real, z: Real| 1.5 * x * x + 0.7 * y + z * z;
         let (xi, yi, zi) = (0.3, -0.2, 0.1);
         let mut sum = 0.0;
         for k in -depth..=depth {
             for i in -reach..=reach {
                 for j in -reach..=reach {
-                    let d = [i as f64 * l0, j as f64 * l0, k as f64 * l0];
-                    let r = libm::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+                    let d = [i as Real * l0, j as Real * l0, k as Real * l0];
+                    let r = crate::real::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
                     let dphi = phi(xi + d[0], yi + d[1], zi + d[2]) - phi(xi, yi, zi);
                     sum += lap.at(r) * dphi;
                 }
@@ -80,8 +81,8 @@ mod tests {
                 // 2D: lap phi = 3 (the z term is absent); 3D: 3 + 2.
                 let l2 = lattice_laplacian::<2>(&PpeLaplacian::new(&k2, higher), l0);
                 let l3 = lattice_laplacian::<3>(&PpeLaplacian::new(&k3, higher), l0);
-                assert!(libm::fabs(l2 - 3.0) < 1e-9, "2D {ratio} {higher}: {l2}");
-                assert!(libm::fabs(l3 - 5.0) < 1e-9, "3D {ratio} {higher}: {l3}");
+                assert!(crate::real::fabs(l2 - 3.0) < 1e-9, "2D {ratio} {higher}: {l2}");
+                assert!(crate::real::fabs(l3 - 5.0) < 1e-9, "3D {ratio} {higher}: {l3}");
             }
         }
     }
@@ -91,11 +92,11 @@ mod tests {
         let k = KernelConstants::on_lattice::<2>(0.04, 0.01);
         let lap = PpeLaplacian::new(&k, true);
         let ratio = lap.at(0.01) / lap.at(0.02);
-        assert!(libm::fabs(ratio - 8.0) < 1e-12, "{ratio}");
+        assert!(crate::real::fabs(ratio - 8.0) < 1e-12, "{ratio}");
         assert_eq!(lap.at(0.04), 0.0);
         assert_eq!(lap.at(0.0), 0.0);
         // Khayyer & Gotoh's 2D constant 3 / n0 reads the quadratic 1.68x too high here.
         let published = 3.0 / k.n0 * (lap.at(0.01) / lap.c);
-        assert!(libm::fabs(published / lap.at(0.01) - 1.0) > 0.5);
+        assert!(crate::real::fabs(published / lap.at(0.01) - 1.0) > 0.5);
     }
 }

@@ -7,6 +7,7 @@
 //! to being a surface particle; ties go to the lowest index), the physically neutral
 //! choice: the gradient model only sees pressure differences.
 
+use crate::real::Real;
 use super::assembly::Assembled;
 use crate::neighbours::NeighbourLists;
 use crate::particles::flags::{SURFACE, TOUCHES, UNKNOWN};
@@ -24,7 +25,7 @@ const TOUCHED: u32 = u32::MAX;
 pub fn pin_isolated_groups(
     unknowns: &[u32],
     flags: &mut [u32],
-    nd: &[f64],
+    nd: &[Real],
     lists: &NeighbourLists,
     a: &mut Assembled,
     parent: &mut [u32],

@@ -25,6 +25,7 @@
 //! at 4.0 l0 lattice points sit on the cut-off, where `w' = -1/re` does not vanish), so
 //! with HS the projection over-corrects by that much and converges.
 
+use crate::real::Real;
 use crate::boundary::mirror::Walls;
 use crate::models::kernel::KernelConstants;
 use crate::models::{divergence, number_density};
@@ -34,7 +35,7 @@ use crate::particles::flags::walls_of;
 use crate::particles::View;
 
 /// The weight of the density term in the mixed source that Tanaka & Masunaga use.
-pub const DEFAULT_GAMMA: f64 = 0.01;
+pub const DEFAULT_GAMMA: Real = 0.01;
 
 /// The source term of the pressure Poisson equation. Each variant holds exactly the
 /// settings it reads, so a setting of one source cannot ride along with another.
@@ -44,7 +45,7 @@ pub enum PpeSource {
     /// printed; `model.source_relaxation`).
     NumberDensity {
         /// Factor on the source, in (0, 1].
-        relaxation: f64,
+        relaxation: Real,
     },
     /// The mixed source of Tanaka & Masunaga (2010):
     /// `-rho/dt div(u*) + w rho/dt^2 (n* - n0)/n0`, the weight `w` of its density part
@@ -71,10 +72,10 @@ pub enum PpeSource {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum DensityWeight {
     /// The share `gamma` per step (`model.gamma`, Tanaka & Masunaga's 0.01 by default).
-    Gamma(f64),
+    Gamma(Real),
     /// `dt / T` with the relaxation time `T` in seconds
     /// (`model.density_relaxation_time`).
-    RelaxationTime(f64),
+    RelaxationTime(Real),
 }
 
 impl PpeSource {
@@ -82,7 +83,7 @@ impl PpeSource {
     pub const NUMBER_DENSITY: PpeSource = PpeSource::NumberDensity { relaxation: 1.0 };
 
     /// The mixed source with the fixed weight `gamma`.
-    pub const fn mixed(gamma: f64) -> PpeSource {
+    pub const fn mixed(gamma: Real) -> PpeSource {
         PpeSource::Mixed {
             density: DensityWeight::Gamma(gamma),
         }
@@ -94,15 +95,15 @@ impl PpeSource {
 #[derive(Clone, Copy, Debug)]
 pub struct StartOfStep<'a> {
     /// `n^k`.
-    pub n: &'a [f64],
+    pub n: &'a [Real],
     /// `(Dn/Dt)^k`.
-    pub rate: &'a [f64],
+    pub rate: &'a [Real],
 }
 
 impl PpeSource {
     /// The factor on `rho/dt^2 (n* - n0)/n0` at step `dt`: the relaxation of eq. (12),
     /// or the mixed source's [`DensityWeight`] (`gamma`, or `dt / T`); 0 for HS.
-    pub fn density_weight(self, dt: f64) -> f64 {
+    pub fn density_weight(self, dt: Real) -> Real {
         match self {
             PpeSource::NumberDensity { relaxation } => relaxation,
             PpeSource::Mixed {
@@ -141,15 +142,15 @@ impl PpeSource {
     #[allow(clippy::too_many_arguments)]
     pub fn add_velocity_part<const D: usize>(
         self,
-        density: f64,
-        dt: f64,
+        density: Real,
+        dt: Real,
         large: &KernelConstants,
         walls: &Walls,
         view: &View<D>,
         lists: &NeighbourLists,
         unknowns: &[u32],
         start: Option<StartOfStep>,
-        (b, exec): (&mut [f64], &dyn Executor),
+        (b, exec): (&mut [Real], &dyn Executor),
     ) {
         let b = &mut b[..unknowns.len()];
         match self {
@@ -174,8 +175,8 @@ impl PpeSource {
                     let i = i as usize;
                     *b += to_b * number_density::rate_of_particle(i, large.re, walls, view, lists);
                     if let (true, Some(s)) = (ecs, start) {
-                        let alpha = libm::fabs(s.n[i] - n0) / n0;
-                        let beta = libm::fabs(dt * s.rate[i]) / n0;
+                        let alpha = crate::real::fabs(s.n[i] - n0) / n0;
+                        let beta = crate::real::fabs(dt * s.rate[i]) / n0;
                         *b += alpha * to_b * s.rate[i];
                         *b += beta * density / (dt * dt) * (s.n[i] - n0) / n0;
                     }
@@ -190,7 +191,7 @@ impl PpeSource {
 #[derive(Clone, Copy)]
 pub struct Divergence<'a, const D: usize> {
     /// `rho / dt`.
-    pub rho_dt: f64,
+    pub rho_dt: Real,
     /// The PPE's kernel (the projection's radius).
     pub large: &'a KernelConstants,
     /// The mirror walls.
@@ -208,7 +209,7 @@ pub struct Divergence<'a, const D: usize> {
 impl<const D: usize> Divergence<'_, D> {
     /// `rho/dt div(u*)_i` over the real neighbours and over the mirror ghosts (`+0`
     /// without walls: subtracting it leaves every value as it is).
-    fn term(&self, i: usize) -> (f64, f64) {
+    fn term(&self, i: usize) -> (Real, Real) {
         let Divergence {
             rho_dt,
             large,
@@ -235,7 +236,7 @@ impl<const D: usize> Divergence<'_, D> {
 
     /// Subtracts the velocity part from `b` (`b[k]` of particle `unknowns[k]`), the
     /// real neighbours' divergence first, then the mirror ghosts'.
-    fn subtract_from(&self, unknowns: &[u32], b: &mut [f64]) {
+    fn subtract_from(&self, unknowns: &[u32], b: &mut [Real]) {
         for (b, &i) in b.iter_mut().zip(unknowns) {
             let (real, ghosts) = self.term(i as usize);
             *b -= real;
@@ -250,7 +251,7 @@ impl<const D: usize> Divergence<'_, D> {
     pub fn terms(
         &self,
         unknowns: &[u32],
-        (real, ghosts): (&mut [f64], &mut [f64]),
+        (real, ghosts): (&mut [Real], &mut [Real]),
         exec: &dyn Executor,
     ) {
         let m = unknowns.len();
@@ -271,7 +272,7 @@ impl<const D: usize> Divergence<'_, D> {
 
 /// `b[k] -= real[k]`, then `b[k] -= ghosts[k]`: the mixed source's velocity part from
 /// [`Divergence::terms`].
-pub fn subtract_divergence(b: &mut [f64], real: &[f64], ghosts: &[f64]) {
+pub fn subtract_divergence(b: &mut [Real], real: &[Real], ghosts: &[Real]) {
     for ((b, &r), &g) in b.iter_mut().zip(real).zip(ghosts) {
         *b -= r;
         *b -= g;

@@ -3,6 +3,7 @@
 //! Optionally a count test keeps inside the particles that eq. (17) flags only because
 //! the flow around them expanded.
 
+use crate::real::Real;
 use crate::models::number_density;
 use crate::neighbours::NeighbourLists;
 use crate::particles::flags::{SURFACE, TOUCHES, UNKNOWN};
@@ -23,11 +24,11 @@ pub fn solved(kind: u32, walls: bool) -> bool {
 /// with `n*_i < beta n0` gets the `SURFACE` flag (and `P = 0` later); the per-step flags
 /// of every particle are cleared first. Returns the count.
 pub fn detect(
-    beta: f64,
-    n0: f64,
+    beta: Real,
+    n0: Real,
     walls: bool,
     kind: &[u32],
-    nd: &[f64],
+    nd: &[Real],
     flags: &mut [u32],
 ) -> usize {
     let mut count = 0;
@@ -56,7 +57,7 @@ pub fn detect(
 /// counted, so next to a mirror wall the test only ever keeps what eq. (17) decided.
 pub fn keep_crowded_interior<const D: usize>(
     min_count: u32,
-    re: f64,
+    re: Real,
     pts: &Points<D>,
     lists: &NeighbourLists,
     flags: &mut [u32],
@@ -88,7 +89,7 @@ pub fn keep_crowded_interior<const D: usize>(
 /// 3D), and 4 in a tongue one particle thick, so a count of 3 only ever takes spray.
 pub fn flag_spray<const D: usize>(
     min_fluid: u32,
-    re: f64,
+    re: Real,
     pts: &Points<D>,
     lists: &NeighbourLists,
     flags: &mut [u32],
@@ -140,8 +141,8 @@ pub fn collect_unknowns(
 /// particle is a `P = 0` hole the pressure field bends down to. A real surface has
 /// nothing beyond it; a gap inside the water has water across it.
 pub fn keep_covered_interior<const D: usize>(
-    h: f64,
-    re: f64,
+    h: Real,
+    re: Real,
     walls: &crate::boundary::mirror::Walls,
     view: &crate::particles::View<D>,
     lists: &NeighbourLists,
@@ -165,8 +166,8 @@ pub fn keep_covered_interior<const D: usize>(
 /// Whether the scan region of particle `i` ([`keep_covered_interior`]) holds a particle.
 fn covered<const D: usize>(
     i: usize,
-    h: f64,
-    re: f64,
+    h: Real,
+    re: Real,
     walls: &crate::boundary::mirror::Walls,
     view: &crate::particles::View<D>,
     lists: &NeighbourLists,
@@ -180,7 +181,7 @@ fn covered<const D: usize>(
     let mut centre = |d: Vec3| {
         let r2 = dot::<D>(&d, &d);
         if r2 < re2 && r2 > 0.0 {
-            let w = weight(libm::sqrt(r2), re);
+            let w = weight(crate::real::sqrt(r2), re);
             any = true;
             for (gk, dk) in g.iter_mut().zip(d).take(D) {
                 *gk += w * dk;
@@ -197,7 +198,7 @@ fn covered<const D: usize>(
     if !any {
         return false;
     }
-    let len = libm::sqrt(dot::<D>(&g, &g));
+    let len = crate::real::sqrt(dot::<D>(&g, &g));
     if len <= 1e-12 * re {
         return true;
     }

@@ -22,6 +22,7 @@
 //! weighted mean of that value over its fluid neighbours (as Adami, Hu & Adams 2012 do
 //! with the hydrostatic part): consistent with the fluid next to it, it cannot pull.
 
+use crate::real::Real;
 use crate::models::kernel::weight;
 use crate::models::wall_side::WallSide;
 use crate::neighbours::NeighbourLists;
@@ -64,13 +65,13 @@ impl WallPressure {
 /// per particle; the sums run in fluid index and list order, so the result is the same bits
 /// everywhere.
 pub fn extrapolate<const D: usize>(
-    re: f64,
-    rho_dt: f64,
-    rho_g: [f64; 2],
+    re: Real,
+    rho_dt: Real,
+    rho_g: [Real; 2],
     view: &View<D>,
     lists: &NeighbourLists,
-    p: &mut [f64],
-    (num, den): (&mut [f64], &mut [f64]),
+    p: &mut [Real],
+    (num, den): (&mut [Real], &mut [Real]),
 ) {
     let View {
         x, y, u, v, kind, ..
@@ -96,7 +97,7 @@ pub fn extrapolate<const D: usize>(
             if r2 >= re2 || r2 == 0.0 {
                 continue;
             }
-            let wt = weight(libm::sqrt(r2), re);
+            let wt = weight(crate::real::sqrt(r2), re);
             let du = [u[f] - u[w], v[f] - v[w]];
             num[w] += wt * (p[f] + side.jump(du, dx, dy));
             den[w] += wt;

@@ -4,13 +4,14 @@
 use super::{Solver, StepStats};
 use crate::error::{Error, Quantity};
 use crate::particles::FLUID;
+use crate::real::Real;
 
 impl<const D: usize> Solver<'_, D> {
     /// The time step of this step: the case's `dt`, or with `adaptive_dt` the step that
     /// meets `courant_max` exactly when `dt` would exceed it; any other excess of the
     /// Courant number `dt |u|max / l0` is an [`Error::Courant`] naming the fastest
     /// particle.
-    pub(super) fn time_step(&self, stats: &mut StepStats) -> Result<f64, Error> {
+    pub(super) fn time_step(&self, stats: &mut StepStats) -> Result<Real, Error> {
         let prm = &self.params;
         let (fluid, who) = self.fastest();
         let wall = self.fastest_wall();
@@ -35,9 +36,9 @@ impl<const D: usize> Solver<'_, D> {
 
     /// The speed of the fastest wall motion under way at the start of the step (the
     /// gate), 0 when none moves.
-    fn fastest_wall(&self) -> f64 {
+    fn fastest_wall(&self) -> Real {
         let t = self.state.time;
-        let mut v2: f64 = 0.0;
+        let mut v2: Real = 0.0;
         for m in self.params.motions.iter().flatten() {
             if t >= m.start && t < m.end {
                 let s = m.velocity[0] * m.velocity[0] + m.velocity[1] * m.velocity[1];
@@ -46,11 +47,11 @@ impl<const D: usize> Solver<'_, D> {
                 }
             }
         }
-        libm::sqrt(v2)
+        crate::real::sqrt(v2)
     }
 
     /// Largest fluid speed and the particle that has it.
-    fn fastest(&self) -> (f64, usize) {
+    fn fastest(&self) -> (Real, usize) {
         let f = &self.state.f;
         let mut vmax2 = 0.0;
         let mut who = 0;
@@ -66,7 +67,7 @@ impl<const D: usize> Solver<'_, D> {
                 }
             }
         }
-        (libm::sqrt(vmax2), who)
+        (crate::real::sqrt(vmax2), who)
     }
 
     /// The PPE unknown with the largest CG residual `|r_i|` (valid right after a solve;
@@ -75,7 +76,7 @@ impl<const D: usize> Solver<'_, D> {
     pub(super) fn largest_residual(&self, m: usize) -> usize {
         let (mut who, mut worst) = (0, -1.0);
         for (k, &i) in self.ppe.unknowns[..m].iter().enumerate() {
-            let r = libm::fabs(self.vec.r[k]);
+            let r = crate::real::fabs(self.vec.r[k]);
             if r.is_nan() {
                 return i as usize;
             }

@@ -9,6 +9,7 @@ use crate::models::gradient::{self, GradientModel};
 use crate::models::stabilization;
 use crate::parallel::{each_vector, Executor};
 use crate::particles::FLUID;
+use crate::real::Real;
 
 impl<const D: usize> Solver<'_, D> {
     /// `u' = -dt/rho grad P` (eq. 4 with the projection's radius, see
@@ -33,7 +34,7 @@ impl<const D: usize> Solver<'_, D> {
         });
         let corr = self.vec.components().map(|c| &*c);
         let corr2 = add_scaled::<D>(&mut self.state.f, n, (1.0, dt), corr);
-        self.state.moved += dt * libm::sqrt(corr2);
+        self.state.moved += dt * crate::real::sqrt(corr2);
         if let Some(s) = prm.stabilization {
             let view = view!(self.state.f, n);
             let lists = &self.state.lists;
@@ -44,11 +45,11 @@ impl<const D: usize> Solver<'_, D> {
             });
             let shift = self.vec.components().map(|c| &*c);
             let moved2 = add_scaled::<D>(&mut self.state.f, n, (1.0 / dt, 1.0), shift);
-            self.state.moved += libm::sqrt(moved2);
+            self.state.moved += crate::real::sqrt(moved2);
         }
         let f = &mut self.state.f;
         if let Some(d) = prm.damping.filter(|d| self.state.time < d.until) {
-            let factor = libm::exp(-dt / d.time_constant);
+            let factor = crate::real::exp(-dt / d.time_constant);
             for i in 0..n {
                 if f.kind[i] == FLUID {
                     f.u[i] *= factor;
@@ -76,9 +77,14 @@ impl<const D: usize> Solver<'_, D> {
 /// largest `|c|^2`. The correction (eqs. 13-15) is `(a, b) = (1, dt)` with `c = u'`; the
 /// stabilisation's shift is `(1 / dt, 1)` with `c` the displacement. A factor of 1 is
 /// exact, so both keep the bits of adding `c` itself.
-fn add_scaled<const D: usize>(f: &mut Fields, n: usize, (a, b): (f64, f64), c: [&[f64]; 3]) -> f64 {
+fn add_scaled<const D: usize>(
+    f: &mut Fields,
+    n: usize,
+    (a, b): (Real, Real),
+    c: [&[Real]; 3],
+) -> Real {
     let [cx, cy, cz] = c;
-    let mut most: f64 = 0.0;
+    let mut most: Real = 0.0;
     for i in 0..n {
         if f.kind[i] != FLUID {
             continue;

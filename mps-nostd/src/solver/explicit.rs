@@ -8,12 +8,13 @@ use crate::models::collision::{self, Collision};
 use crate::models::{laplacian, turbulence};
 use crate::parallel::{each_vector, Executor};
 use crate::particles::FLUID;
+use crate::real::Real;
 
 impl<const D: usize> Solver<'_, D> {
     /// `u* = u + dt (nu lap u + g)` with the viscous Laplacian of eq. (9) (and its mirror
     /// ghosts), then `r* = r + dt u*` (eq. 11), for every fluid particle; with an SPS
     /// constant, `nu + nu_t,i` for `nu` ([`turbulence`]).
-    pub(super) fn viscosity_and_gravity(&mut self, dt: f64, exec: &dyn Executor) {
+    pub(super) fn viscosity_and_gravity(&mut self, dt: Real, exec: &dyn Executor) {
         let (n, prm) = (self.state.n, self.params);
         let f = &mut self.state.f;
         update_masks::<D>(&self.walls, [f.x, f.y, f.z], &f.kind[..n], f.flags);
@@ -43,7 +44,7 @@ impl<const D: usize> Solver<'_, D> {
         });
         let us = self.vec.components().map(|c| &*c);
         let step_move2 = take_velocity::<D>(&mut self.state.f, n, dt, us);
-        self.state.moved += dt * libm::sqrt(step_move2);
+        self.state.moved += dt * crate::real::sqrt(step_move2);
     }
 
     /// The collision model on `u*`, `r*`: every fluid particle's velocity after its
@@ -51,7 +52,7 @@ impl<const D: usize> Solver<'_, D> {
     /// [`crate::memory::Vectors::components`] lease), so the result does not depend on
     /// the particle order; positions move
     /// by `dt` times the velocity change.
-    pub(super) fn collide(&mut self, c: Collision, dt: f64, exec: &dyn Executor) {
+    pub(super) fn collide(&mut self, c: Collision, dt: Real, exec: &dyn Executor) {
         let n = self.state.n;
         let l0 = self.params.l0;
         let inner = collision::pair_reach::<D>(c.wall_distance_ratio) * l0;
@@ -76,15 +77,15 @@ impl<const D: usize> Solver<'_, D> {
         });
         let after = self.vec.components().map(|c| &*c);
         let moved2 = change_velocity::<D>(&mut self.state.f, n, dt, after);
-        self.state.moved += dt * libm::sqrt(moved2);
+        self.state.moved += dt * crate::real::sqrt(moved2);
     }
 }
 
 /// `u = u*`, `r* = r + dt u*` for every fluid particle (eq. 11), `u*` in components
 /// `us`; returns the largest `|u*|^2`.
-fn take_velocity<const D: usize>(f: &mut Fields, n: usize, dt: f64, us: [&[f64]; 3]) -> f64 {
+fn take_velocity<const D: usize>(f: &mut Fields, n: usize, dt: Real, us: [&[Real]; 3]) -> Real {
     let [us, vs, ws] = us;
-    let mut most: f64 = 0.0;
+    let mut most: Real = 0.0;
     for i in 0..n {
         if f.kind[i] != FLUID {
             continue;
@@ -108,9 +109,14 @@ fn take_velocity<const D: usize>(f: &mut Fields, n: usize, dt: f64, us: [&[f64];
 
 /// The collided velocities `after` replace every fluid particle's, which moves by `dt`
 /// times the change; returns the largest squared change.
-fn change_velocity<const D: usize>(f: &mut Fields, n: usize, dt: f64, after: [&[f64]; 3]) -> f64 {
+fn change_velocity<const D: usize>(
+    f: &mut Fields,
+    n: usize,
+    dt: Real,
+    after: [&[Real]; 3],
+) -> Real {
     let [cu, cv, cw] = after;
-    let mut most: f64 = 0.0;
+    let mut most: Real = 0.0;
     for i in 0..n {
         if f.kind[i] != FLUID {
             continue;

@@ -11,6 +11,7 @@ use crate::neighbours::{Grid, NeighbourLists};
 use crate::params::Params;
 use crate::particles::flags::{group_bits, SURFACE};
 use crate::particles::{Kind, Vec3};
+use crate::real::Real;
 use state::State;
 
 mod checkpoint;
@@ -66,7 +67,7 @@ pub struct StepStats {
     /// CG iterations of the PPE.
     pub cg_iterations: usize,
     /// Final relative CG residual.
-    pub cg_residual: f64,
+    pub cg_residual: Real,
     /// PPE unknowns.
     pub unknowns: usize,
     /// Free-surface particles (eq. 17), including pinned ones.
@@ -86,9 +87,9 @@ pub struct StepStats {
     /// with Jacobi alone.
     pub coarse_fallback: Option<CoarseFailure>,
     /// Courant number at the start of the step.
-    pub courant: f64,
+    pub courant: Real,
     /// Time step used (the case's, or smaller with `adaptive_dt`).
-    pub dt: f64,
+    pub dt: Real,
     /// Fluid particles put back across a mirror wall they had crossed (eq. 16 walls;
     /// see [`crate::boundary::put_back::keep_inside`]).
     pub put_back: usize,
@@ -131,7 +132,7 @@ impl<'a, const D: usize> Solver<'a, D> {
     pub fn new(
         params: Params,
         capacity: Capacity,
-        f64s: &'a mut [f64],
+        f64s: &'a mut [Real],
         u32s: &'a mut [u32],
     ) -> Result<Self, Error> {
         const { assert!(D == 2 || D == 3, "a solver is 2D or 3D") };
@@ -286,7 +287,7 @@ impl<'a, const D: usize> Solver<'a, D> {
         self.state.n == 0
     }
     /// Simulated time (s).
-    pub fn time(&self) -> f64 {
+    pub fn time(&self) -> Real {
         self.state.time
     }
     /// Steps done.
@@ -307,35 +308,35 @@ impl<'a, const D: usize> Solver<'a, D> {
         self.state.put_back
     }
     /// x positions.
-    pub fn x(&self) -> &[f64] {
+    pub fn x(&self) -> &[Real] {
         &self.state.f.x[..self.state.n]
     }
     /// y positions.
-    pub fn y(&self) -> &[f64] {
+    pub fn y(&self) -> &[Real] {
         &self.state.f.y[..self.state.n]
     }
     /// z positions (empty in 2D).
-    pub fn z(&self) -> &[f64] {
+    pub fn z(&self) -> &[Real] {
         &self.state.f.z[..self.state.n.min(self.state.f.z.len())]
     }
     /// z velocities (empty in 2D).
-    pub fn w(&self) -> &[f64] {
+    pub fn w(&self) -> &[Real] {
         &self.state.f.w[..self.state.n.min(self.state.f.w.len())]
     }
     /// x velocities.
-    pub fn u(&self) -> &[f64] {
+    pub fn u(&self) -> &[Real] {
         &self.state.f.u[..self.state.n]
     }
     /// y velocities.
-    pub fn v(&self) -> &[f64] {
+    pub fn v(&self) -> &[Real] {
         &self.state.f.v[..self.state.n]
     }
     /// Pressures.
-    pub fn pressure(&self) -> &[f64] {
+    pub fn pressure(&self) -> &[Real] {
         &self.state.f.p[..self.state.n]
     }
     /// Number densities `n*` of the last step (small radius).
-    pub fn number_density(&self) -> &[f64] {
+    pub fn number_density(&self) -> &[Real] {
         &self.state.f.nd[..self.state.n]
     }
     /// Kind of particle `i`.
@@ -358,7 +359,7 @@ impl<'a, const D: usize> Solver<'a, D> {
 
 impl Solver<'_, 2> {
     /// Adds a particle at rest at `(x, y)`; see [`Solver::add_at`].
-    pub fn add(&mut self, kind: Kind, x: f64, y: f64) -> Result<(), Error> {
+    pub fn add(&mut self, kind: Kind, x: Real, y: Real) -> Result<(), Error> {
         self.add_at(kind, [x, y, 0.0], [0.0; 3])
     }
 
@@ -367,15 +368,22 @@ impl Solver<'_, 2> {
     pub fn add_in_motion(
         &mut self,
         kind: Kind,
-        x: f64,
-        y: f64,
+        x: Real,
+        y: Real,
         motion: usize,
     ) -> Result<(), Error> {
         self.add_in_motion_at(kind, [x, y, 0.0], motion)
     }
 
     /// Adds a particle at `(x, y)` with velocity `(u, v)`; see [`Solver::add_at`].
-    pub fn add_moving(&mut self, kind: Kind, x: f64, y: f64, u: f64, v: f64) -> Result<(), Error> {
+    pub fn add_moving(
+        &mut self,
+        kind: Kind,
+        x: Real,
+        y: Real,
+        u: Real,
+        v: Real,
+    ) -> Result<(), Error> {
         self.add_at(kind, [x, y, 0.0], [u, v, 0.0])
     }
 }

@@ -18,6 +18,7 @@ use crate::pressure::laplacian::PpeLaplacian;
 use crate::pressure::source::{self, PpeSource, StartOfStep};
 use crate::pressure::walls;
 use crate::pressure::{pinning, surface};
+use crate::real::Real;
 
 impl PpeBuffers<'_> {
     /// The assembled matrix of the first `m` unknowns.
@@ -110,7 +111,7 @@ impl<const D: usize> Solver<'_, D> {
         let walls = prm.wall_pressure.walls_are_unknowns();
         let mut surface = surface::detect(prm.beta, n0, walls, &f.kind[..n], f.nd, f.flags);
         if let Some(ratio) = self.params.surface_count_ratio {
-            let min_count = libm::ceil(ratio * self.small.count0 as f64) as u32;
+            let min_count = crate::real::ceil(ratio * self.small.count0 as Real) as u32;
             let pts = points!(f, n);
             surface -= surface::keep_crowded_interior(
                 min_count,
@@ -301,7 +302,7 @@ impl<const D: usize> Solver<'_, D> {
             });
         }
         if prm.clamp_negative_pressure {
-            let layer = -prm.density * libm::hypot(prm.gravity[0], prm.gravity[1]) * prm.l0;
+            let layer = -prm.density * crate::real::hypot(prm.gravity[0], prm.gravity[1]) * prm.l0;
             let f = &mut self.state.f;
             for &i in &self.ppe.unknowns[..m] {
                 let i = i as usize;

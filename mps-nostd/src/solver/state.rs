@@ -4,6 +4,7 @@
 
 use crate::memory::Fields;
 use crate::neighbours::NeighbourLists;
+use crate::real::Real;
 
 /// The step-relevant state of a [`super::Solver`]: the particles, the neighbour lists
 /// (their order fixes the order of every sum, and the Verlet skin reuses them over
@@ -13,11 +14,11 @@ pub(crate) struct State<'a> {
     /// Particles in use (the first `n` slots of every per-particle array).
     pub n: usize,
     /// Simulated time (s).
-    pub time: f64,
+    pub time: Real,
     /// Steps taken.
     pub steps: u64,
     /// Upper bound on how far any particle moved since the lists were built.
-    pub moved: f64,
+    pub moved: Real,
     /// Fluid particles retired by leaving the domain.
     pub retired: usize,
     /// Wall and dummy particles removed by their motion or by leaving the domain.

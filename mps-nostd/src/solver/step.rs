@@ -4,6 +4,7 @@ use super::{Solver, StepStats};
 use crate::error::{Error, StateError};
 use crate::parallel::{Executor, Sequential};
 use crate::params::Params;
+use crate::real::Real;
 
 /// The phases of a step, in the order of Fig. 4 (reported by [`Solver::step_observed_on`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -130,16 +131,16 @@ impl<const D: usize> Solver<'_, D> {
 #[derive(Clone, Copy, Debug)]
 pub(super) struct StepContext {
     /// The step (s).
-    pub dt: f64,
+    pub dt: Real,
     /// `rho / dt`.
-    pub rho_dt: f64,
+    pub rho_dt: Real,
     /// `rho g`, per component.
-    pub rho_g: [f64; 2],
+    pub rho_g: [Real; 2],
 }
 
 impl StepContext {
     /// The context of a step `dt` under `params`.
-    fn new(params: &Params, dt: f64) -> Self {
+    fn new(params: &Params, dt: Real) -> Self {
         StepContext {
             dt,
             rho_dt: params.rho_over_dt(dt),

@@ -6,11 +6,12 @@ use crate::boundary::mirror::Walls;
 use crate::models::laplacian::WallCondition;
 use crate::particles::flags::group_of;
 use crate::particles::RETIRED;
+use crate::real::Real;
 
 impl<const D: usize> Solver<'_, D> {
     /// Moves the walls over the step `[t, t + dt]`: the wall and dummy particles of
     /// every motion, then the mirror walls to `t + dt`.
-    pub(super) fn move_walls(&mut self, dt: f64) {
+    pub(super) fn move_walls(&mut self, dt: Real) {
         self.apply_motions(dt);
         if self.params.planes.iter().any(Option::is_some) {
             self.update_walls(self.state.time + dt, dt);
@@ -19,7 +20,7 @@ impl<const D: usize> Solver<'_, D> {
 
     /// The mirror walls at time `t` (wall velocity over the step of length `dt` ending
     /// at `t`).
-    pub(super) fn update_walls(&mut self, t: f64, dt: f64) {
+    pub(super) fn update_walls(&mut self, t: Real, dt: Real) {
         let p = &self.params;
         let hydro = p.rho_g();
         let no_slip = p.wall == WallCondition::NoSlip;
@@ -28,13 +29,13 @@ impl<const D: usize> Solver<'_, D> {
 
     /// Moves the wall and dummy particles of every motion over `[t, t + dt]` (velocity:
     /// displacement / dt) and retires those whose motion removes them.
-    fn apply_motions(&mut self, dt: f64) {
+    fn apply_motions(&mut self, dt: Real) {
         let (t0, t1) = (self.state.time, self.state.time + dt);
         if self.params.motions.iter().all(Option::is_none) {
             return;
         }
         let f = &mut self.state.f;
-        let mut most: f64 = 0.0;
+        let mut most: Real = 0.0;
         for i in 0..self.state.n {
             let Some(g) = group_of(f.flags[i]) else {
                 continue;
@@ -66,6 +67,6 @@ impl<const D: usize> Solver<'_, D> {
                 most = m2;
             }
         }
-        self.state.moved += libm::sqrt(most);
+        self.state.moved += crate::real::sqrt(most);
     }
 }

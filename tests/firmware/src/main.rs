@@ -20,19 +20,20 @@ use cortex_m::peripheral::SYST;
 use cortex_m_rt::entry;
 use heapless::String;
 use mps_golden_case as golden;
+use mps_nostd::Real;
 use semihosting::io::Write as _;
 use static_cell::ConstStaticCell;
 
-/// The `f64` arena. Zero-initialised, so it lives in `.bss` (no flash image), and a
+/// The floating-point arena (`f64`, or `f32` with the `f32` feature). Zero-initialised, so it lives in `.bss` (no flash image), and a
 /// `ConstStaticCell` hands out its `&'static mut` once, safely (`take` panics on a
 /// second call) instead of a `static mut`.
-static F64S: ConstStaticCell<[f64; golden::F64_WORDS]> =
+static F64S: ConstStaticCell<[Real; golden::F64_WORDS]> =
     ConstStaticCell::new([0.0; golden::F64_WORDS]);
 /// The `u32` arena (see [`F64S`]).
 static U32S: ConstStaticCell<[u32; golden::U32_WORDS]> =
     ConstStaticCell::new([0; golden::U32_WORDS]);
-/// The `f64` arena of the 3D case.
-static F64S_3D: ConstStaticCell<[f64; golden::three_d::F64_WORDS]> =
+/// The floating-point arena of the 3D case.
+static F64S_3D: ConstStaticCell<[Real; golden::three_d::F64_WORDS]> =
     ConstStaticCell::new([0.0; golden::three_d::F64_WORDS]);
 /// The `u32` arena of the 3D case.
 static U32S_3D: ConstStaticCell<[u32; golden::three_d::U32_WORDS]> =
@@ -74,6 +75,13 @@ macro_rules! say {
 fn span(start: *const u32, end: *const u32) -> usize {
     end as usize - start as usize
 }
+
+/// The precision of this build's core.
+const PRECISION: &str = if core::mem::size_of::<Real>() == 4 {
+    "f32"
+} else {
+    "f64"
+};
 
 /// Instructions per SysTick tick under qemu `-icount shift=0` (one instruction per
 /// nanosecond of virtual time; the AN386's SysTick runs on its 25 MHz processor clock).
@@ -130,10 +138,11 @@ fn check(
             say!("{}: digest {:016x}, golden {:016x}", name, digest, golden);
             let per_step = instructions / steps.max(1);
             say!(
-                "{}: {} instructions per step, {} per particle-step (f64, qemu -icount)",
+                "{}: {} instructions per step, {} per particle-step ({}, qemu -icount)",
                 name,
                 per_step,
-                per_step / (particles as u64).max(1)
+                per_step / (particles as u64).max(1),
+                PRECISION
             );
             digest == golden
         }

@@ -18,16 +18,16 @@
 pub mod three_d;
 
 use mps_nostd::geometry::{self, TankLayers};
-use mps_nostd::{Capacity, Error, Kind, Params, Solver};
+use mps_nostd::{Capacity, Error, Kind, Params, Real, Solver};
 
 /// Initial particle spacing (m).
-pub const L0: f64 = 0.01;
+pub const L0: Real = 0.01;
 /// Time step (s).
-pub const DT: f64 = 1e-3;
+pub const DT: Real = 1e-3;
 /// Width and height of the water column (m).
-pub const COLUMN: [f64; 2] = [0.06, 0.12];
+pub const COLUMN: [Real; 2] = [0.06, 0.12];
 /// Inner width and height of the tank (m).
-pub const TANK: [f64; 2] = [0.24, 0.16];
+pub const TANK: [Real; 2] = [0.24, 0.16];
 /// Steps of the run.
 pub const STEPS: u64 = 40;
 
@@ -47,7 +47,11 @@ pub const F64_WORDS: usize = CAPACITY.f64_words();
 pub const U32_WORDS: usize = CAPACITY.u32_words();
 
 /// The digest every build must produce, from `golden_digest.txt`.
+#[cfg(not(feature = "f32"))]
 pub const GOLDEN_DIGEST: u64 = parse_hex(include_str!("../golden_digest.txt"));
+/// The digest every `f32` build must produce, from `golden_digest_f32.txt`.
+#[cfg(feature = "f32")]
+pub const GOLDEN_DIGEST: u64 = parse_hex(include_str!("../golden_digest_f32.txt"));
 
 /// Parses 1 to 16 hex digits with optional `0x` and surrounding whitespace, at compile
 /// time: a malformed `golden_digest.txt` is a build error, not a test failure.
@@ -92,7 +96,7 @@ pub fn layers() -> TankLayers {
 /// spacing beyond the outermost wall layer at the sides and bottom and `4 l0` above the
 /// tank's rim.
 pub fn params() -> Params {
-    let margin = (layers().total() + 1) as f64 * L0;
+    let margin = (layers().total() + 1) as Real * L0;
     Params::water(
         L0,
         DT,
@@ -102,7 +106,7 @@ pub fn params() -> Params {
 }
 
 /// Feeds every particle of the case to `sink` (fluid first, then the tank).
-pub fn build(sink: &mut impl FnMut(Kind, f64, f64) -> Result<(), Error>) -> Result<(), Error> {
+pub fn build(sink: &mut impl FnMut(Kind, Real, Real) -> Result<(), Error>) -> Result<(), Error> {
     geometry::dam_break(COLUMN[0], COLUMN[1], TANK[0], TANK[1], L0, layers(), sink)
 }
 
@@ -126,7 +130,7 @@ pub fn capacity() -> Capacity {
 /// Runs the case inside the arenas `f64s` and `u32s` (at least [`Capacity::f64_words`]
 /// and [`Capacity::u32_words`] of [`capacity`]) and returns the digest of the state after
 /// [`STEPS`] steps.
-pub fn run(f64s: &mut [f64], u32s: &mut [u32]) -> Result<u64, Error> {
+pub fn run(f64s: &mut [Real], u32s: &mut [u32]) -> Result<u64, Error> {
     run_timed(f64s, u32s, &mut || 0).map(|(digest, _)| digest)
 }
 
@@ -134,7 +138,7 @@ pub fn run(f64s: &mut [f64], u32s: &mut [u32]) -> Result<u64, Error> {
 /// and after every step: returns the digest and the count the steps took, set-up left
 /// out (the firmware's instructions per step under qemu `-icount`).
 pub fn run_timed(
-    f64s: &mut [f64],
+    f64s: &mut [Real],
     u32s: &mut [u32],
     clock: &mut dyn FnMut() -> u64,
 ) -> Result<(u64, u64), Error> {

@@ -10,12 +10,12 @@
 
 use mps_nostd::geometry::TankLayers;
 use mps_nostd::particles::{boxes, Vec3};
-use mps_nostd::{Capacity, Error, Kind, Params, PpeSource, Preconditioner, Solver};
+use mps_nostd::{Capacity, Error, Kind, Params, PpeSource, Preconditioner, Real, Solver};
 
 /// Initial particle spacing (m).
-pub const L0: f64 = 0.01;
+pub const L0: Real = 0.01;
 /// Time step (s).
-pub const DT: f64 = 1e-3;
+pub const DT: Real = 1e-3;
 /// The water column, x, y and z (m).
 pub const COLUMN: Vec3 = [0.04, 0.06, 0.03];
 /// The tank's inside, x, y and z (m).
@@ -23,7 +23,7 @@ pub const TANK: Vec3 = [0.10, 0.07, 0.03];
 /// Steps of the run.
 pub const STEPS: u64 = 10;
 /// Both kernel radii, in `l0`.
-const RE: f64 = 2.1;
+const RE: Real = 2.1;
 
 /// The capacity as a constant (see [`crate::CAPACITY`]); the host test checks it.
 pub const CAPACITY: Capacity = Capacity {
@@ -39,7 +39,11 @@ pub const F64_WORDS: usize = CAPACITY.f64_words();
 pub const U32_WORDS: usize = CAPACITY.u32_words();
 
 /// The digest every build must produce, from `golden_digest_3d.txt`.
+#[cfg(not(feature = "f32"))]
 pub const GOLDEN_DIGEST: u64 = crate::parse_hex(include_str!("../golden_digest_3d.txt"));
+/// The digest every `f32` build must produce, from `golden_digest_3d_f32.txt`.
+#[cfg(feature = "f32")]
+pub const GOLDEN_DIGEST: u64 = crate::parse_hex(include_str!("../golden_digest_3d_f32.txt"));
 
 /// Wall and dummy layers: one wall layer, dummies out to `2.1 l0`.
 pub fn layers() -> TankLayers {
@@ -49,7 +53,7 @@ pub fn layers() -> TankLayers {
 /// The run parameters: the paper's water with the bundled scheme, a grid domain one
 /// spacing beyond the outermost layer and `4 l0` above the rim.
 pub fn params() -> Params {
-    let margin = (layers().total() + 1) as f64 * L0;
+    let margin = (layers().total() + 1) as Real * L0;
     let mut p = Params::water(
         L0,
         DT,
@@ -88,7 +92,7 @@ pub fn capacity() -> Capacity {
 
 /// Runs the case inside the arenas (at least the words of [`capacity`]) and returns the
 /// digest of the state after [`STEPS`] steps.
-pub fn run(f64s: &mut [f64], u32s: &mut [u32]) -> Result<u64, Error> {
+pub fn run(f64s: &mut [Real], u32s: &mut [u32]) -> Result<u64, Error> {
     run_timed(f64s, u32s, &mut || 0).map(|(digest, _)| digest)
 }
 
@@ -96,7 +100,7 @@ pub fn run(f64s: &mut [f64], u32s: &mut [u32]) -> Result<u64, Error> {
 /// and after every step: returns the digest and the count the steps took, set-up left
 /// out (the firmware's instructions per step under qemu `-icount`).
 pub fn run_timed(
-    f64s: &mut [f64],
+    f64s: &mut [Real],
     u32s: &mut [u32],
     clock: &mut dyn FnMut() -> u64,
 ) -> Result<(u64, u64), Error> {

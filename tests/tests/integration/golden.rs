@@ -61,6 +61,22 @@ fn firmware_arena_constants_match_the_capacity() {
     assert_eq!(capacity, golden::CAPACITY);
     assert_eq!(capacity.f64_words(), golden::F64_WORDS, "{capacity:?}");
     assert_eq!(capacity.u32_words(), golden::U32_WORDS, "{capacity:?}");
+    // The arenas the firmware prints for each precision (tests/firmware/README.md):
+    // the f32 build halves the floating-point words' bytes and keeps the u32 ones.
+    let three_d = golden::three_d::CAPACITY;
+    assert_eq!(
+        [capacity.bytes_in(8), three_d.bytes_in(8)],
+        [404_016, 1_456_764]
+    );
+    assert_eq!(
+        [capacity.bytes_in(4), three_d.bytes_in(4)],
+        [309_132, 1_126_056]
+    );
+    assert_eq!(
+        capacity.bytes(),
+        capacity.bytes_in(8),
+        "the host builds f64"
+    );
 }
 
 #[test]

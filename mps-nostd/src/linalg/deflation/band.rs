@@ -14,6 +14,7 @@
 //! the previous one only for its last term), and each row of the backward solve needs
 //! the previous one for its first.
 
+use crate::real::Real;
 use super::CoarseFailure;
 
 /// Entries of a row summed side by side.
@@ -21,7 +22,7 @@ const LANES: usize = 4;
 
 /// `L[i][k]` for `k` in `ks`: `LANES` consecutive rows from `i`, each a slice over the
 /// same columns.
-fn rows(l: &[f64], bw: usize, i: usize, ks: core::ops::Range<usize>) -> [&[f64]; LANES] {
+fn rows(l: &[Real], bw: usize, i: usize, ks: core::ops::Range<usize>) -> [&[Real]; LANES] {
     core::array::from_fn(|q| {
         let base = (i + q) * bw + bw;
         &l[base + ks.start..base + ks.end]
@@ -31,7 +32,7 @@ fn rows(l: &[f64], bw: usize, i: usize, ks: core::ops::Range<usize>) -> [&[f64];
 /// `s[q] -= sum_k L[i][k] x[q][k]` over `k` in `ks` in increasing `k`, `x` the rows
 /// `xs` (one slice each, over the same columns).
 #[inline]
-fn subtract_rows(s: &mut [f64; LANES], li: &[f64], xs: [&[f64]; LANES]) {
+fn subtract_rows(s: &mut [Real; LANES], li: &[Real], xs: [&[Real]; LANES]) {
     let [a, b, c, d] = xs;
     let terms = li.iter().zip(a).zip(b).zip(c).zip(d);
     for ((((&lik, &x0), &x1), &x2), &x3) in terms {
@@ -43,7 +44,7 @@ fn subtract_rows(s: &mut [f64; LANES], li: &[f64], xs: [&[f64]; LANES]) {
 }
 
 /// Banded Cholesky of the `mc x mc` band of half-width `bw`, in place.
-pub(super) fn cholesky(mc: usize, bw: usize, band: &mut [f64]) -> Result<(), CoarseFailure> {
+pub(super) fn cholesky(mc: usize, bw: usize, band: &mut [Real]) -> Result<(), CoarseFailure> {
     let width = bw + 1;
     for i in 0..mc {
         let j0 = i.saturating_sub(bw);
@@ -51,7 +52,7 @@ pub(super) fn cholesky(mc: usize, bw: usize, band: &mut [f64]) -> Result<(), Coa
         let mut j = j0;
         // Entries j..j + LANES of row i, none of them the diagonal.
         while j + LANES <= i {
-            let mut s: [f64; LANES] = core::array::from_fn(|q| band[li + j + q]);
+            let mut s: [Real; LANES] = core::array::from_fn(|q| band[li + j + q]);
             subtract_rows(&mut s, &band[li + j0..li + j], rows(band, bw, j, j0..j));
             for q in 0..LANES {
                 let lq = (j + q) * bw + bw;
@@ -69,10 +70,10 @@ pub(super) fn cholesky(mc: usize, bw: usize, band: &mut [f64]) -> Result<(), Coa
                 s -= band[li + k] * band[lj + k];
             }
             if i == j {
-                if s.is_nan() || s <= 0.0 || s == f64::INFINITY {
+                if s.is_nan() || s <= 0.0 || s == Real::INFINITY {
                     return Err(CoarseFailure::NotPositive);
                 }
-                band[li + i] = libm::sqrt(s);
+                band[li + i] = crate::real::sqrt(s);
             } else {
                 band[li + j] = s / band[lj + j];
             }
@@ -83,7 +84,7 @@ pub(super) fn cholesky(mc: usize, bw: usize, band: &mut [f64]) -> Result<(), Coa
 
 /// `g = E^{-1} g` with `E = L L^T` factorised by [`cholesky`]: `L y = g`, then
 /// `L^T x = y`, one row at a time.
-pub(super) fn solve(mc: usize, bw: usize, l: &[f64], g: &mut [f64]) {
+pub(super) fn solve(mc: usize, bw: usize, l: &[Real], g: &mut [Real]) {
     let width = bw + 1;
     for i in 0..mc {
         let li = i * bw + bw;
@@ -107,7 +108,7 @@ mod tests {
     use super::*;
 
     /// The textbook loops, one entry at a time.
-    fn cholesky_one_by_one(mc: usize, bw: usize, band: &mut [f64]) {
+    fn cholesky_one_by_one(mc: usize, bw: usize, band: &mut [Real]) {
         let width = bw + 1;
         for i in 0..mc {
             let j0 = i.saturating_sub(bw);
@@ -117,7 +118,7 @@ mod tests {
                     s -= band[i * width + (k + bw - i)] * band[j * width + (k + bw - j)];
                 }
                 band[i * width + (j + bw - i)] = if i == j {
-                    libm::sqrt(s)
+                    crate::real::sqrt(s)
                 } else {
                     s / band[j * width + bw]
                 };
@@ -126,11 +127,11 @@ mod tests {
     }
 
     /// A pseudo-random number in [-1, 1).
-    fn next(state: &mut u64) -> f64 {
+    fn next(state: &mut u64) -> Real {
         *state = state
             .wrapping_mul(6364136223846793005)
             .wrapping_add(1442695040888963407);
-        (*state >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+        (*state >> 11) as Real / (1u64 << 52) as Real - 1.0
     }
 
     #[test]
@@ -146,7 +147,7 @@ mod tests {
                     for t in 0..bw {
                         a[i * width + t] = if i + t >= bw { next(&mut state) } else { 0.0 };
                     }
-                    a[i * width + bw] = 2.0 * (bw as f64 + 1.0) + next(&mut state);
+                    a[i * width + bw] = 2.0 * (bw as Real + 1.0) + next(&mut state);
                 }
                 b[..mc * width].copy_from_slice(&a[..mc * width]);
                 cholesky(mc, bw, &mut a).unwrap();
@@ -164,11 +165,11 @@ mod tests {
         const BW: usize = 5;
         // Symmetric: entry (i, j) drawn from a state seeded by the pair.
         let entry = |i: usize, j: usize| match i.abs_diff(j) {
-            0 => 2.0 * (BW as f64 + 1.0),
+            0 => 2.0 * (BW as Real + 1.0),
             d if d <= BW => next(&mut ((i.min(j) * N + i.max(j)) as u64 + 1)),
             _ => 0.0,
         };
-        let e: [[f64; N]; N] = core::array::from_fn(|i| core::array::from_fn(|j| entry(i, j)));
+        let e: [[Real; N]; N] = core::array::from_fn(|i| core::array::from_fn(|j| entry(i, j)));
         let mut state = 3u64;
         let mut band = [0.0; N * (BW + 1)];
         for (i, row) in e.iter().enumerate() {
@@ -176,12 +177,12 @@ mod tests {
             band[i * (BW + 1) + (j0 + BW - i)..][..=i - j0].copy_from_slice(&row[j0..=i]);
         }
         cholesky(N, BW, &mut band).unwrap();
-        let x: [f64; N] = core::array::from_fn(|_| next(&mut state));
-        let mut g: [f64; N] = core::array::from_fn(|i| (0..N).map(|j| e[i][j] * x[j]).sum());
+        let x: [Real; N] = core::array::from_fn(|_| next(&mut state));
+        let mut g: [Real; N] = core::array::from_fn(|i| (0..N).map(|j| e[i][j] * x[j]).sum());
         solve(N, BW, &band, &mut g);
         for k in 0..N {
             assert!(
-                libm::fabs(g[k] - x[k]) < 1e-12,
+                crate::real::fabs(g[k] - x[k]) < 1e-12,
                 "{k}: {} against {}",
                 g[k],
                 x[k]

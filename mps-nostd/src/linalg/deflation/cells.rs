@@ -6,6 +6,7 @@
 //! `s = 9 (oz + 1) + 3 (oy + 1) + (ox + 1)`, without the `oz` term in 2D; the own cell
 //! is the middle slot and the opposite offset is slot `3^D - 1 - s`).
 
+use crate::real::Real;
 use super::{CoarseFailure, NONE};
 use crate::linalg::upper::Upper;
 use crate::neighbours::Grid;
@@ -78,7 +79,7 @@ pub(super) fn neighbour_cells<const D: usize>(
     (m, mc): (usize, usize),
     active: &[u32],
     nb: &mut [u32],
-    az: &mut [f64],
+    az: &mut [Real],
 ) -> usize {
     let slots = slots(D);
     let (nx, ny, nz) = (grid.nx as isize, grid.ny as isize, grid.nz as isize);
@@ -120,7 +121,7 @@ pub(super) fn neighbour_cells<const D: usize>(
 pub(super) fn add_az<const D: usize>(
     a: &Upper,
     nb: &[u32],
-    az: &mut [f64],
+    az: &mut [Real],
 ) -> Result<(), CoarseFailure> {
     let slots = slots(D);
     for k in 0..a.len() {

@@ -11,6 +11,7 @@
 //! is factorised by a banded Cholesky once per step (`mc * bw^2 / 2` multiply-adds:
 //! about 3e6 for 20k particles in 2D). All storage is fixed: see [`crate::memory`].
 
+use crate::real::Real;
 mod band;
 mod cells;
 
@@ -52,12 +53,12 @@ pub struct CoarseBuffers<'a> {
     /// from `k`'s cell (`mc` when it has no unknowns); [`slots`] per unknown.
     pub nb: &'a mut [u32],
     /// `(AZ)_{k, nb[slots k + s]}`, [`slots`] per unknown.
-    pub az: &'a mut [f64],
+    pub az: &'a mut [Real],
     /// Lower band of the Cholesky factor of `E`, row `C` at `C (bw + 1)`, column
     /// `C - bw + t` in slot `t`; [`band_words`] of the grid.
-    pub band: &'a mut [f64],
+    pub band: &'a mut [Real],
     /// Coarse vector (`mc + 1` entries used, the last one the sink); cells + 1.
-    pub g: &'a mut [f64],
+    pub g: &'a mut [Real],
 }
 
 /// A factorised coarse space of a `D`-dimensional grid opened on its buffers: what CG
@@ -68,9 +69,9 @@ pub struct CoarseSpace<'a, const D: usize> {
     /// Half-bandwidth of `E` in the active numbering.
     pub bw: usize,
     nb: &'a [u32],
-    az: &'a [f64],
-    band: &'a [f64],
-    g: &'a mut [f64],
+    az: &'a [Real],
+    band: &'a [Real],
+    g: &'a mut [Real],
 }
 
 /// Integer square root (largest `s` with `s * s <= n`), usable in constants.
@@ -103,13 +104,13 @@ pub const fn icbrt(n: usize) -> usize {
     s
 }
 
-/// `f64` words of the band for a 2D grid of `cells` cells: `cells * (isqrt(cells) +
+/// `Real` words of the band for a 2D grid of `cells` cells: `cells * (isqrt(cells) +
 /// 2)`, since `min(nx, ny) <= isqrt(nx ny)`.
 pub const fn band_words(cells: usize) -> usize {
     cells * (isqrt(cells) + 2)
 }
 
-/// `f64` words of the band for a 3D grid of `cells = a b c` cells (`a <= b <= c`):
+/// `Real` words of the band for a 3D grid of `cells = a b c` cells (`a <= b <= c`):
 /// `cells * (isqrt(cells q) + q + 2)` with `q = icbrt(cells)`, since `a <= q` and
 /// `(a b)^2 <= a b c a`, or `None` when it does not fit a `usize`.
 pub const fn band_words_3d(cells: usize) -> Option<usize> {
@@ -148,8 +149,8 @@ fn coarse_matrix<const D: usize>(
     m: usize,
     shape: CoarseShape,
     nb: &[u32],
-    az: &[f64],
-    band: &mut [f64],
+    az: &[Real],
+    band: &mut [Real],
 ) {
     let (mc, bw, slots) = (shape.mc, shape.bw, slots(D));
     let width = bw + 1;
@@ -180,7 +181,7 @@ impl<'a, const D: usize> CoarseSpace<'a, D> {
     }
 
     /// `g = Z^T v`.
-    pub fn restrict(&mut self, v: &[f64]) {
+    pub fn restrict(&mut self, v: &[Real]) {
         self.g[..=self.mc].fill(0.0);
         let slots = slots(D);
         for (k, &vk) in v.iter().enumerate() {
@@ -190,7 +191,7 @@ impl<'a, const D: usize> CoarseSpace<'a, D> {
 
     /// `g = (AZ)^T v`, each `g_t` summed in unknown order; the sink (cells outside the
     /// grid or without unknowns) stays 0.
-    pub fn restrict_az(&mut self, v: &[f64]) {
+    pub fn restrict_az(&mut self, v: &[Real]) {
         let mc = self.mc;
         self.g[..=mc].fill(0.0);
         if D == 3 {
@@ -201,7 +202,7 @@ impl<'a, const D: usize> CoarseSpace<'a, D> {
     }
 
     /// [`Self::restrict_az`] one unknown at a time.
-    fn restrict_az_each(&mut self, v: &[f64]) {
+    fn restrict_az_each(&mut self, v: &[Real]) {
         let (g, mc) = (&mut self.g[..=self.mc], self.mc);
         let slots = slots(D);
         let rows = self.nb.chunks_exact(slots).zip(self.az.chunks_exact(slots));
@@ -221,7 +222,7 @@ impl<'a, const D: usize> CoarseSpace<'a, D> {
     /// additions in the same order, without a store and a load between each two). In
     /// 3D the 27 sums do not fit the registers, and this measured slower than
     /// [`Self::restrict_az_each`].
-    fn restrict_az_runs(&mut self, v: &[f64]) {
+    fn restrict_az_runs(&mut self, v: &[Real]) {
         let (g, mc) = (&mut self.g[..=self.mc], self.mc);
         let slots = slots(D);
         debug_assert_eq!(slots, 9, "2D only");
@@ -231,7 +232,7 @@ impl<'a, const D: usize> CoarseSpace<'a, D> {
         while k < m {
             let end = (k + 1..m).find(|&e| own(e) != own(k)).unwrap_or(m);
             let cells = &self.nb[k * slots..(k + 1) * slots];
-            let mut sum = [0.0f64; 9];
+            let mut sum: [Real; 9] = [0.0; 9];
             for (s, &t) in sum.iter_mut().zip(cells) {
                 *s = g[t as usize];
             }
@@ -257,7 +258,7 @@ impl<'a, const D: usize> CoarseSpace<'a, D> {
     }
 
     /// `x += c Z g`.
-    pub fn prolong_add(&self, c: f64, x: &mut [f64]) {
+    pub fn prolong_add(&self, c: Real, x: &mut [Real]) {
         let slots = slots(D);
         for (k, xk) in x.iter_mut().enumerate() {
             *xk += c * self.g[self.nb[k * slots + slots / 2] as usize];
@@ -265,7 +266,7 @@ impl<'a, const D: usize> CoarseSpace<'a, D> {
     }
 
     /// `r -= (AZ) g`.
-    pub fn subtract_az(&self, r: &mut [f64]) {
+    pub fn subtract_az(&self, r: &mut [Real]) {
         let (g, slots) = (&self.g[..=self.mc], slots(D));
         let rows = self.nb.chunks_exact(slots).zip(self.az.chunks_exact(slots));
         for ((nb, az), rk) in rows.zip(r) {
@@ -278,7 +279,7 @@ impl<'a, const D: usize> CoarseSpace<'a, D> {
     }
 
     /// `d -= Z E^{-1} (AZ)^T z`: makes the direction `A`-orthogonal to the coarse space.
-    pub fn project(&mut self, z: &[f64], d: &mut [f64]) {
+    pub fn project(&mut self, z: &[Real], d: &mut [Real]) {
         self.restrict_az(z);
         self.solve();
         self.prolong_add(-1.0, d);

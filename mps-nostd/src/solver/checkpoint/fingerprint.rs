@@ -18,6 +18,7 @@ use crate::models::laplacian::WallCondition;
 use crate::params::{Damping, Params};
 use crate::pressure::source::{DensityWeight, PpeSource};
 use crate::pressure::walls::WallPressure;
+use crate::real::Real;
 
 impl Params {
     /// FNV-1a over every field, each parameter type feeding its own words in field
@@ -37,7 +38,7 @@ trait Feed {
     fn feed(&self, h: &mut Fnv1a);
 }
 
-impl Feed for f64 {
+impl Feed for Real {
     fn feed(&self, h: &mut Fnv1a) {
         h.float(*self);
     }
@@ -201,6 +202,7 @@ mod tests {
     use crate::models::laplacian::WallCondition;
     use crate::params::{Damping, Params};
     use crate::pressure::source::{DensityWeight, PpeSource};
+    use crate::real::Real;
 
     /// The water defaults, and the same with every optional switch set.
     fn both() -> [Params; 2] {
@@ -240,7 +242,7 @@ mod tests {
         assert_ne!(plain.fingerprint(), all.fingerprint());
         let changes: [Change; 13] = [
             ("a float by its last bit", |p| {
-                p.l0 = f64::from_bits(p.l0.to_bits() + 1)
+                p.l0 = Real::from_bits(p.l0.to_bits() + 1)
             }),
             ("the sign of a zero", |p| p.gravity[0] = -0.0),
             ("a switch", |p| p.gc_surface = !p.gc_surface),

@@ -18,7 +18,7 @@
 //! coarse space 0 or 1), n,
 //! time bits, steps, moved bits, retired, walls removed, put back, state bits
 //! (1 prepared, 2 lists_valid),
-//! the f64 arrays (n words each; z and w in 3D only), the u32 arrays (n values each),
+//! the Real arrays (n words each; z and w in 3D only), the u32 arrays (n values each),
 //! the neighbour indices (count_i values for each particle i, in order),
 //! FNV-1a checksum of all the words before it
 //! ```
@@ -40,19 +40,19 @@ pub const MAGIC: u64 = u64::from_le_bytes(*b"MPSCKPT\0");
 /// Format version; raised whenever the stream layout or the saved fields change.
 pub const VERSION: u64 = 9;
 
-/// Calls `$f64!(slice)` for each `f64` array and then `$u32!(slice)` for each `u32`
+/// Calls `$real!(slice)` for each `Real` array and then `$u32!(slice)` for each `u32`
 /// array that carries state from one step to the next, in stream order. This is the
 /// one list of saved arrays; see the module notes for what belongs in it.
 macro_rules! carried_arrays {
-    ($s:ident, $f64:ident, $u32:ident) => {
-        $f64!($s.state.f.x);
-        $f64!($s.state.f.y);
-        $f64!($s.state.f.z);
-        $f64!($s.state.f.u);
-        $f64!($s.state.f.v);
-        $f64!($s.state.f.w);
-        $f64!($s.state.f.p);
-        $f64!($s.state.f.nd);
+    ($s:ident, $real:ident, $u32:ident) => {
+        $real!($s.state.f.x);
+        $real!($s.state.f.y);
+        $real!($s.state.f.z);
+        $real!($s.state.f.u);
+        $real!($s.state.f.v);
+        $real!($s.state.f.w);
+        $real!($s.state.f.p);
+        $real!($s.state.f.nd);
         $u32!($s.state.f.kind);
         $u32!($s.state.f.flags);
         $u32!($s.state.lists.count);
@@ -104,9 +104,9 @@ impl<const D: usize> Solver<'_, D> {
         w.word(self.capacity.dimension as u64);
         w.word(u64::from(self.capacity.coarse));
         w.word(n as u64);
-        w.word(self.state.time.to_bits());
+        w.word(crate::real::to_word(self.state.time));
         w.word(self.state.steps);
-        w.word(self.state.moved.to_bits());
+        w.word(crate::real::to_word(self.state.moved));
         w.word(self.state.retired as u64);
         w.word(self.state.walls_removed as u64);
         w.word(self.state.put_back as u64);
@@ -114,7 +114,7 @@ impl<const D: usize> Solver<'_, D> {
         macro_rules! put_f64 {
             ($a:expr) => {
                 for &v in &$a[..n.min($a.len())] {
-                    w.word(v.to_bits());
+                    w.word(crate::real::to_word(v));
                 }
             };
         }
@@ -187,9 +187,11 @@ impl<const D: usize> Solver<'_, D> {
         }
         let n = n as usize;
         self.state.n = n;
-        self.state.time = f64::from_bits(r.word()?);
+        self.state.time =
+            crate::real::from_word(r.word()?).ok_or(Error::Checkpoint(Refused::Precision))?;
         self.state.steps = r.word()?;
-        self.state.moved = f64::from_bits(r.word()?);
+        self.state.moved =
+            crate::real::from_word(r.word()?).ok_or(Error::Checkpoint(Refused::Precision))?;
         self.state.retired = r.word()? as usize;
         self.state.walls_removed = r.word()? as usize;
         self.state.put_back = r.word()? as usize;
@@ -200,7 +202,8 @@ impl<const D: usize> Solver<'_, D> {
             ($a:expr) => {
                 let len = n.min($a.len());
                 for v in &mut $a[..len] {
-                    *v = f64::from_bits(r.word()?);
+                    *v = crate::real::from_word(r.word()?)
+                        .ok_or(Error::Checkpoint(Refused::Precision))?;
                 }
             };
         }

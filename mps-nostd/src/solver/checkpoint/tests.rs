@@ -1,5 +1,6 @@
 //! Checkpoints restore bit for bit, and damaged or mismatched streams are refused.
 
+use crate::real::Real;
 // No std here (the core's deny-list): arenas and streams are fixed arrays on the
 // stack, sized for the small dam break below (192 particles).
 use super::super::Solver;
@@ -10,7 +11,7 @@ use crate::particles::geometry::{self, TankLayers};
 use crate::Capacity;
 use crate::Kind;
 
-const L0: f64 = 0.01;
+const L0: Real = 0.01;
 const F64S: usize = 26_000;
 const U32S: usize = 32_000;
 const WORDS: usize = 12_000;
@@ -20,11 +21,11 @@ fn layers() -> TankLayers {
 }
 
 fn params() -> Params {
-    let m = (layers().total() + 1) as f64 * L0;
+    let m = (layers().total() + 1) as Real * L0;
     Params::water(L0, 1e-3, [-m, -m], [0.12 + m, 0.10 + 4.0 * L0])
 }
 
-fn build(sink: &mut impl FnMut(Kind, f64, f64) -> Result<(), Error>) {
+fn build(sink: &mut impl FnMut(Kind, Real, Real) -> Result<(), Error>) {
     geometry::dam_break(0.04, 0.08, 0.12, 0.10, L0, layers(), sink).unwrap();
 }
 
@@ -45,7 +46,7 @@ fn capacity(p: &Params) -> Capacity {
 }
 
 struct Arenas {
-    f: [f64; F64S],
+    f: [Real; F64S],
     w: [u32; U32S],
 }
 
@@ -154,7 +155,7 @@ fn mismatched_or_damaged_streams_are_refused() {
     let words = saved.words();
 
     let mut q = p;
-    q.cg_tolerance *= 1.0 + f64::EPSILON;
+    q.cg_tolerance *= 1.0 + Real::EPSILON;
     let mut b = arenas();
     {
         let mut other = Solver::<2>::new(q, c, &mut b.f, &mut b.w).unwrap();
