@@ -46,19 +46,8 @@ macro_rules! unary {
     };
 }
 
-/// The square root (`libm`'s, correctly rounded; with the `micromath` feature
-/// micromath's approximation).
-#[inline]
-pub fn sqrt(x: Real) -> Real {
-    #[cfg(not(feature = "f32"))]
-    return libm::sqrt(x);
-    #[cfg(all(feature = "f32", not(feature = "micromath")))]
-    return libm::sqrtf(x);
-    #[cfg(feature = "micromath")]
-    return micromath::F32Ext::sqrt(x);
-}
-
 unary!(
+    sqrt / sqrtf: "The square root (`libm`, correctly rounded).",
     fabs / fabsf: "The absolute value (`libm`).",
     floor / floorf: "The largest integer not above `x` (`libm`).",
     ceil / ceilf: "The smallest integer not below `x` (`libm`).",

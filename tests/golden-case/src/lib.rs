@@ -50,11 +50,8 @@ pub const U32_WORDS: usize = CAPACITY.u32_words();
 #[cfg(not(feature = "f32"))]
 pub const GOLDEN_DIGEST: u64 = parse_hex(include_str!("../golden_digest.txt"));
 /// The digest every `f32` build must produce, from `golden_digest_f32.txt`.
-#[cfg(all(feature = "f32", not(feature = "micromath")))]
+#[cfg(feature = "f32")]
 pub const GOLDEN_DIGEST: u64 = parse_hex(include_str!("../golden_digest_f32.txt"));
-/// The digest of every `f32` build with micromath's square root, from `golden_digest_micromath.txt`.
-#[cfg(feature = "micromath")]
-pub const GOLDEN_DIGEST: u64 = parse_hex(include_str!("../golden_digest_micromath.txt"));
 
 /// Parses 1 to 16 hex digits with optional `0x` and surrounding whitespace, at compile
 /// time: a malformed `golden_digest.txt` is a build error, not a test failure.

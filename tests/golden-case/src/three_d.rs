@@ -42,11 +42,8 @@ pub const U32_WORDS: usize = CAPACITY.u32_words();
 #[cfg(not(feature = "f32"))]
 pub const GOLDEN_DIGEST: u64 = crate::parse_hex(include_str!("../golden_digest_3d.txt"));
 /// The digest every `f32` build must produce, from `golden_digest_3d_f32.txt`.
-#[cfg(all(feature = "f32", not(feature = "micromath")))]
+#[cfg(feature = "f32")]
 pub const GOLDEN_DIGEST: u64 = crate::parse_hex(include_str!("../golden_digest_3d_f32.txt"));
-/// The digest of every `f32` build with micromath's square root, from `golden_digest_3d_micromath.txt`.
-#[cfg(feature = "micromath")]
-pub const GOLDEN_DIGEST: u64 = crate::parse_hex(include_str!("../golden_digest_3d_micromath.txt"));
 
 /// Wall and dummy layers: one wall layer, dummies out to `2.1 l0`.
 pub fn layers() -> TankLayers {
