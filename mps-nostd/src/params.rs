@@ -15,6 +15,7 @@ use crate::pressure::walls::WallPressure;
 use crate::real::Real;
 
 /// Every parameter of a run. Lengths in metres, times in seconds, SI throughout.
+#[cfg_attr(feature = "serde", derive(serde::Deserialize, serde::Serialize))]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Params {
     /// Initial particle spacing `l0`.
@@ -119,6 +120,7 @@ pub struct Params {
 }
 
 /// Velocity damping of a settling phase ([`Params::damping`]).
+#[cfg_attr(feature = "serde", derive(serde::Deserialize, serde::Serialize))]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Damping {
     /// Damping applies to steps that start before this time (s).
@@ -414,7 +416,8 @@ impl Params {
             };
             range(Param::PlaneAcrossZ, c.z, z0, z1)?;
             let n2 = c.normal_z * c.normal_z;
-            range(Param::PlaneAcrossNormal, n2, 1.0 - 1e-9, 1.0 + 1e-9)?;
+            let tol = crate::real::slack(1e-9);
+            range(Param::PlaneAcrossNormal, n2, 1.0 - tol, 1.0 + tol)?;
             // A plane across the depth stands still.
             let k = p.motion.map_or(0.0, |k| k as Real + 1.0);
             return range(Param::PlaneMotion, k, 0.0, 0.0);
@@ -423,7 +426,8 @@ impl Params {
             range(Param::PlaneEndPoint, c, -FAR, FAR)?;
         }
         let n2 = p.normal[0] * p.normal[0] + p.normal[1] * p.normal[1];
-        range(Param::PlaneNormal, n2, 1.0 - 1e-9, 1.0 + 1e-9)?;
+        let tol = crate::real::slack(1e-9);
+        range(Param::PlaneNormal, n2, 1.0 - tol, 1.0 + tol)?;
         let dx = p.b[0] - p.a[0];
         let dy = p.b[1] - p.a[1];
         range(
@@ -434,7 +438,7 @@ impl Params {
         )?;
         // The normal must be perpendicular to the segment.
         let along = (dx * p.normal[0] + dy * p.normal[1]) / crate::real::sqrt(dx * dx + dy * dy);
-        range(Param::PlaneNormalDirection, along, -1e-9, 1e-9)?;
+        range(Param::PlaneNormalDirection, along, -tol, tol)?;
         if let Some(k) = p.motion {
             let defined = k < MAX_MOTIONS && self.motions[k].is_some();
             let max = if defined { MAX_MOTIONS as Real } else { -1.0 };

@@ -29,6 +29,16 @@ pub const DEFAULT_CG_TOLERANCE: Real = 1.0e-9;
 #[cfg(feature = "f32")]
 pub const DEFAULT_CG_TOLERANCE: Real = 1.0e-5;
 
+/// A relative slack `s` for comparisons that must forgive rounding (`x <= limit (1 +
+/// s)`): `s` itself in `f64`, at least `1e-6` (about eight units of round-off) in `f32`,
+/// where a slack of `1e-9` or `1e-12` would round away to nothing.
+pub const fn slack(s: f64) -> Real {
+    #[cfg(not(feature = "f32"))]
+    return s;
+    #[cfg(feature = "f32")]
+    return if s < 1e-6 { 1e-6 } else { s as f32 };
+}
+
 /// Declares each function once for both precisions: `libm`'s `f64` routine, or its `f32`
 /// one (the same name with an `f` suffix).
 macro_rules! unary {

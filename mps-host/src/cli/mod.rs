@@ -3,6 +3,7 @@
 
 mod compare;
 mod export;
+mod export_core;
 mod inspect;
 mod run;
 mod sweep;
@@ -48,6 +49,9 @@ pub enum Command {
     Sweep(sweep::SweepArgs),
     /// Convert a `particles_NNNNNN.csv` snapshot into a textbook `.prof` file.
     ExportProf(export::ExportProfArgs),
+    /// Write a case as the core starts it (`core.json`, `particles.csv`) for
+    /// `tools/replay`, which runs it with the core in f64 or in f32.
+    ExportCore(export_core::ExportCoreArgs),
     /// Print a shell completion script: `mps completions bash > ~/.local/share/bash-completion/completions/mps`.
     Completions {
         /// The shell.
@@ -70,6 +74,7 @@ pub fn execute(cli: Cli) -> Result<()> {
         Command::CompareZhou(a) => crate::exit::input_or_io(compare::zhou(a)),
         Command::Plot(a) => crate::exit::input_or_io(export::plot(a)),
         Command::ExportProf(a) => crate::exit::input_or_io(export::export_prof(a)),
+        Command::ExportCore(a) => crate::exit::input_or_io(export_core::export_core(a)),
         Command::Sweep(a) => sweep::sweep(a),
         Command::Completions { shell } => {
             let mut cmd = <Cli as clap::CommandFactory>::command();

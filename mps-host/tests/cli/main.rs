@@ -505,3 +505,38 @@ fn zhou_run_writes_probes_csv_and_compare_zhou_refuses_a_short_run() {
     assert!(stderr.contains("never reaches"), "{stderr}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// `mps export-core` writes the core's parameters and the prepared particles of a case
+/// (what tools/replay runs), and refuses to write over files already there.
+#[test]
+fn export_core_writes_the_start_and_never_over_an_earlier_one() {
+    let (dir, case) = scratch("export_core", |c| c.to_string());
+    let out_dir = dir.join("core");
+    let args = [
+        "export-core".as_ref(),
+        case.as_os_str(),
+        out_dir.as_os_str(),
+    ];
+    let first = mps(&args);
+    assert!(
+        first.status.success(),
+        "{}",
+        String::from_utf8_lossy(&first.stderr)
+    );
+    let json = std::fs::read_to_string(out_dir.join("core.json")).unwrap();
+    assert!(
+        json.contains("\"params\"") && json.contains("\"start_digest\""),
+        "{json}"
+    );
+    let csv = std::fs::read_to_string(out_dir.join("particles.csv")).unwrap();
+    assert_eq!(csv.lines().next(), Some("kind,x,y,z,u,v,w"));
+    assert!(csv.lines().count() > 100, "{} rows", csv.lines().count());
+    let again = mps(&args);
+    assert!(!again.status.success());
+    let err = String::from_utf8_lossy(&again.stderr);
+    assert!(err.contains("core.json exists"), "{err}");
+    assert_eq!(
+        std::fs::read_to_string(out_dir.join("core.json")).unwrap(),
+        json
+    );
+}

@@ -55,6 +55,7 @@ pub const MAX_PLANES: usize = 8;
 /// A straight mirror wall of eq. (16): in 2D the segment from `a` to `b` (its extent),
 /// with a unit `normal` pointing into the fluid, optionally following a motion; in 3D
 /// a plane of constant z ([`Across`]).
+#[cfg_attr(feature = "serde", derive(serde::Deserialize, serde::Serialize))]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Plane {
     /// One end of the wall segment at t = 0 (m).
@@ -72,6 +73,7 @@ pub struct Plane {
 /// A 3D mirror wall: the still plane `z = z`, spanning the whole domain, with the
 /// normal `(0, 0, normal_z)` into the fluid (`normal_z` = 1 or -1): the side walls of
 /// a narrow tank, or a plane of symmetry.
+#[cfg_attr(feature = "serde", derive(serde::Deserialize, serde::Serialize))]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Across {
     /// z of the plane (m).

@@ -37,6 +37,7 @@ pub enum AfterMotion {
 
 /// A constant-velocity translation of a group of walls between `start` and `end`
 /// (the gate of section 4.1).
+#[cfg_attr(feature = "serde", derive(serde::Deserialize, serde::Serialize))]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Motion {
     /// Time the motion begins (s).

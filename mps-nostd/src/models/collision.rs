@@ -26,6 +26,7 @@ use crate::neighbours::NeighbourLists;
 use crate::particles::{dot, offset, Vec3, View, FLUID, RETIRED};
 
 /// The collision model's parameters.
+#[cfg_attr(feature = "serde", derive(serde::Deserialize, serde::Serialize))]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Collision {
     /// Collision distance between fluid particles as a multiple of `l0` (textbook

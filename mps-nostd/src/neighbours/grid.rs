@@ -176,7 +176,7 @@ mod tests {
             };
             let mut expected = ([0usize; 27], 0);
             for &k in &around.0[..around.1] {
-                if nearest2(k) <= radius * radius * (1.0 + 1e-9) {
+                if nearest2(k) <= radius * radius * (1.0 + crate::real::slack(1e-9)) {
                     expected.0[expected.1] = k;
                     expected.1 += 1;
                 }

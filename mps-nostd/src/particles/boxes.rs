@@ -141,7 +141,7 @@ impl BoxSolid {
         let extent = (0..3)
             .map(|c| self.max[c] - self.min[c])
             .fold(0.0, Real::max);
-        let slack = 1e-9 * extent;
+        let slack = crate::real::slack(1e-9) * extent;
         (0..3).all(|c| p[c] >= self.min[c] - slack && p[c] <= self.max[c] + slack)
     }
 

@@ -58,7 +58,7 @@ impl TankLayers {
     /// `wall` wall layers plus enough dummy layers that the wall reaches `reach` (the
     /// largest kernel radius) beyond the fluid: `wall + dummy = ceil(reach / l0)`.
     pub fn filling(wall: usize, reach: Real, l0: Real) -> Self {
-        let total = crate::real::ceil(reach / l0 - 1e-9) as usize;
+        let total = crate::real::ceil(reach / l0 - crate::real::slack(1e-9)) as usize;
         TankLayers {
             wall,
             dummy: total.saturating_sub(wall),

@@ -96,7 +96,7 @@ pub fn assemble_upper<const D: usize>(
         interior_only,
     } = *src;
     let near2 = interior_only.map_or(-1.0, |r| r * r);
-    let beyond = k.re * k.re * (1.0 + 1e-9);
+    let beyond = k.re * k.re * (1.0 + crate::real::slack(1e-9));
     let m = unknowns.len();
     let solid = |kj: u32| kj == DUMMY || (kj == WALL && neumann.is_some());
     // One word per neighbour in the rows' walk: its unknown, or what it is otherwise

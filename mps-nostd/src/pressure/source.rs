@@ -39,6 +39,7 @@ pub const DEFAULT_GAMMA: Real = 0.01;
 
 /// The source term of the pressure Poisson equation. Each variant holds exactly the
 /// settings it reads, so a setting of one source cannot ride along with another.
+#[cfg_attr(feature = "serde", derive(serde::Deserialize, serde::Serialize))]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum PpeSource {
     /// Eq. (12) as printed, `rho/dt^2 (n* - n0)/n0`, times `relaxation` (1 = as
@@ -69,6 +70,7 @@ pub enum PpeSource {
 /// part, which scales as `1/dt`) grows as the step shrinks: halving the step is then a
 /// different scheme, not a finer one. `dt / T` removes the error over the time `T`
 /// whatever the step, the adaptive one included.
+#[cfg_attr(feature = "serde", derive(serde::Deserialize, serde::Serialize))]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum DensityWeight {
     /// The share `gamma` per step (`model.gamma`, Tanaka & Masunaga's 0.01 by default).

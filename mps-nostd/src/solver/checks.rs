@@ -22,7 +22,7 @@ impl<const D: usize> Solver<'_, D> {
         }
         stats.dt = dt;
         stats.courant = dt * vmax / prm.l0;
-        if stats.courant > prm.courant_max * (1.0 + 1e-12) {
+        if stats.courant > prm.courant_max * (1.0 + crate::real::slack(1e-12)) {
             return Err(Error::Courant {
                 step: self.state.steps,
                 particle: who,

@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# The f32 core against the f64 one on the bundled dry dam break: `mps export-core`
+# writes the case's start, tools/replay runs it in f64 (which must end on the bundled
+# run's digest, so the replay is the run) and in f32, and the two fronts must agree
+# within 0.02 L over T in [0.5, 2.8]. Exit status 0 when both hold.
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+cd "$here/../.."
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+cargo run --quiet -p mps-host --bin mps -- export-core dam_break_dry "$out/case"
+replay() { cargo run --quiet --release --manifest-path tools/replay/Cargo.toml "$@"; }
+replay -- "$out/case" "$out/f64.csv" | tee "$out/f64.log"
+replay --features f32 -- "$out/case" "$out/f32.csv"
+want=$(grep -o '`[0-9a-f]\{16\}`' README.md | head -1 | tr -d '`')
+grep -q "digest $want" "$out/f64.log" || { echo "the f64 replay does not end on the bundled run's digest $want"; exit 1; }
+echo "f64 replay ends on the bundled run's digest $want"
+replay -- compare "$out/f64.csv" "$out/f32.csv" 0.5 2.8 0.02

@@ -1,0 +1,205 @@
+//! Replays a case that `mps export-core` wrote (`core.json`, `particles.csv`) with the
+//! core in this build's precision, writing the front `Z / L` at every output interval;
+//! or compares two such front files.
+//!
+//! ```text
+//! mps-replay DIR OUT.csv                 run DIR's case, write OUT.csv (t, T, Z/L)
+//! mps-replay compare A.csv B.csv T0 T1 [MAX]
+//!                                        largest |Z_A - Z_B| / L over T in [T0, T1],
+//!                                        failing above MAX
+//! ```
+
+// `Real` is f64, or f32 with the `f32` feature: the casts to f64 are needed in the one
+// build and the same type in the other.
+#![allow(clippy::unnecessary_cast)]
+
+use mps_nostd::{Capacity, Kind, Params, Real, Solver};
+use serde::Deserialize;
+use std::process::ExitCode;
+
+/// What `mps export-core` writes into `core.json`.
+#[derive(Deserialize)]
+struct CoreFile {
+    case: String,
+    dimension: usize,
+    params: Params,
+    end: f64,
+    output_interval: f64,
+    release: f64,
+    length: f64,
+    gravity: f64,
+    start_digest: String,
+}
+
+/// One particle of `particles.csv`: kind code, position, velocity.
+type Particle = (u32, [Real; 3], [Real; 3]);
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let done = match args.as_slice() {
+        [cmd, a, b, t0, t1] if cmd == "compare" => compare(a, b, t0, t1, None),
+        [cmd, a, b, t0, t1, max] if cmd == "compare" => compare(a, b, t0, t1, Some(max)),
+        [dir, out] => replay(dir, out),
+        _ => {
+            Err("usage: mps-replay DIR OUT.csv | mps-replay compare A.csv B.csv T0 T1 [MAX]".into())
+        }
+    };
+    match done {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("mps-replay: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// Reads `path` or says which file could not be read.
+fn read(path: &str) -> Result<String, String> {
+    std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))
+}
+
+/// Runs the case of `dir` and writes its front rows to `out`.
+fn replay(dir: &str, out: &str) -> Result<(), String> {
+    let core: CoreFile = serde_json::from_str(&read(&format!("{dir}/core.json"))?)
+        .map_err(|e| format!("{dir}/core.json: {e}"))?;
+    let mut particles = Vec::new();
+    for (n, line) in read(&format!("{dir}/particles.csv"))?
+        .lines()
+        .enumerate()
+        .skip(1)
+    {
+        let f: Vec<&str> = line.split(',').collect();
+        let bad = || format!("{dir}/particles.csv line {}: {line}", n + 1);
+        let num = |k: usize| {
+            f.get(k)
+                .and_then(|v| v.parse::<Real>().ok())
+                .ok_or_else(bad)
+        };
+        let kind = f
+            .first()
+            .and_then(|v| v.parse::<u32>().ok())
+            .ok_or_else(bad)?;
+        particles.push((
+            kind,
+            [num(1)?, num(2)?, num(3)?],
+            [num(4)?, num(5)?, num(6)?],
+        ));
+    }
+    match core.dimension {
+        2 => run::<2>(&core, &particles, out),
+        3 => run::<3>(&core, &particles, out),
+        d => Err(format!("{dir}/core.json: dimension {d}")),
+    }
+}
+
+/// [`replay`] in `D` dimensions.
+fn run<const D: usize>(core: &CoreFile, particles: &[Particle], out: &str) -> Result<(), String> {
+    let mut p = core.params;
+    let floor = mps_nostd::real::DEFAULT_CG_TOLERANCE;
+    if core::mem::size_of::<Real>() == 4 && p.cg_tolerance < floor {
+        // Below the f32 default the PPE's CG does not converge (tests/firmware/README.md).
+        println!(
+            "cg_tolerance {} raised to the f32 default {floor}",
+            p.cg_tolerance
+        );
+        p.cg_tolerance = floor;
+    }
+    let cap = Capacity::for_particles(particles.len(), &p);
+    let (mut f, mut u) = (vec![0.0; cap.f64_words()], vec![0u32; cap.u32_words()]);
+    let mut s = Solver::<D>::new(p, cap, &mut f, &mut u).map_err(|e| e.to_string())?;
+    for &(kind, r, v) in particles {
+        s.add_at(Kind::from_code(kind), r, v)
+            .map_err(|e| e.to_string())?;
+    }
+    s.prepare().map_err(|e| e.to_string())?;
+    let start = format!("{:016x}", s.digest());
+    let precision = core::mem::size_of::<Real>() * 8;
+    println!(
+        "{}: {} particles, f{precision}, start digest {start} (export: {})",
+        core.case,
+        s.len(),
+        core.start_digest
+    );
+    let tscale = (2.0 * core.gravity / core.length).sqrt();
+    let dt = p.dt as f64;
+    let eps = 1e-6 * dt;
+    let mut rows = String::from("t,T,front\n");
+    let mut next = 0.0;
+    let mut record = |s: &Solver<D>, next: &mut f64| {
+        let t = s.time() as f64;
+        if t >= *next - eps {
+            let front = (0..s.len())
+                .filter(|&i| s.kind(i) == Kind::Fluid)
+                .map(|i| s.x()[i] as f64)
+                .fold(f64::MIN, f64::max);
+            let t_star = (t - core.release) * tscale;
+            rows += &format!("{t},{t_star},{}\n", front / core.length);
+            *next += core.output_interval;
+        }
+    };
+    record(&s, &mut next);
+    while (s.time() as f64) < core.end - eps {
+        s.step().map_err(|e| format!("{e} at t = {}", s.time()))?;
+        record(&s, &mut next);
+    }
+    std::fs::write(out, rows).map_err(|e| format!("{out}: {e}"))?;
+    println!(
+        "{} steps to t = {}, digest {:016x} -> {out}",
+        s.steps(),
+        s.time(),
+        s.digest()
+    );
+    Ok(())
+}
+
+/// The `(T, Z/L)` rows of a front file.
+fn fronts(path: &str) -> Result<Vec<(f64, f64)>, String> {
+    let mut v = Vec::new();
+    for line in read(path)?.lines().skip(1) {
+        let f: Vec<f64> = line.split(',').filter_map(|x| x.parse().ok()).collect();
+        match f.as_slice() {
+            [_, t, z] => v.push((*t, *z)),
+            _ => return Err(format!("{path}: {line}")),
+        }
+    }
+    Ok(v)
+}
+
+/// `Z` of the rows `f` at `t`, linear between the two rows around it.
+fn at(f: &[(f64, f64)], t: f64) -> Option<f64> {
+    let k = f.windows(2).position(|w| w[0].0 <= t && t <= w[1].0)?;
+    let ((t0, z0), (t1, z1)) = (f[k], f[k + 1]);
+    Some(if t1 > t0 {
+        z0 + (z1 - z0) * (t - t0) / (t1 - t0)
+    } else {
+        z0
+    })
+}
+
+/// Prints the largest front difference of two runs over `T in [t0, t1]`: at every row of
+/// the first, against the second's front interpolated to the same `T` (adaptive steps
+/// put the two runs' rows at slightly different times); an error above `max`.
+fn compare(a: &str, b: &str, t0: &str, t1: &str, max: Option<&String>) -> Result<(), String> {
+    let (fa, fb) = (fronts(a)?, fronts(b)?);
+    let (t0, t1): (f64, f64) = (
+        t0.parse().map_err(|_| format!("T0: {t0}"))?,
+        t1.parse().map_err(|_| format!("T1: {t1}"))?,
+    );
+    let (mut worst, mut when, mut n) = (0.0f64, 0.0, 0);
+    for &(t, za) in fa.iter().filter(|r| (t0..=t1).contains(&r.0)) {
+        let zb = at(&fb, t).ok_or_else(|| format!("{b} has no rows around T = {t}"))?;
+        n += 1;
+        if (za - zb).abs() > worst {
+            (worst, when) = ((za - zb).abs(), t);
+        }
+    }
+    if n == 0 {
+        return Err(format!("no rows with T in [{t0}, {t1}]"));
+    }
+    println!("largest |dZ| / L over T in [{t0}, {t1}] ({n} rows): {worst:.4} at T = {when:.3}");
+    match max.map(|m| m.parse::<f64>()) {
+        Some(Ok(m)) if worst > m => Err(format!("{worst:.4} is above the tolerance {m}")),
+        Some(Err(_)) => Err(format!("MAX: {}", max.map_or("", |m| m.as_str()))),
+        _ => Ok(()),
+    }
+}
