@@ -44,6 +44,9 @@ struct CoreFile {
     length: f64,
     /// Gravity (m/s^2).
     gravity: f64,
+    /// The first water column `[x, y, width, height]` (m): where the floor pressure is
+    /// read against `rho g h` ([`crate::measure::rest::floor_pressure_ratio`]).
+    column: Option<[f64; 4]>,
     /// The digest of the prepared state (before the first step).
     start_digest: String,
 }
@@ -76,6 +79,11 @@ fn write<const D: usize>(c: &crate::case::Case, s: &Solver<D>, dir: &Path) -> Re
         release: c.release_time(),
         length: c.reference_width(),
         gravity: c.fluid.gravity,
+        column: c
+            .geometry
+            .columns
+            .first()
+            .map(|k| [k.x, k.y, k.width, k.height]),
         start_digest: format!("{:016x}", s.digest()),
     };
     let json = serde_json::to_string_pretty(&file)?;

@@ -1,9 +1,12 @@
 //! Replays a case that `mps export-core` wrote (`core.json`, `particles.csv`) with the
-//! core in this build's precision, writing the front `Z / L` at every output interval;
-//! or compares two such front files.
+//! core in this build's precision, writing at every output interval the front `Z / L`,
+//! the share of interior fluid particles at `P = 0` and the floor pressure over
+//! `rho g h` (the host's definitions, `mps-host/src/measure/rest.rs`); or compares two
+//! such files.
 //!
 //! ```text
-//! mps-replay DIR OUT.csv                 run DIR's case, write OUT.csv (t, T, Z/L)
+//! mps-replay DIR OUT.csv                 run DIR's case, write OUT.csv (t, T, Z/L,
+//!                                        interior P = 0 share, floor p / rho g h)
 //! mps-replay compare A.csv B.csv T0 T1 [MAX]
 //!                                        largest |Z_A - Z_B| / L over T in [T0, T1],
 //!                                        failing above MAX
@@ -28,6 +31,7 @@ struct CoreFile {
     release: f64,
     length: f64,
     gravity: f64,
+    column: Option<[f64; 4]>,
     start_digest: String,
 }
 
@@ -123,17 +127,20 @@ fn run<const D: usize>(core: &CoreFile, particles: &[Particle], out: &str) -> Re
     let tscale = (2.0 * core.gravity / core.length).sqrt();
     let dt = p.dt as f64;
     let eps = 1e-6 * dt;
-    let mut rows = String::from("t,T,front\n");
+    let mut rows = String::from("t,T,front,interior_p0,floor\n");
     let mut next = 0.0;
     let mut record = |s: &Solver<D>, next: &mut f64| {
         let t = s.time() as f64;
         if t >= *next - eps {
-            let front = (0..s.len())
-                .filter(|&i| s.kind(i) == Kind::Fluid)
-                .map(|i| s.x()[i] as f64)
-                .fold(f64::MIN, f64::max);
+            let fluid = || (0..s.len()).filter(|&i| s.kind(i) == Kind::Fluid);
+            let front = fluid().map(|i| s.x()[i] as f64).fold(f64::MIN, f64::max);
+            let interior: Vec<usize> = fluid().filter(|&i| !s.is_surface(i)).collect();
+            let zero = interior.iter().filter(|&&i| s.pressure()[i] == 0.0).count();
+            let p0 = zero as f64 / interior.len().max(1) as f64;
+            let floor = core.column.map_or(0.0, |c| floor_ratio(s, c, core));
             let t_star = (t - core.release) * tscale;
-            rows += &format!("{t},{t_star},{}\n", front / core.length);
+            let z = front / core.length;
+            rows += &format!("{t},{t_star},{z},{p0},{floor}\n");
             *next += core.output_interval;
         }
     };
@@ -152,17 +159,49 @@ fn run<const D: usize>(core: &CoreFile, particles: &[Particle], out: &str) -> Re
     Ok(())
 }
 
-/// The `(T, Z/L)` rows of a front file.
-fn fronts(path: &str) -> Result<Vec<(f64, f64)>, String> {
+/// The mean floor pressure over `rho g h` of the fluid particles of the bottom row
+/// inside column `[x, y, width, height]`, three spacings in from its sides (the host's
+/// `floor_pressure_ratio`).
+fn floor_ratio<const D: usize>(s: &Solver<D>, [x0, y0, w, h]: [f64; 4], core: &CoreFile) -> f64 {
+    let l0 = core.params.l0 as f64;
+    let rho = core.params.density as f64;
+    let (mut p, mut hydro) = (0.0, 0.0);
+    for i in 0..s.len() {
+        let (x, y) = (s.x()[i] as f64, s.y()[i] as f64);
+        let inside = x > x0 + 3.0 * l0 && x < x0 + w - 3.0 * l0;
+        if s.kind(i) == Kind::Fluid && y < y0 + l0 && inside {
+            p += s.pressure()[i] as f64;
+            hydro += rho * core.gravity * (y0 + h - y);
+        }
+    }
+    if hydro > 0.0 {
+        p / hydro
+    } else {
+        0.0
+    }
+}
+
+/// The rows of a replay's file: `[t, T, Z/L, interior P = 0 share, floor ratio]`.
+fn table(path: &str) -> Result<Vec<[f64; 5]>, String> {
     let mut v = Vec::new();
     for line in read(path)?.lines().skip(1) {
         let f: Vec<f64> = line.split(',').filter_map(|x| x.parse().ok()).collect();
         match f.as_slice() {
-            [_, t, z] => v.push((*t, *z)),
+            &[t, ts, z, p0, floor] => v.push([t, ts, z, p0, floor]),
             _ => return Err(format!("{path}: {line}")),
         }
     }
     Ok(v)
+}
+
+/// The mean of column `c` of `rows` with `T` in `[t0, t1]`.
+fn mean(rows: &[[f64; 5]], c: usize, (t0, t1): (f64, f64)) -> f64 {
+    let inside: Vec<f64> = rows
+        .iter()
+        .filter(|r| (t0..=t1).contains(&r[1]))
+        .map(|r| r[c])
+        .collect();
+    inside.iter().sum::<f64>() / inside.len().max(1) as f64
 }
 
 /// `Z` of the rows `f` at `t`, linear between the two rows around it.
@@ -180,7 +219,9 @@ fn at(f: &[(f64, f64)], t: f64) -> Option<f64> {
 /// the first, against the second's front interpolated to the same `T` (adaptive steps
 /// put the two runs' rows at slightly different times); an error above `max`.
 fn compare(a: &str, b: &str, t0: &str, t1: &str, max: Option<&String>) -> Result<(), String> {
-    let (fa, fb) = (fronts(a)?, fronts(b)?);
+    let (ta, tb) = (table(a)?, table(b)?);
+    let front = |t: &[[f64; 5]]| t.iter().map(|r| (r[1], r[2])).collect::<Vec<_>>();
+    let (fa, fb) = (front(&ta), front(&tb));
     let (t0, t1): (f64, f64) = (
         t0.parse().map_err(|_| format!("T0: {t0}"))?,
         t1.parse().map_err(|_| format!("T1: {t1}"))?,
@@ -197,6 +238,10 @@ fn compare(a: &str, b: &str, t0: &str, t1: &str, max: Option<&String>) -> Result
         return Err(format!("no rows with T in [{t0}, {t1}]"));
     }
     println!("largest |dZ| / L over T in [{t0}, {t1}] ({n} rows): {worst:.4} at T = {when:.3}");
+    for (name, c) in [("interior P = 0 share", 3), ("floor p / rho g h", 4)] {
+        let (ma, mb) = (mean(&ta, c, (t0, t1)), mean(&tb, c, (t0, t1)));
+        println!("{name}, mean over the window: {ma:.4} ({a}), {mb:.4} ({b})");
+    }
     match max.map(|m| m.parse::<f64>()) {
         Some(Ok(m)) if worst > m => Err(format!("{worst:.4} is above the tolerance {m}")),
         Some(Err(_)) => Err(format!("MAX: {}", max.map_or("", |m| m.as_str()))),
