@@ -144,9 +144,19 @@ pub fn run_timed(
 ) -> Result<(u64, u64), Error> {
     let mut solver = Solver::<2>::new(params(), capacity(), f64s, u32s)?;
     build(&mut |kind, x, y| solver.add(kind, x, y))?;
+    steps_timed(&mut solver, STEPS, clock)
+}
+
+/// Prepares `solver`, steps it `steps` times reading `clock` around each step, and
+/// returns its digest and the count the steps took ([`run_timed`] of either case).
+pub(crate) fn steps_timed<const D: usize>(
+    solver: &mut Solver<'_, D>,
+    steps: u64,
+    clock: &mut dyn FnMut() -> u64,
+) -> Result<(u64, u64), Error> {
     solver.prepare()?;
     let mut spent = 0;
-    for _ in 0..STEPS {
+    for _ in 0..steps {
         let before = clock();
         solver.step()?;
         spent += clock() - before;

@@ -106,12 +106,5 @@ pub fn run_timed(
 ) -> Result<(u64, u64), Error> {
     let mut solver = Solver::<3>::new(params(), capacity(), f64s, u32s)?;
     build(&mut |kind, r| solver.add_at(kind, r, [0.0; 3]))?;
-    solver.prepare()?;
-    let mut spent = 0;
-    for _ in 0..STEPS {
-        let before = clock();
-        solver.step()?;
-        spent += clock() - before;
-    }
-    Ok((solver.digest(), spent))
+    crate::steps_timed(&mut solver, STEPS, clock)
 }
