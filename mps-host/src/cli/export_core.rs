@@ -4,7 +4,7 @@
 
 use anyhow::{bail, Context, Result};
 use clap::Args;
-use mps_nostd::{Kind, Params, Solver};
+use mps_nostd::{Params, Solver};
 use serde::Serialize;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -93,12 +93,8 @@ fn write<const D: usize>(c: &crate::case::Case, s: &Solver<D>, dir: &Path) -> Re
     let mut csv = String::from("kind,x,y,z,u,v,w\n");
     let three = |a: &[f64], i: usize| a.get(i).copied().unwrap_or(0.0);
     for i in 0..s.len() {
-        let kind = match s.kind(i) {
-            Kind::Fluid => 0,
-            Kind::Wall => 1,
-            Kind::Dummy => 2,
-            Kind::Retired => 3,
-        };
+        // The core's own code (`Kind::from_code` reads it back).
+        let kind = s.kind(i) as u32;
         let (x, y, u, v) = (s.x()[i], s.y()[i], s.u()[i], s.v()[i]);
         let (z, w) = (three(s.z(), i), three(s.w(), i));
         writeln!(csv, "{kind},{x:?},{y:?},{z:?},{u:?},{v:?},{w:?}")?;

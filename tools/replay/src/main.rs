@@ -129,9 +129,9 @@ fn run<const D: usize>(core: &CoreFile, particles: &[Particle], out: &str) -> Re
     let eps = 1e-6 * dt;
     let mut rows = String::from("t,T,front,interior_p0,floor\n");
     let mut next = 0.0;
-    let mut record = |s: &Solver<D>, next: &mut f64| {
+    let mut record = |s: &Solver<D>| {
         let t = s.time() as f64;
-        if t >= *next - eps {
+        if t >= next - eps {
             let fluid = || (0..s.len()).filter(|&i| s.kind(i) == Kind::Fluid);
             let front = fluid().map(|i| s.x()[i] as f64).fold(f64::MIN, f64::max);
             let interior: Vec<usize> = fluid().filter(|&i| !s.is_surface(i)).collect();
@@ -141,13 +141,13 @@ fn run<const D: usize>(core: &CoreFile, particles: &[Particle], out: &str) -> Re
             let t_star = (t - core.release) * tscale;
             let z = front / core.length;
             rows += &format!("{t},{t_star},{z},{p0},{floor}\n");
-            *next += core.output_interval;
+            next += core.output_interval;
         }
     };
-    record(&s, &mut next);
+    record(&s);
     while (s.time() as f64) < core.end - eps {
         s.step().map_err(|e| format!("{e} at t = {}", s.time()))?;
-        record(&s, &mut next);
+        record(&s);
     }
     std::fs::write(out, rows).map_err(|e| format!("{out}: {e}"))?;
     println!(

@@ -104,17 +104,17 @@ impl<const D: usize> Solver<'_, D> {
         w.word(self.capacity.dimension as u64);
         w.word(u64::from(self.capacity.coarse));
         w.word(n as u64);
-        w.word(crate::real::to_word(self.state.time));
+        w.real(self.state.time);
         w.word(self.state.steps);
-        w.word(crate::real::to_word(self.state.moved));
+        w.real(self.state.moved);
         w.word(self.state.retired as u64);
         w.word(self.state.walls_removed as u64);
         w.word(self.state.put_back as u64);
         w.word(u64::from(self.state.prepared) | u64::from(self.state.lists_valid) << 1);
-        macro_rules! put_f64 {
+        macro_rules! put_real {
             ($a:expr) => {
                 for &v in &$a[..n.min($a.len())] {
-                    w.word(crate::real::to_word(v));
+                    w.real(v);
                 }
             };
         }
@@ -125,7 +125,7 @@ impl<const D: usize> Solver<'_, D> {
                 }
             };
         }
-        carried_arrays!(self, put_f64, put_u32);
+        carried_arrays!(self, put_real, put_u32);
         for i in 0..n {
             for &j in self.state.lists.of(i) {
                 w.u32(j);
@@ -187,23 +187,20 @@ impl<const D: usize> Solver<'_, D> {
         }
         let n = n as usize;
         self.state.n = n;
-        self.state.time =
-            crate::real::from_word(r.word()?).ok_or(Error::Checkpoint(Refused::Precision))?;
+        self.state.time = r.real()?;
         self.state.steps = r.word()?;
-        self.state.moved =
-            crate::real::from_word(r.word()?).ok_or(Error::Checkpoint(Refused::Precision))?;
+        self.state.moved = r.real()?;
         self.state.retired = r.word()? as usize;
         self.state.walls_removed = r.word()? as usize;
         self.state.put_back = r.word()? as usize;
         let state = r.word()?;
         self.state.prepared = state & 1 != 0;
         self.state.lists_valid = state & 2 != 0;
-        macro_rules! get_f64 {
+        macro_rules! get_real {
             ($a:expr) => {
                 let len = n.min($a.len());
                 for v in &mut $a[..len] {
-                    *v = crate::real::from_word(r.word()?)
-                        .ok_or(Error::Checkpoint(Refused::Precision))?;
+                    *v = r.real()?;
                 }
             };
         }
@@ -214,7 +211,7 @@ impl<const D: usize> Solver<'_, D> {
                 }
             };
         }
-        carried_arrays!(self, get_f64, get_u32);
+        carried_arrays!(self, get_real, get_u32);
         let width = self.state.lists.width;
         for i in 0..n {
             if self.state.f.kind[i] > crate::particles::RETIRED {

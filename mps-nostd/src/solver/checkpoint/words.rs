@@ -17,6 +17,10 @@ impl<F: FnMut(u64)> Writer<'_, F> {
         self.sum.word(w);
         (self.sink)(w);
     }
+    /// A [`crate::Real`] as one word ([`crate::real::to_word`]).
+    pub(super) fn real(&mut self, x: crate::Real) {
+        self.word(crate::real::to_word(x));
+    }
     pub(super) fn u32(&mut self, v: u32) {
         match self.half.take() {
             None => self.half = Some(v),
@@ -54,6 +58,10 @@ impl<I: Iterator<Item = u64>> Reader<'_, I> {
     pub(super) fn word(&mut self) -> Result<u64, Error> {
         self.half = None;
         self.raw()
+    }
+    /// A [`crate::Real`] from one word; a word of the other precision is refused.
+    pub(super) fn real(&mut self) -> Result<crate::Real, Error> {
+        crate::real::from_word(self.word()?).ok_or(Error::Checkpoint(Refused::Precision))
     }
     pub(super) fn u32(&mut self) -> Result<u32, Error> {
         match self.half.take() {
