@@ -15,8 +15,13 @@ pub enum Resource {
     Cells,
     /// Words of the `Real` arena handed to [`crate::Solver::new`].
     F64Words,
-    /// Words of the `u32` arena handed to [`crate::Solver::new`].
-    U32Words,
+    /// Words of the index arena handed to [`crate::Solver::new`].
+    IndexWords,
+    /// Stored upper-triangle entries of the PPE, whose positions an [`crate::Index`]
+    /// must hold.
+    IndexedColumns,
+    /// Bytes of both arenas against a memory budget ([`crate::Capacity::check_budget`]).
+    ArenaBytes,
     /// Coarse slots per particle of the deflation ([`crate::Capacity::coarse`]).
     CoarseSlots,
 }
@@ -29,7 +34,9 @@ impl Resource {
             Resource::NeighboursPerParticle => "neighbours per particle",
             Resource::Cells => "grid cells",
             Resource::F64Words => "Real arena words",
-            Resource::U32Words => "u32 arena words",
+            Resource::IndexWords => "index arena words",
+            Resource::IndexedColumns => "PPE entries an index word can number",
+            Resource::ArenaBytes => "arena bytes within the budget",
             Resource::CoarseSlots => "coarse slots per particle of the deflation",
         }
     }
@@ -244,6 +251,9 @@ named! {
         /// A value word that no [`crate::Real`] of this build writes (a stream of the
         /// other precision).
         Precision => "a value of another floating-point precision than this build's",
+        /// A stream of a build with another index width ([`crate::Index`]), or an
+        /// index value this build's width does not hold.
+        IndexWidth => "an index of another width than this build's",
     }
 }
 

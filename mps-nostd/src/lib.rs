@@ -44,8 +44,8 @@
 //! // Every buffer is sized before the run; nothing is allocated while stepping.
 //! let capacity = Capacity::for_particles(points.len(), &params);
 //! let mut f64s = vec![0.0; capacity.f64_words()];
-//! let mut u32s = vec![0; capacity.u32_words()];
-//! let mut solver = Solver::<2>::new(params, capacity, &mut f64s, &mut u32s)?;
+//! let mut indices = vec![0; capacity.index_words()];
+//! let mut solver = Solver::<2>::new(params, capacity, &mut f64s, &mut indices)?;
 //! for (kind, x, y) in points {
 //!     solver.add(kind, x, y)?;
 //! }
@@ -80,6 +80,7 @@ macro_rules! operators {
 operators!(boundary, linalg, memory, models, neighbours, pressure);
 pub mod digest;
 pub mod error;
+pub mod index;
 pub mod parallel;
 pub mod params;
 pub mod particles;
@@ -89,6 +90,7 @@ pub mod solver;
 pub use boundary::mirror::{Across, Plane};
 pub use boundary::motion::{AfterMotion, Motion};
 pub use error::{CheckpointError, Error, Param, Quantity, Resource, StateError};
+pub use index::Index;
 pub use linalg::cg::Preconditioner;
 pub use memory::Capacity;
 pub use models::collision::{Collision, WallContact};

@@ -209,8 +209,8 @@ impl Params {
     /// })?;
     /// let capacity = Capacity::for_particles(n, &params);
     /// let mut f64s = vec![0.0; capacity.f64_words()];
-    /// let mut u32s = vec![0; capacity.u32_words()];
-    /// let mut s = Solver::<2>::new(params, capacity, &mut f64s, &mut u32s)?;
+    /// let mut indices = vec![0; capacity.index_words()];
+    /// let mut s = Solver::<2>::new(params, capacity, &mut f64s, &mut indices)?;
     /// geometry::dam_break(0.05, 0.1, tank[0], tank[1], l0, layers, &mut |k, x, y| s.add(k, x, y))?;
     /// s.prepare()?;
     /// for _ in 0..5 {

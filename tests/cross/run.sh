@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# The golden cases (tests/golden-case, 2D and 3D), in f64 and in f32 (`--features
-# f32`), release and debug: f32 on this machine (also `-C target-cpu=native`), and
-# both precisions on two more architectures: aarch64 Linux (a static musl build linked by rust-lld, run under
-# qemu-user) and wasm32-wasip1 (run under node's WASI). Each run prints its digests
+# The golden cases (tests/golden-case: 2D, 3D and the board case), in f64, in f32
+# (`--features f32`) and with u16 indices (`u16`, which must not change a digest),
+# release and debug: f32 and u16 on this machine (also `-C target-cpu=native`), and
+# every combination but f64 with u16 on two more architectures: aarch64 Linux (a
+# static musl build linked by rust-lld, run under qemu-user) and wasm32-wasip1 (run
+# under node's WASI). Each run prints its digests
 # beside the recorded ones and fails on a difference. Exit status 0 when all pass.
 #
 # Without qemu-aarch64 or node: on CI ($CI set) they are installed with apt-get, never
@@ -35,7 +37,7 @@ status=0
 run_on() {
     local target=$1 runner=$2
     rustup target list --installed | grep -qx "$target" || rustup target add "$target"
-    for features in "" "--features f32"; do
+    for features in "" "--features f32" "--features f32,u16"; do
         for profile in release dev; do
             cargo build --quiet -p mps-golden-case --example digests --target "$target" \
                 --profile "$profile" $features
@@ -54,9 +56,12 @@ run_on() {
 # native flags rebuild nothing else.
 for flags in "" "-C target-cpu=native"; do
     for profile in release dev; do
-        echo "-- host, $profile f32 ${flags}"
-        RUSTFLAGS="$flags" CARGO_TARGET_DIR=target/cross-host cargo run --quiet \
-            -p mps-golden-case --example digests --profile "$profile" --features f32 || status=1
+        for features in f32 f32,u16 u16; do
+            echo "-- host, $profile $features ${flags}"
+            RUSTFLAGS="$flags" CARGO_TARGET_DIR=target/cross-host cargo run --quiet \
+                -p mps-golden-case --example digests --profile "$profile" \
+                --features "$features" || status=1
+        done
     done
 done
 

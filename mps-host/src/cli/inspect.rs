@@ -101,13 +101,14 @@ pub(super) fn check(a: CheckArgs) -> Result<()> {
     );
     let bytes = crate::run::arenas::check_memory(&cap, c.memory_limit())?;
     println!(
-        "capacity: {} neighbours/particle, {} grid cells; memory {} ({} bytes per particle; limit {}; a core built in f32: {})",
+        "capacity: {} neighbours/particle, {} grid cells; memory {} ({} bytes per particle; limit {}; a core built in f32: {}, in f32 with u16 indices: {})",
         cap.neighbours,
         cap.cells,
         crate::run::arenas::gigabytes(bytes),
         bytes / n.total.max(1) as u64,
         crate::run::arenas::gigabytes(c.memory_limit()),
-        crate::run::arenas::gigabytes(cap.bytes_in(4) as u64)
+        crate::run::arenas::gigabytes(cap.bytes_in(4, 4) as u64),
+        small_core(&cap)
     );
     if bytes <= REHEARSE_BYTES {
         // What `run` does before its first step: particles into the solver, lists, n*.
@@ -198,6 +199,15 @@ const REHEARSE_BYTES: u64 = 24_000_000;
 
 /// What the core's `Solver::new` checks before it touches its arenas: the parameters,
 /// the preconditioner's coarse space and the grid's cells against the capacity.
+/// The arenas of a core built with `f32` and `u16` indices (the firmware's build), or
+/// why that build cannot hold the capacity.
+fn small_core(cap: &Capacity) -> String {
+    match cap.check_index_range_of(u16::MAX as usize) {
+        Ok(()) => crate::run::arenas::gigabytes(cap.bytes_in(4, 2) as u64),
+        Err(e) => format!("not possible ({e})"),
+    }
+}
+
 fn start_without_arenas<const D: usize>(p: &mps_nostd::Params, cap: &Capacity) -> Result<()> {
     p.validate().map_err(crate::case::core_keys::of_case)?;
     cap.check_preconditioner::<D>(p)

@@ -73,7 +73,7 @@ impl Arenas {
         Ok(Arenas {
             capacity,
             f64s: zeroed(capacity.f64_words(), 0.0)?,
-            u32s: zeroed(capacity.u32_words(), 0)?,
+            u32s: zeroed(capacity.index_words(), 0)?,
         })
     }
 

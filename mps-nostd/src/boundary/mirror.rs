@@ -43,6 +43,8 @@
 //! spacing) is put back by reflection ([`super::put_back::keep_inside`]); the solver
 //! counts these.
 
+use crate::index::Index;
+
 use crate::real::Real;
 use super::motion::{Motion, MAX_MOTIONS};
 use crate::neighbours::NeighbourLists;
@@ -238,7 +240,7 @@ impl Walls {
     #[inline]
     pub fn for_each_image<const D: usize>(
         &self,
-        mask: u32,
+        mask: Index,
         x: &Vec3,
         u: &Vec3,
         mut f: impl FnMut(Vec3, Vec3),
@@ -299,14 +301,14 @@ impl Walls {
 pub fn update_masks<const D: usize>(
     w: &Walls,
     [x, y, z]: [&[Real]; 3],
-    kind: &[u32],
-    flags: &mut [u32],
+    kind: &[Index],
+    flags: &mut [Index],
 ) {
     if !w.any() {
         return;
     }
     for i in 0..kind.len() {
-        let mut m = 0u32;
+        let mut m: Index = 0;
         if kind[i] != RETIRED {
             let p = [x[i], y[i], if D == 3 { z[i] } else { 0.0 }];
             for k in 0..w.count {
@@ -336,7 +338,7 @@ pub fn for_each_source<const D: usize>(
     re: Real,
     view: &View<D>,
     lists: &NeighbourLists,
-    mut f: impl FnMut(Option<usize>, usize, u32),
+    mut f: impl FnMut(Option<usize>, usize, Index),
 ) {
     let flags = view.flags;
     let mi = walls_of(flags[i]);

@@ -1,6 +1,8 @@
 //! Putting back the fluid particles that crossed a mirror wall of eq. (16)
 //! ([`super::mirror`]): by less than half a spacing, within the wall's extent.
 
+use crate::index::Index;
+
 use crate::real::Real;
 use super::mirror::Walls;
 use crate::particles::{dot, FLUID};
@@ -15,7 +17,7 @@ pub fn keep_inside<const D: usize>(
     depth: Real,
     pos: [&mut [Real]; 3],
     vel: [&mut [Real]; 3],
-    kind: &[u32],
+    kind: &[Index],
 ) -> (usize, Real) {
     if !w.any() {
         return (0, 0.0);

@@ -3,6 +3,8 @@
 //! One product streams each stored coupling once and uses it twice (`y_k += a x_j`,
 //! `y_j += a x_k`), half the memory traffic of full rows.
 
+use crate::index::Index;
+
 use crate::real::Real;
 /// A symmetric matrix of `m` unknowns: the diagonal and, for each row `k`, the entries
 /// `(k, j)` with `j > k`.
@@ -10,9 +12,9 @@ pub struct Upper<'a> {
     /// Diagonal, `m` entries.
     pub diag: &'a [Real],
     /// Row `k` owns entries `start[k]..start[k + 1]`; `m + 1` entries.
-    pub start: &'a [u32],
+    pub start: &'a [Index],
     /// Column of each entry.
-    pub col: &'a [u32],
+    pub col: &'a [Index],
     /// Value of each entry.
     pub val: &'a [Real],
 }
@@ -72,8 +74,8 @@ mod tests {
     fn the_product_s_dot_is_the_dot_product_after_it() {
         // A 5 x 5 chain with a long coupling: rows 0-4, entries (k, k + 1) and (0, 4).
         let diag = [4.0, 4.5, 5.0, 4.25, 3.75];
-        let start = [0u32, 2, 3, 4, 5, 5];
-        let col = [1u32, 4, 2, 3, 4];
+        let start: [Index; 6] = [0, 2, 3, 4, 5, 5];
+        let col: [Index; 5] = [1, 4, 2, 3, 4];
         let val = [-1.1, -0.3, -0.7, -1.3, -0.9];
         let a = Upper {
             diag: &diag,

@@ -1,6 +1,8 @@
 //! The buffers of a solver, carved from its two arenas in the order of the memory
 //! formula ([`super`]).
 
+use crate::index::Index;
+
 use crate::real::Real;
 use super::Capacity;
 use crate::linalg::deflation::CoarseBuffers;
@@ -19,8 +21,8 @@ pub(crate) struct Fields<'a> {
     pub p: &'a mut [Real],
     /// `n*` of the last step (small radius).
     pub nd: &'a mut [Real],
-    pub kind: &'a mut [u32],
-    pub flags: &'a mut [u32],
+    pub kind: &'a mut [Index],
+    pub flags: &'a mut [Index],
 }
 
 /// Particle-length vectors: the PPE's right-hand side `b`, the CG vectors and the
@@ -75,21 +77,21 @@ pub(crate) struct PpeBuffers<'a> {
     pub diag: &'a mut [Real],
     /// Values of the stored upper-triangle entries.
     pub val: &'a mut [Real],
-    pub col: &'a mut [u32],
-    pub start: &'a mut [u32],
+    pub col: &'a mut [Index],
+    pub start: &'a mut [Index],
     /// The particle of each unknown.
-    pub unknowns: &'a mut [u32],
+    pub unknowns: &'a mut [Index],
     /// Particle -> unknown during assembly, then the union-find parents.
-    pub label: &'a mut [u32],
+    pub label: &'a mut [Index],
     /// Which unknowns touch a `P = 0` neighbour, from the assembly to its flags, then
     /// the group search's second work list.
-    pub queue: &'a mut [u32],
+    pub queue: &'a mut [Index],
 }
 
 /// The counting sort of the particles into grid cells.
 pub(crate) struct Sort<'a> {
-    pub sorted: &'a mut [u32],
-    pub cell_start: &'a mut [u32],
+    pub sorted: &'a mut [Index],
+    pub cell_start: &'a mut [Index],
 }
 
 /// Every buffer of a solver, carved from its two arenas.
@@ -101,7 +103,7 @@ pub(crate) struct Buffers<'a> {
     pub sort: Sort<'a>,
     pub lists: NeighbourLists<'a>,
     /// The grid cell of each particle at the last list build.
-    pub cell_of: &'a mut [u32],
+    pub cell_of: &'a mut [Index],
 }
 
 /// Splits the arenas into the buffers of `capacity` on the grid `grid` (whose cells are
@@ -112,7 +114,7 @@ pub(crate) fn carve<'a>(
     grid: &Grid,
     near_radius: Real,
     f64s: &'a mut [Real],
-    u32s: &'a mut [u32],
+    u32s: &'a mut [Index],
 ) -> Buffers<'a> {
     let np = capacity.particles;
     let nk = np * capacity.neighbours;

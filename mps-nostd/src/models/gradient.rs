@@ -13,6 +13,8 @@
 //! arrangement the plain form is exact for linear fields. It is applied to particles off
 //! the free surface whose matrix is well conditioned; the others keep `d/n0`.
 
+use crate::index::Index;
+
 use crate::real::Real;
 use crate::boundary::mirror::Walls;
 use crate::models::kernel::{weight, KernelConstants};
@@ -68,7 +70,7 @@ impl GradientModel {
     }
 
     #[inline]
-    fn carries(&self, kind: u32) -> bool {
+    fn carries(&self, kind: Index) -> bool {
         kind == FLUID || kind == WALL || (self.reflect_solids.is_some() && kind == DUMMY)
     }
 

@@ -4,6 +4,8 @@
 //! in place of `n_i` (Koshizuka & Oka 1996) and the small radius; the mirror ghosts of
 //! eq. (16) add their own sum with the ghost velocity.
 
+use crate::index::Index;
+
 use crate::boundary::mirror::Walls;
 use crate::models::kernel::{weight, KernelConstants};
 use crate::neighbours::NeighbourLists;
@@ -33,7 +35,7 @@ pub enum WallCondition {
 /// Whether the viscous terms take a neighbour of kind `kind`: any but a retired one,
 /// and with `FreeSlip` fluid ones only.
 #[inline(always)]
-pub fn takes(wall: WallCondition, kind: u32) -> bool {
+pub fn takes(wall: WallCondition, kind: Index) -> bool {
     kind != RETIRED && (wall == WallCondition::NoSlip || kind == FLUID)
 }
 

@@ -1,5 +1,6 @@
 //! Particle number density, eq. (5): `n_i = sum_{j != i} w(|r_j - r_i|)`.
 
+use crate::index::Index;
 use crate::real::Real;
 use crate::boundary::mirror::Walls;
 use crate::models::kernel::weight;
@@ -94,7 +95,7 @@ fn count_kinds_within<const D: usize>(
     re: Real,
     pts: &Points<D>,
     lists: &NeighbourLists,
-    counted: impl Fn(u32) -> bool,
+    counted: impl Fn(Index) -> bool,
 ) -> u32 {
     let re2 = re * re;
     let mut count = 0;

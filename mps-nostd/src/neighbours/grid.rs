@@ -1,10 +1,12 @@
 //! The uniform grid of the neighbour search, in two or three dimensions.
 
+use crate::index::Index;
+
 use crate::real::Real;
 use crate::particles::Vec3;
 
 /// Marks a particle that is in no cell (retired, or a dummy not listed).
-pub const NO_CELL: u32 = u32::MAX;
+pub const NO_CELL: Index = Index::MAX;
 
 /// The geometry of the uniform grid: cells as wide as the neighbour-list radius, so every
 /// neighbour of a particle lies in its own or one of the 8 (2D) or 26 (3D) surrounding

@@ -6,6 +6,8 @@
 //! left out): the lists, and so every sum over them, are the same on every run and
 //! target.
 
+use crate::index::Index;
+
 use crate::real::Real;
 use super::grid::{Grid, NO_CELL};
 use crate::error::{Error, Resource};
@@ -18,19 +20,19 @@ pub struct NeighbourLists<'a> {
     /// Slots per particle.
     pub width: usize,
     /// Number of neighbours of each particle.
-    pub count: &'a mut [u32],
+    pub count: &'a mut [Index],
     /// How many of them, listed first, lie within [`NeighbourLists::near_radius`].
-    pub near: &'a mut [u32],
+    pub near: &'a mut [Index],
     /// Radius of the near part of every list (the small kernel radius plus the skin).
     pub near_radius: Real,
     /// Neighbour indices, `width` slots per particle.
-    pub index: &'a mut [u32],
+    pub index: &'a mut [Index],
 }
 
 impl NeighbourLists<'_> {
     /// The neighbours of particle `i`.
     #[inline]
-    pub fn of(&self, i: usize) -> &[u32] {
+    pub fn of(&self, i: usize) -> &[Index] {
         let start = i * self.width;
         &self.index[start..start + self.count[i] as usize]
     }
@@ -39,7 +41,7 @@ impl NeighbourLists<'_> {
     /// the list when `re` fits in it, else the whole list. Both keep the visiting order
     /// of the cells, so sums over them do not depend on which part was stored where.
     #[inline]
-    pub fn within(&self, i: usize, re: Real) -> &[u32] {
+    pub fn within(&self, i: usize, re: Real) -> &[Index] {
         let start = i * self.width;
         let n = if re <= self.near_radius {
             self.near[i]
@@ -54,7 +56,7 @@ impl NeighbourLists<'_> {
 ///
 /// On return `sorted[cell_start[c]..cell_start[c+1]]` are the particles of cell `c` in
 /// increasing index order.
-pub fn sort_into_cells(cell_of: &[u32], cell_start: &mut [u32], sorted: &mut [u32]) {
+pub fn sort_into_cells(cell_of: &[Index], cell_start: &mut [Index], sorted: &mut [Index]) {
     for c in cell_start.iter_mut() {
         *c = 0;
     }
@@ -70,7 +72,7 @@ pub fn sort_into_cells(cell_of: &[u32], cell_start: &mut [u32], sorted: &mut [u3
     for (i, &c) in cell_of.iter().enumerate() {
         if c != NO_CELL {
             let slot = &mut cell_start[c as usize];
-            sorted[*slot as usize] = i as u32;
+            sorted[*slot as usize] = i as Index;
             *slot += 1;
         }
     }
@@ -85,7 +87,7 @@ pub fn sort_into_cells(cell_of: &[u32], cell_start: &mut [u32], sorted: &mut [u3
 /// of a cell from consecutive memory. The copies are exact: the lists are the same.
 pub fn positions_by_cell<const D: usize>(
     pts: &Points<D>,
-    sorted: &[u32],
+    sorted: &[Index],
     by_cell: [&mut [Real]; 3],
 ) {
     let [xs, ys, zs] = by_cell;
@@ -104,9 +106,9 @@ struct Sources<'s, const D: usize, W, K> {
     pts: &'s Points<'s, D>,
     /// The positions of [`positions_by_cell`].
     by_cell: [&'s [Real]; 3],
-    cell_of: &'s [u32],
-    cell_start: &'s [u32],
-    sorted: &'s [u32],
+    cell_of: &'s [Index],
+    cell_start: &'s [Index],
+    sorted: &'s [Index],
     radius: Real,
     r2max: Real,
     r2near: Real,
@@ -120,7 +122,7 @@ impl<const D: usize, W: Fn(usize) -> bool, K: Fn(usize) -> bool> Sources<'_, D, 
     /// near ones from the front, far ones from the back, then the far ones moved behind
     /// the near ones in visiting order. Returns `(count, near)`; a count above the width
     /// leaves the row partly filled.
-    fn fill_row(&self, i: usize, row: &mut [u32]) -> (usize, usize) {
+    fn fill_row(&self, i: usize, row: &mut [Index]) -> (usize, usize) {
         let c = self.cell_of[i];
         if c == NO_CELL || !(self.wants_list)(i) {
             return (0, 0);
@@ -169,9 +171,9 @@ impl<const D: usize, W: Fn(usize) -> bool, K: Fn(usize) -> bool> Sources<'_, D, 
 /// counts.
 struct Rows<'r> {
     first: usize,
-    index: &'r mut [u32],
-    count: &'r mut [u32],
-    near: &'r mut [u32],
+    index: &'r mut [Index],
+    count: &'r mut [Index],
+    near: &'r mut [Index],
 }
 
 /// Fills `rows` block by block of [`BLOCK`] particles, halves of whole blocks handed to
@@ -195,8 +197,8 @@ fn fill_rows<const D: usize, W: Fn(usize) -> bool + Sync, K: Fn(usize) -> bool +
             if count > width && first_overflow.is_none() {
                 first_overflow = Some((i, count));
             }
-            rows.count[k] = count.min(width) as u32;
-            rows.near[k] = near.min(width) as u32;
+            rows.count[k] = count.min(width) as Index;
+            rows.near[k] = near.min(width) as Index;
         }
         return first_overflow;
     }
@@ -246,7 +248,7 @@ pub fn build_lists<const D: usize>(
     exec: &dyn Executor,
     grid: &Grid,
     (pts, by_cell): (&Points<D>, [&[Real]; 3]),
-    (cell_of, cell_start, sorted): (&[u32], &[u32], &[u32]),
+    (cell_of, cell_start, sorted): (&[Index], &[Index], &[Index]),
     radius: Real,
     wants_list: impl Fn(usize) -> bool + Sync,
     keeps: impl Fn(usize) -> bool + Sync,

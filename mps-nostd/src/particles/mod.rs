@@ -10,6 +10,8 @@ mod view;
 
 pub use view::{dot, offset, Points, Vec3, View};
 
+use crate::index::Index;
+
 /// The kind of a particle.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[repr(u32)]
@@ -27,7 +29,7 @@ pub enum Kind {
 }
 
 impl Kind {
-    /// From the stored `u32` code; unknown codes read as `Retired`.
+    /// From the stored code; unknown codes read as `Retired`.
     #[inline]
     pub const fn from_code(code: u32) -> Self {
         match code {
@@ -38,7 +40,8 @@ impl Kind {
         }
     }
 
-    /// The stored `u32` code (also the `kind` column of the CSV output).
+    /// The code (also the `kind` column of the CSV output); the index arena stores it
+    /// as an [`Index`].
     #[inline]
     pub const fn code(self) -> u32 {
         self as u32
@@ -46,17 +49,17 @@ impl Kind {
 }
 
 /// Code of [`Kind::Fluid`].
-pub const FLUID: u32 = Kind::Fluid as u32;
+pub const FLUID: Index = Kind::Fluid as Index;
 /// Code of [`Kind::Wall`].
-pub const WALL: u32 = Kind::Wall as u32;
+pub const WALL: Index = Kind::Wall as Index;
 /// Code of [`Kind::Dummy`].
-pub const DUMMY: u32 = Kind::Dummy as u32;
+pub const DUMMY: Index = Kind::Dummy as Index;
 /// Code of [`Kind::Retired`].
-pub const RETIRED: u32 = Kind::Retired as u32;
+pub const RETIRED: Index = Kind::Retired as Index;
 
 /// Whether a particle of kind code `kind` carries a pressure: fluid and wall particles
 /// (dummies only fill the number density in Case01).
 #[inline]
-pub fn has_pressure(kind: u32) -> bool {
+pub fn has_pressure(kind: Index) -> bool {
     kind == FLUID || kind == WALL
 }

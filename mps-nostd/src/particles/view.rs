@@ -5,6 +5,8 @@
 //! those of a 2D-only solver (the same bits) and the hot loops carry no run-time
 //! dimension test.
 
+use crate::index::Index;
+
 use crate::real::Real;
 /// A point or vector with up to three components; the third is 0 in 2D.
 pub type Vec3 = [Real; 3];
@@ -39,7 +41,7 @@ pub struct Points<'a, const D: usize = 2> {
     /// z positions (m) in 3D; empty in 2D.
     pub z: &'a [Real],
     /// Kind codes ([`crate::Kind::code`]).
-    pub kind: &'a [u32],
+    pub kind: &'a [Index],
 }
 
 impl<const D: usize> Points<'_, D> {
@@ -87,9 +89,9 @@ pub struct View<'a, const D: usize = 2> {
     /// Pressures (Pa), or any scalar field a gradient is taken of.
     pub p: &'a [Real],
     /// Kind codes ([`crate::Kind::code`]).
-    pub kind: &'a [u32],
+    pub kind: &'a [Index],
     /// Flag words ([`crate::particles::flags`]).
-    pub flags: &'a [u32],
+    pub flags: &'a [Index],
 }
 
 impl<'a, const D: usize> View<'a, D> {

@@ -16,6 +16,8 @@
 //! ([`super::pinning`] sees to the others). Mirror ghosts (eq. 16) add their part in
 //! [`add_mirror_ghosts`].
 
+use crate::index::Index;
+
 use crate::real::Real;
 use crate::boundary::mirror::{for_each_source, Walls};
 use crate::error::{Error, Resource, StateError};
@@ -46,9 +48,9 @@ pub struct Assembled<'a> {
     /// Diagonal, `m` entries.
     pub diag: &'a mut [Real],
     /// Row starts, `m + 1` entries.
-    pub start: &'a mut [u32],
+    pub start: &'a mut [Index],
     /// Columns of the stored entries (half of all neighbour slots is enough).
-    pub col: &'a mut [u32],
+    pub col: &'a mut [Index],
     /// Values of the stored entries.
     pub val: &'a mut [Real],
     /// Right-hand side, `m` entries.
@@ -56,11 +58,11 @@ pub struct Assembled<'a> {
 }
 
 /// `pos` of a particle that is not an unknown and carries `P = 0` (on the free surface).
-const FREE: u32 = u32::MAX - 2;
+const FREE: Index = Index::MAX - 2;
 /// `pos` of a dummy particle, or of a wall particle of a Neumann wall.
-const SOLID: u32 = u32::MAX - 1;
+const SOLID: Index = Index::MAX - 1;
 /// `pos` of a retired particle.
-const GONE: u32 = u32::MAX;
+const GONE: Index = Index::MAX;
 
 /// Fills `out` with the PPE of the unknowns (the Laplacian `k` of radius `k.re`, the
 /// density source `src` of particle `i = unknowns[k]` in `b_k`), visiting each pair of
@@ -82,10 +84,10 @@ pub fn assemble_upper<const D: usize>(
     src: &DensitySource,
     neumann: Option<Neumann>,
     pts: &Points<D>,
-    touched: &mut [u32],
+    touched: &mut [Index],
     lists: &NeighbourLists,
-    unknowns: &[u32],
-    pos: &mut [u32],
+    unknowns: &[Index],
+    pos: &mut [Index],
     out: &mut Assembled,
 ) -> Result<usize, Error> {
     let Points { x, y, kind, .. } = *pts;
@@ -98,7 +100,7 @@ pub fn assemble_upper<const D: usize>(
     let near2 = interior_only.map_or(-1.0, |r| r * r);
     let beyond = k.re * k.re * (1.0 + crate::real::slack(1e-9));
     let m = unknowns.len();
-    let solid = |kj: u32| kj == DUMMY || (kj == WALL && neumann.is_some());
+    let solid = |kj: Index| kj == DUMMY || (kj == WALL && neumann.is_some());
     // One word per neighbour in the rows' walk: its unknown, or what it is otherwise
     // (unknowns are fluid, or wall particles without Neumann walls, never retired).
     for (j, p) in pos[..kind.len()].iter_mut().enumerate() {
@@ -109,13 +111,13 @@ pub fn assemble_upper<const D: usize>(
         };
     }
     for (q, &i) in unknowns.iter().enumerate() {
-        pos[i as usize] = q as u32;
+        pos[i as usize] = q as Index;
         out.diag[q] = 0.0;
     }
     let mut e = 0usize;
     for (q, &i) in unknowns.iter().enumerate() {
         let i = i as usize;
-        out.start[q] = e as u32;
+        out.start[q] = e as Index;
         let mut touches = false;
         let mut near_surface = false;
         let mut diag = 0.0;
@@ -163,7 +165,7 @@ pub fn assemble_upper<const D: usize>(
                         capacity: out.col.len(),
                     });
                 }
-                out.col[e] = pj as u32;
+                out.col[e] = pj as Index;
                 out.val[e] = -cw;
                 e += 1;
                 diag += cw;
@@ -179,15 +181,15 @@ pub fn assemble_upper<const D: usize>(
         if neumann.is_some() {
             out.b[q] += wall_rhs;
         }
-        touched[q] = u32::from(touches);
+        touched[q] = Index::from(touches);
     }
-    out.start[m] = e as u32;
+    out.start[m] = e as Index;
     Ok(e)
 }
 
 /// Gives the unknowns that [`assemble_upper`] found touching a `P = 0` neighbour the
 /// [`TOUCHES`] flag (for [`super::pinning::pin_isolated_groups`]).
-pub fn mark_touches(unknowns: &[u32], touched: &[u32], flags: &mut [u32]) {
+pub fn mark_touches(unknowns: &[Index], touched: &[Index], flags: &mut [Index]) {
     for (&i, &t) in unknowns.iter().zip(touched) {
         if t != 0 {
             flags[i as usize] |= TOUCHES;
@@ -249,8 +251,8 @@ pub fn add_mirror_ghosts<const D: usize>(
     walls: &Walls,
     view: &View<D>,
     lists: &NeighbourLists,
-    unknowns: &[u32],
-    pos: &[u32],
+    unknowns: &[Index],
+    pos: &[Index],
     sys: &mut Assembled,
 ) -> Result<(), Error> {
     if !walls.any() {

@@ -7,13 +7,15 @@
 //! to being a surface particle; ties go to the lowest index), the physically neutral
 //! choice: the gradient model only sees pressure differences.
 
+use crate::index::Index;
+
 use crate::real::Real;
 use super::assembly::Assembled;
 use crate::neighbours::NeighbourLists;
 use crate::particles::flags::{SURFACE, TOUCHES, UNKNOWN};
 
 /// Marks a group root whose group touches a `P = 0` particle (needs no pin).
-const TOUCHED: u32 = u32::MAX;
+const TOUCHED: Index = Index::MAX;
 
 /// Finds every connected group of unknowns in the assembled system `a` that touches no
 /// `P = 0` particle (no [`TOUCHES`] flag) and pins its unknown of least number density
@@ -23,13 +25,13 @@ const TOUCHED: u32 = u32::MAX;
 /// are the smallest index, so the result is order-independent); `parent` and `lowest`
 /// are work lists of `m` slots. Returns the number pinned.
 pub fn pin_isolated_groups(
-    unknowns: &[u32],
-    flags: &mut [u32],
+    unknowns: &[Index],
+    flags: &mut [Index],
     nd: &[Real],
     lists: &NeighbourLists,
     a: &mut Assembled,
-    parent: &mut [u32],
-    lowest: &mut [u32],
+    parent: &mut [Index],
+    lowest: &mut [Index],
 ) -> usize {
     let m = unknowns.len();
     union_groups(a, &mut parent[..m]);
@@ -39,7 +41,7 @@ pub fn pin_isolated_groups(
         let r = find(parent, q);
         let i = unknowns[q] as usize;
         if r == q {
-            lowest[r] = q as u32;
+            lowest[r] = q as Index;
         }
         if lowest[r] == TOUCHED {
             continue;
@@ -47,7 +49,7 @@ pub fn pin_isolated_groups(
         if flags[i] & TOUCHES != 0 {
             lowest[r] = TOUCHED;
         } else if nd[i] < nd[unknowns[lowest[r] as usize] as usize] {
-            lowest[r] = q as u32;
+            lowest[r] = q as Index;
         }
     }
     let mut pinned = 0;
@@ -62,7 +64,7 @@ pub fn pin_isolated_groups(
 }
 
 /// The root of `k` (with path halving).
-fn find(parent: &mut [u32], mut k: usize) -> usize {
+fn find(parent: &mut [Index], mut k: usize) -> usize {
     while parent[k] as usize != k {
         let up = parent[parent[k] as usize];
         parent[k] = up;
@@ -73,16 +75,16 @@ fn find(parent: &mut [u32], mut k: usize) -> usize {
 
 /// Joins the unknowns coupled by a stored entry of `a`; the root of each group is its
 /// smallest index.
-fn union_groups(a: &Assembled, parent: &mut [u32]) {
+fn union_groups(a: &Assembled, parent: &mut [Index]) {
     for (q, slot) in parent.iter_mut().enumerate() {
-        *slot = q as u32;
+        *slot = q as Index;
     }
     for q in 0..parent.len() {
         for e in a.start[q] as usize..a.start[q + 1] as usize {
             let (r1, r2) = (find(parent, q), find(parent, a.col[e] as usize));
             if r1 != r2 {
                 let (lo, hi) = if r1 < r2 { (r1, r2) } else { (r2, r1) };
-                parent[hi] = lo as u32;
+                parent[hi] = lo as Index;
             }
         }
     }
@@ -90,7 +92,7 @@ fn union_groups(a: &Assembled, parent: &mut [u32]) {
 
 /// Turns the row of unknown `kp` into `P = 0`: its couplings (in its own row and in the
 /// rows before it that store one) are zeroed, its diagonal is 1 and its source 0.
-fn pin(kp: usize, unknowns: &[u32], flags: &mut [u32], lists: &NeighbourLists, a: &mut Assembled) {
+fn pin(kp: usize, unknowns: &[Index], flags: &mut [Index], lists: &NeighbourLists, a: &mut Assembled) {
     let ip = unknowns[kp] as usize;
     flags[ip] = (flags[ip] & !UNKNOWN) | SURFACE;
     for e in a.start[kp] as usize..a.start[kp + 1] as usize {

@@ -25,6 +25,8 @@
 //! at 4.0 l0 lattice points sit on the cut-off, where `w' = -1/re` does not vanish), so
 //! with HS the projection over-corrects by that much and converges.
 
+use crate::index::Index;
+
 use crate::real::Real;
 use crate::boundary::mirror::Walls;
 use crate::models::kernel::KernelConstants;
@@ -150,7 +152,7 @@ impl PpeSource {
         walls: &Walls,
         view: &View<D>,
         lists: &NeighbourLists,
-        unknowns: &[u32],
+        unknowns: &[Index],
         start: Option<StartOfStep>,
         (b, exec): (&mut [Real], &dyn Executor),
     ) {
@@ -238,7 +240,7 @@ impl<const D: usize> Divergence<'_, D> {
 
     /// Subtracts the velocity part from `b` (`b[k]` of particle `unknowns[k]`), the
     /// real neighbours' divergence first, then the mirror ghosts'.
-    fn subtract_from(&self, unknowns: &[u32], b: &mut [Real]) {
+    fn subtract_from(&self, unknowns: &[Index], b: &mut [Real]) {
         for (b, &i) in b.iter_mut().zip(unknowns) {
             let (real, ghosts) = self.term(i as usize);
             *b -= real;
@@ -252,7 +254,7 @@ impl<const D: usize> Divergence<'_, D> {
     /// gives `b` the same bits.
     pub fn terms(
         &self,
-        unknowns: &[u32],
+        unknowns: &[Index],
         (real, ghosts): (&mut [Real], &mut [Real]),
         exec: &dyn Executor,
     ) {

@@ -3,6 +3,8 @@
 //! Optionally a count test keeps inside the particles that eq. (17) flags only because
 //! the flow around them expanded.
 
+use crate::index::Index;
+
 use crate::real::Real;
 use crate::models::number_density;
 use crate::neighbours::NeighbourLists;
@@ -12,7 +14,7 @@ use crate::particles::{has_pressure, Points, FLUID};
 /// Whether particles of kind code `kind` are candidates for the PPE: fluid, and wall
 /// particles when they are unknowns ([`super::walls::WallPressure`]).
 #[inline]
-pub fn solved(kind: u32, walls: bool) -> bool {
+pub fn solved(kind: Index, walls: bool) -> bool {
     if walls {
         has_pressure(kind)
     } else {
@@ -27,9 +29,9 @@ pub fn detect(
     beta: Real,
     n0: Real,
     walls: bool,
-    kind: &[u32],
+    kind: &[Index],
     nd: &[Real],
-    flags: &mut [u32],
+    flags: &mut [Index],
 ) -> usize {
     let mut count = 0;
     for i in 0..kind.len() {
@@ -60,7 +62,7 @@ pub fn keep_crowded_interior<const D: usize>(
     re: Real,
     pts: &Points<D>,
     lists: &NeighbourLists,
-    flags: &mut [u32],
+    flags: &mut [Index],
 ) -> usize {
     let mut kept = 0;
     for (i, flag) in flags[..pts.kind.len()].iter_mut().enumerate() {
@@ -92,7 +94,7 @@ pub fn flag_spray<const D: usize>(
     re: Real,
     pts: &Points<D>,
     lists: &NeighbourLists,
-    flags: &mut [u32],
+    flags: &mut [Index],
 ) -> usize {
     let mut flagged = 0;
     for (i, flag) in flags[..pts.kind.len()].iter_mut().enumerate() {
@@ -111,15 +113,15 @@ pub fn flag_spray<const D: usize>(
 /// sets their `UNKNOWN` flag, and returns how many there are.
 pub fn collect_unknowns(
     walls: bool,
-    kind: &[u32],
-    flags: &mut [u32],
-    unknowns: &mut [u32],
+    kind: &[Index],
+    flags: &mut [Index],
+    unknowns: &mut [Index],
 ) -> usize {
     let mut m = 0;
     for i in 0..kind.len() {
         if solved(kind[i], walls) && flags[i] & SURFACE == 0 {
             flags[i] |= UNKNOWN;
-            unknowns[m] = i as u32;
+            unknowns[m] = i as Index;
             m += 1;
         }
     }
@@ -146,7 +148,7 @@ pub fn keep_covered_interior<const D: usize>(
     walls: &crate::boundary::mirror::Walls,
     view: &crate::particles::View<D>,
     lists: &NeighbourLists,
-    kept: &mut [u32],
+    kept: &mut [Index],
 ) -> usize {
     let mut count = 0;
     let pts = view.points();

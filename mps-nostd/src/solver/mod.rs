@@ -4,6 +4,7 @@
 use crate::boundary::mirror::Walls;
 use crate::digest::Fnv1a;
 use crate::error::{Error, Resource, StateError};
+use crate::index::Index;
 use crate::linalg::deflation::{CoarseBuffers, CoarseFailure, CoarseShape};
 use crate::memory::{self, Capacity, PpeBuffers, Sort, Vectors};
 use crate::models::kernel::KernelConstants;
@@ -126,14 +127,15 @@ pub struct Solver<'a, const D: usize = 2> {
 }
 
 impl<'a, const D: usize> Solver<'a, D> {
-    /// A solver with `capacity` inside the arenas `f64s` and `u32s`, which must hold at
-    /// least [`Capacity::f64_words`] and [`Capacity::u32_words`] words. The parameters
-    /// and the capacity must be of dimension `D` ([`Error::Dimension`]).
+    /// A solver with `capacity` inside the arenas `f64s` and `indices`, which must hold
+    /// at least [`Capacity::f64_words`] and [`Capacity::index_words`] words. The
+    /// parameters and the capacity must be of dimension `D` ([`Error::Dimension`]), and
+    /// the capacity's numbers must fit an [`Index`] ([`Capacity::check_index_range`]).
     pub fn new(
         params: Params,
         capacity: Capacity,
         f64s: &'a mut [Real],
-        u32s: &'a mut [u32],
+        indices: &'a mut [Index],
     ) -> Result<Self, Error> {
         const { assert!(D == 2 || D == 3, "a solver is 2D or 3D") };
         for dimension in [params.dimension(), capacity.dimension] {
@@ -145,7 +147,8 @@ impl<'a, const D: usize> Solver<'a, D> {
             }
         }
         params.validate()?;
-        capacity.check_arenas(f64s.len(), u32s.len())?;
+        capacity.check_index_range()?;
+        capacity.check_arenas(f64s.len(), indices.len())?;
         capacity.check_preconditioner::<D>(&params)?;
         let grid = params.grid();
         if grid.cells() > capacity.cells {
@@ -160,8 +163,8 @@ impl<'a, const D: usize> Solver<'a, D> {
         // unknowns, and 0 * NaN would be NaN. Zeroing once makes a run depend only on
         // its inputs.
         f64s.fill(0.0);
-        u32s.fill(0);
-        let b = memory::carve(&capacity, &grid, params.near_radius(), f64s, u32s);
+        indices.fill(0);
+        let b = memory::carve(&capacity, &grid, params.near_radius(), f64s, indices);
         Ok(Solver {
             params,
             capacity,
@@ -205,7 +208,7 @@ impl<'a, const D: usize> Solver<'a, D> {
             (f.z[i], f.w[i]) = (pos[2], vel[2]);
         }
         (f.p[i], f.nd[i]) = (0.0, 0.0);
-        (f.kind[i], f.flags[i]) = (kind.code(), 0);
+        (f.kind[i], f.flags[i]) = (kind.code() as Index, 0);
         self.state.n += 1;
         Ok(())
     }
@@ -341,7 +344,7 @@ impl<'a, const D: usize> Solver<'a, D> {
     }
     /// Kind of particle `i`.
     pub fn kind(&self, i: usize) -> Kind {
-        Kind::from_code(self.state.f.kind[i])
+        Kind::from_code(crate::index::widen(self.state.f.kind[i]))
     }
     /// Whether particle `i` was on the free surface in the last step.
     pub fn is_surface(&self, i: usize) -> bool {

@@ -1,6 +1,8 @@
 //! The neighbour phase: the lists are rebuilt when some pair may have closed in by more
 //! than the Verlet skin, and particles that left the grid domain are retired.
 
+use crate::index::Index;
+
 use super::{points, Solver, StepStats};
 use crate::error::Error;
 use crate::neighbours::{lists, NO_CELL};
@@ -9,14 +11,14 @@ use crate::particles::flags::group_of;
 use crate::particles::{DUMMY, FLUID, RETIRED, WALL};
 
 /// A still particle's row that holds a moving particle (built in the first pass).
-const MOVED_IN: u32 = 1;
+const MOVED_IN: Index = 1;
 /// A still particle's row that a moving particle's new row reaches (built in the
 /// second pass).
-const REACHED: u32 = 2;
+const REACHED: Index = 2;
 
 /// Whether particle `i` is still: a wall or dummy particle in no motion.
 #[inline]
-fn still(kind: &[u32], flags: &[u32], i: usize) -> bool {
+fn still(kind: &[Index], flags: &[Index], i: usize) -> bool {
     (kind[i] == WALL || kind[i] == DUMMY) && group_of(flags[i]).is_none()
 }
 
@@ -162,7 +164,7 @@ impl<const D: usize> Solver<'_, D> {
             }
             let z = if D == 3 { f.z[i] } else { self.grid.origin_z };
             match self.grid.cell_of_point(f.x[i], f.y[i], z) {
-                Some(c) => st.cell_of[i] = c as u32,
+                Some(c) => st.cell_of[i] = c as Index,
                 None => {
                     if f.kind[i] == FLUID {
                         st.retired += 1;

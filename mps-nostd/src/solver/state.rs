@@ -2,6 +2,8 @@
 //! it writes it. The solver's other buffers are scratch, written before they are read
 //! in every step.
 
+use crate::index::Index;
+
 use crate::memory::Fields;
 use crate::neighbours::NeighbourLists;
 use crate::real::Real;
@@ -34,12 +36,12 @@ pub(crate) struct State<'a> {
     /// The neighbour lists.
     pub lists: NeighbourLists<'a>,
     /// The grid cell of each particle at the last list build.
-    pub cell_of: &'a mut [u32],
+    pub cell_of: &'a mut [Index],
 }
 
 impl<'a> State<'a> {
     /// The state before the first particle is added.
-    pub fn empty(f: Fields<'a>, lists: NeighbourLists<'a>, cell_of: &'a mut [u32]) -> Self {
+    pub fn empty(f: Fields<'a>, lists: NeighbourLists<'a>, cell_of: &'a mut [Index]) -> Self {
         State {
             n: 0,
             time: 0.0,

@@ -1,5 +1,5 @@
-//! Runs the 2D and 3D golden cases and prints their digests beside the recorded ones;
-//! exits with status 1 when either differs. Built for other architectures by
+//! Runs the 2D, 3D and board golden cases and prints their digests beside the recorded
+//! ones; exits with status 1 when any differs. Built for other architectures by
 //! `tests/cross/run.sh` (aarch64 Linux under qemu-user, wasm32-wasip1 under node's WASI),
 //! so that a target that rounds differently is caught, not tolerated.
 
@@ -9,12 +9,19 @@ use std::process::ExitCode;
 fn main() -> ExitCode {
     let mut ok = true;
     let two = golden::capacity();
-    let (mut f, mut u) = (vec![0.0; two.f64_words()], vec![0u32; two.u32_words()]);
+    let (mut f, mut u) = (vec![0.0; two.f64_words()], vec![0; two.index_words()]);
     ok &= report("2D", golden::run(&mut f, &mut u), golden::GOLDEN_DIGEST);
     let three = golden::three_d::capacity();
-    let (mut f, mut u) = (vec![0.0; three.f64_words()], vec![0u32; three.u32_words()]);
+    let (mut f, mut u) = (vec![0.0; three.f64_words()], vec![0; three.index_words()]);
     let digest = golden::three_d::run(&mut f, &mut u);
     ok &= report("3D", digest, golden::three_d::GOLDEN_DIGEST);
+    let (mut f, mut u) = (
+        vec![0.0; golden::board::F64_WORDS],
+        vec![0; golden::board::INDEX_WORDS],
+    );
+    assert_eq!(golden::board::capacity(), golden::board::CAPACITY);
+    let digest = golden::board::run(&mut f, &mut u);
+    ok &= report("board", digest, golden::board::GOLDEN_DIGEST);
     if ok {
         ExitCode::SUCCESS
     } else {

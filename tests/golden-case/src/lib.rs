@@ -9,16 +9,18 @@
 //! digest lives in `golden_digest.txt` (16 hex digits) beside this crate's manifest;
 //! after a deliberate change of the numerics, write the new digest there.
 //!
-//! [`three_d`] is its 3D counterpart, checked the same way.
+//! [`three_d`] is its 3D counterpart, checked the same way; [`board`] a larger 2D dam
+//! break sized for a 256 KB microcontroller.
 //!
 //! Only the public API of `mps-nostd` is used: this is also the shortest complete
 //! example of driving the core from fixed buffers.
 #![no_std]
 
+pub mod board;
 pub mod three_d;
 
 use mps_nostd::geometry::{self, TankLayers};
-use mps_nostd::{Capacity, Error, Kind, Params, Real, Solver};
+use mps_nostd::{Capacity, Error, Index, Kind, Params, Real, Solver};
 
 /// Initial particle spacing (m).
 pub const L0: Real = 0.01;
@@ -43,8 +45,8 @@ pub const CAPACITY: Capacity = Capacity {
 /// Words of the `f64` arena the case needs, as a constant so that firmware can reserve
 /// it in a `static`.
 pub const F64_WORDS: usize = CAPACITY.f64_words();
-/// Words of the `u32` arena (see [`F64_WORDS`]).
-pub const U32_WORDS: usize = CAPACITY.u32_words();
+/// Words of the index arena (see [`F64_WORDS`]).
+pub const INDEX_WORDS: usize = CAPACITY.index_words();
 
 /// The digest every build must produce, from `golden_digest.txt`.
 #[cfg(not(feature = "f32"))]
@@ -127,11 +129,11 @@ pub fn capacity() -> Capacity {
     Capacity::for_particles(particles(), &params())
 }
 
-/// Runs the case inside the arenas `f64s` and `u32s` (at least [`Capacity::f64_words`]
-/// and [`Capacity::u32_words`] of [`capacity`]) and returns the digest of the state after
+/// Runs the case inside the arenas `f64s` and `indices` (at least
+/// [`Capacity::f64_words`] and [`Capacity::index_words`] of [`capacity`]) and returns the digest of the state after
 /// [`STEPS`] steps.
-pub fn run(f64s: &mut [Real], u32s: &mut [u32]) -> Result<u64, Error> {
-    run_timed(f64s, u32s, &mut || 0).map(|(digest, _)| digest)
+pub fn run(f64s: &mut [Real], indices: &mut [Index]) -> Result<u64, Error> {
+    run_timed(f64s, indices, &mut || 0).map(|(digest, _)| digest)
 }
 
 /// [`run`] with `clock()` (any count that does not go back, such as cycles) read before
@@ -139,10 +141,10 @@ pub fn run(f64s: &mut [Real], u32s: &mut [u32]) -> Result<u64, Error> {
 /// out (the firmware's instructions per step under qemu `-icount`).
 pub fn run_timed(
     f64s: &mut [Real],
-    u32s: &mut [u32],
+    indices: &mut [Index],
     clock: &mut dyn FnMut() -> u64,
 ) -> Result<(u64, u64), Error> {
-    let mut solver = Solver::<2>::new(params(), capacity(), f64s, u32s)?;
+    let mut solver = Solver::<2>::new(params(), capacity(), f64s, indices)?;
     build(&mut |kind, x, y| solver.add(kind, x, y))?;
     steps_timed(&mut solver, STEPS, clock)
 }

@@ -10,7 +10,7 @@
 
 use mps_nostd::geometry::TankLayers;
 use mps_nostd::particles::{boxes, Vec3};
-use mps_nostd::{Capacity, Error, Kind, Params, PpeSource, Preconditioner, Real, Solver};
+use mps_nostd::{Capacity, Error, Index, Kind, Params, PpeSource, Preconditioner, Real, Solver};
 
 /// Initial particle spacing (m).
 pub const L0: Real = 0.01;
@@ -35,8 +35,8 @@ pub const CAPACITY: Capacity = Capacity {
 };
 /// Words of the `f64` arena.
 pub const F64_WORDS: usize = CAPACITY.f64_words();
-/// Words of the `u32` arena.
-pub const U32_WORDS: usize = CAPACITY.u32_words();
+/// Words of the index arena.
+pub const INDEX_WORDS: usize = CAPACITY.index_words();
 
 /// The digest every build must produce, from `golden_digest_3d.txt`.
 #[cfg(not(feature = "f32"))]
@@ -92,8 +92,8 @@ pub fn capacity() -> Capacity {
 
 /// Runs the case inside the arenas (at least the words of [`capacity`]) and returns the
 /// digest of the state after [`STEPS`] steps.
-pub fn run(f64s: &mut [Real], u32s: &mut [u32]) -> Result<u64, Error> {
-    run_timed(f64s, u32s, &mut || 0).map(|(digest, _)| digest)
+pub fn run(f64s: &mut [Real], indices: &mut [Index]) -> Result<u64, Error> {
+    run_timed(f64s, indices, &mut || 0).map(|(digest, _)| digest)
 }
 
 /// [`run`] with `clock()` (any count that does not go back, such as cycles) read before
@@ -101,10 +101,10 @@ pub fn run(f64s: &mut [Real], u32s: &mut [u32]) -> Result<u64, Error> {
 /// out (the firmware's instructions per step under qemu `-icount`).
 pub fn run_timed(
     f64s: &mut [Real],
-    u32s: &mut [u32],
+    indices: &mut [Index],
     clock: &mut dyn FnMut() -> u64,
 ) -> Result<(u64, u64), Error> {
-    let mut solver = Solver::<3>::new(params(), capacity(), f64s, u32s)?;
+    let mut solver = Solver::<3>::new(params(), capacity(), f64s, indices)?;
     build(&mut |kind, r| solver.add_at(kind, r, [0.0; 3]))?;
     crate::steps_timed(&mut solver, STEPS, clock)
 }

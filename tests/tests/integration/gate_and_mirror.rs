@@ -680,7 +680,7 @@ fn a_gate_holds_the_column_then_lifts_in_3d() {
 fn escape_of(case: &Case, at: [f64; 3]) -> Option<String> {
     let p = case.params();
     let cap = mps_nostd::Capacity::for_particles(1, &p);
-    let (mut fa, mut ua) = (vec![0.0; cap.f64_words()], vec![0; cap.u32_words()]);
+    let (mut fa, mut ua) = (vec![0.0; cap.f64_words()], vec![0; cap.index_words()]);
     let mut s = mps_nostd::Solver::<3>::new(p, cap, &mut fa, &mut ua).unwrap();
     s.add_at(Kind::Fluid, at, [0.0; 3]).unwrap();
     mps_host::measure::census::escaped(&s, case)

@@ -14,7 +14,7 @@ fn arenas() -> (Vec<f64>, Vec<u32>) {
     let capacity = golden::capacity();
     (
         vec![0.0; capacity.f64_words()],
-        vec![0; capacity.u32_words()],
+        vec![0; capacity.index_words()],
     )
 }
 
@@ -55,27 +55,53 @@ fn golden_case_runs_in_nan_filled_arenas() {
 
 #[test]
 fn firmware_arena_constants_match_the_capacity() {
-    // The firmware reserves `F64_WORDS`/`U32_WORDS` in statics; keep them exact.
+    // The firmware reserves `F64_WORDS`/`INDEX_WORDS` in statics; keep them exact.
     let capacity = golden::capacity();
     assert_eq!(golden::particles(), 328);
     assert_eq!(capacity, golden::CAPACITY);
     assert_eq!(capacity.f64_words(), golden::F64_WORDS, "{capacity:?}");
-    assert_eq!(capacity.u32_words(), golden::U32_WORDS, "{capacity:?}");
+    assert_eq!(capacity.index_words(), golden::INDEX_WORDS, "{capacity:?}");
     // The arenas the firmware prints for each precision (tests/firmware/README.md):
-    // the f32 build halves the floating-point words' bytes and keeps the u32 ones.
+    // the f32 build halves the floating-point words' bytes, the u16 one the index ones.
     let three_d = golden::three_d::CAPACITY;
     assert_eq!(
-        [capacity.bytes_in(8), three_d.bytes_in(8)],
+        [capacity.bytes_in(8, 4), three_d.bytes_in(8, 4)],
         [404_016, 1_456_764]
     );
     assert_eq!(
-        [capacity.bytes_in(4), three_d.bytes_in(4)],
+        [capacity.bytes_in(4, 4), three_d.bytes_in(4, 4)],
         [309_132, 1_126_056]
     );
     assert_eq!(
         capacity.bytes(),
-        capacity.bytes_in(8),
-        "the host builds f64"
+        capacity.bytes_in(8, 4),
+        "the host builds f64 with u32 indices"
+    );
+}
+
+/// The board case (`golden::board`, the firmware's `board` example): its constant
+/// capacity is the one its parameters give, its arenas in `f32` with `u16` indices fit
+/// the 240 KB `board.x` leaves beside the stack while `f64` would not, and its `f64`
+/// run ends on the recorded digest (the `f32` one is checked by `tests/cross/run.sh`
+/// and the firmware).
+#[test]
+fn board_case_fits_its_budget_and_matches_its_digest() {
+    let capacity = golden::board::capacity();
+    assert_eq!(capacity, golden::board::CAPACITY);
+    assert_eq!(golden::board::particles(), 592);
+    assert!(capacity.check_index_range_of(u16::MAX as usize).is_ok());
+    let statics = 240 * 1024;
+    assert_eq!(capacity.bytes_in(4, 2), 178_526);
+    assert!(capacity.bytes_in(4, 2) <= statics);
+    assert!(capacity.bytes_in(8, 2) > statics, "f64 does not fit");
+    assert!(capacity.check_budget(capacity.bytes()).is_ok());
+    let mut f64s = vec![0.0; golden::board::F64_WORDS];
+    let mut indices = vec![0; golden::board::INDEX_WORDS];
+    let digest = golden::board::run(&mut f64s, &mut indices).expect("board case runs");
+    assert_eq!(
+        digest,
+        golden::board::GOLDEN_DIGEST,
+        "digest {digest:016x} (tests/golden-case/golden_digest_board.txt)"
     );
 }
 
@@ -83,7 +109,7 @@ fn firmware_arena_constants_match_the_capacity() {
 fn golden_case_reports_too_small_arenas_as_errors() {
     let capacity = golden::capacity();
     let mut f64s = vec![0.0; capacity.f64_words() - 1];
-    let mut u32s = vec![0; capacity.u32_words()];
+    let mut u32s = vec![0; capacity.index_words()];
     let err = golden::run(&mut f64s, &mut u32s).unwrap_err();
     assert!(
         matches!(
@@ -104,10 +130,10 @@ fn golden_3d_case_digest_matches_on_this_build() {
     let capacity = golden::three_d::capacity();
     assert_eq!(capacity, golden::three_d::CAPACITY);
     assert_eq!(capacity.f64_words(), golden::three_d::F64_WORDS);
-    assert_eq!(capacity.u32_words(), golden::three_d::U32_WORDS);
+    assert_eq!(capacity.index_words(), golden::three_d::INDEX_WORDS);
     let (mut f64s, mut u32s) = (
         vec![f64::NAN; capacity.f64_words()],
-        vec![u32::MAX; capacity.u32_words()],
+        vec![u32::MAX; capacity.index_words()],
     );
     let digest = golden::three_d::run(&mut f64s, &mut u32s).expect("3D golden case runs");
     assert_eq!(

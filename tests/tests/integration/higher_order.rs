@@ -31,7 +31,7 @@ fn with_disordered_block<R>(m: usize, l0: f64, amplitude: f64, f: impl FnOnce(&S
     let mut p = Params::water(l0, 1e-4, [-side, -side], [2.0 * side, 2.0 * side]);
     p.gravity = [0.0, 0.0];
     let cap = Capacity::for_particles(m * m, &p);
-    let (mut fa, mut ua) = (vec![0.0; cap.f64_words()], vec![0; cap.u32_words()]);
+    let (mut fa, mut ua) = (vec![0.0; cap.f64_words()], vec![0; cap.index_words()]);
     let mut s = Solver::<2>::new(p, cap, &mut fa, &mut ua).unwrap();
     let mut k = 0;
     geometry::fluid_block(0.0, 0.0, side, side, l0, &mut |kind, x, y| {
@@ -412,7 +412,7 @@ fn ecs_relaxes_a_compressed_block_that_hs_leaves_compressed() {
         p.source = PpeSource::HigherOrder { ecs };
         p.collision = None;
         let cap = Capacity::for_particles(M * M, &p);
-        let (mut fa, mut ua) = (vec![0.0; cap.f64_words()], vec![0; cap.u32_words()]);
+        let (mut fa, mut ua) = (vec![0.0; cap.f64_words()], vec![0; cap.index_words()]);
         let mut s = Solver::<2>::new(p, cap, &mut fa, &mut ua).unwrap();
         let spacing = 0.97 * L0;
         let centre = 0.5 * M as f64 * spacing;
@@ -540,7 +540,7 @@ fn on_a_block_over_a_wall(f: impl FnOnce(&Solver<2>)) {
     let mut p = Params::water(L0, 1e-4, [-side, -side], [2.0 * side, 2.0 * side]);
     p.gravity = [0.0, 0.0];
     let cap = Capacity::for_particles(M * M + 3 * (M + 6), &p);
-    let (mut fa, mut ua) = (vec![0.0; cap.f64_words()], vec![0; cap.u32_words()]);
+    let (mut fa, mut ua) = (vec![0.0; cap.f64_words()], vec![0; cap.index_words()]);
     let mut s = Solver::<2>::new(p, cap, &mut fa, &mut ua).unwrap();
     let mut k = 0;
     geometry::fluid_block(0.0, 0.0, side, side, L0, &mut |kind, x, y| {

@@ -43,7 +43,7 @@ fn the_dry_dam_break_through_the_library_gives_the_readmes_digest() {
     let capacity = Capacity::for_particles(n, &params);
     let (mut f64s, mut u32s) = (
         vec![0.0; capacity.f64_words()],
-        vec![0; capacity.u32_words()],
+        vec![0; capacity.index_words()],
     );
     let mut s = Solver::<2>::new(params, capacity, &mut f64s, &mut u32s).unwrap();
     build(&mut |k, x, y| s.add(k, x, y)).unwrap();

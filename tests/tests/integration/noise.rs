@@ -45,7 +45,7 @@ pub(crate) fn with_points<R>(
     f: impl FnOnce(&mut Solver<2>) -> R,
 ) -> R {
     let cap = Capacity::for_particles(pts.len(), &p);
-    let (mut fa, mut ua) = (vec![0.0; cap.f64_words()], vec![0; cap.u32_words()]);
+    let (mut fa, mut ua) = (vec![0.0; cap.f64_words()], vec![0; cap.index_words()]);
     let mut s = Solver::<2>::new(p, cap, &mut fa, &mut ua).unwrap();
     for &(k, x, y) in pts {
         s.add(k, x, y).unwrap();

@@ -35,7 +35,7 @@ use mps_nostd::WallContact;
 
 /// Arenas for `capacity`.
 pub(crate) fn arenas(c: &Capacity) -> (Vec<f64>, Vec<u32>) {
-    (vec![0.0; c.f64_words()], vec![0; c.u32_words()])
+    (vec![0.0; c.f64_words()], vec![0; c.index_words()])
 }
 
 pub(crate) fn lattice_params(l0: f64, side: f64) -> Params {
@@ -302,7 +302,7 @@ fn capacity_errors_name_what_overflowed() {
     // Arenas too small.
     let cap = Capacity::for_particles(n, &p);
     let mut fa = vec![0.0; cap.f64_words() - 1];
-    let mut ua = vec![0; cap.u32_words()];
+    let mut ua = vec![0; cap.index_words()];
     assert!(matches!(
         Solver::<2>::new(p, cap, &mut fa, &mut ua),
         Err(Error::Capacity {

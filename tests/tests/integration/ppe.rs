@@ -132,7 +132,7 @@ impl DamBreakPpe {
         .unwrap();
         let n = pts.len();
         let cap = Capacity::for_particles(n, &p);
-        let (mut fa, mut ua) = (vec![0.0; cap.f64_words()], vec![0; cap.u32_words()]);
+        let (mut fa, mut ua) = (vec![0.0; cap.f64_words()], vec![0; cap.index_words()]);
         let mut s = Solver::<2>::new(p, cap, &mut fa, &mut ua).unwrap();
         for &(k, x, y) in &pts {
             s.add(k, x, y).unwrap();

@@ -6,6 +6,8 @@
 //! `s = 9 (oz + 1) + 3 (oy + 1) + (ox + 1)`, without the `oz` term in 2D; the own cell
 //! is the middle slot and the opposite offset is slot `3^D - 1 - s`).
 
+use crate::index::Index;
+
 use crate::real::Real;
 use super::{CoarseFailure, NONE};
 use crate::linalg::upper::Upper;
@@ -29,13 +31,13 @@ pub(super) fn number_active_cells<const D: usize>(
     grid: &Grid,
     cell: &impl Fn(usize) -> usize,
     m: usize,
-    active: &mut [u32],
+    active: &mut [Index],
 ) -> usize {
     active.fill(NONE);
     for k in 0..m {
         active[cell(k)] = 0;
     }
-    let mut mc = 0u32;
+    let mut mc: Index = 0;
     let mut number = |c: usize| {
         if active[c] != NONE {
             active[c] = mc;
@@ -77,8 +79,8 @@ pub(super) fn neighbour_cells<const D: usize>(
     grid: &Grid,
     cell: &impl Fn(usize) -> usize,
     (m, mc): (usize, usize),
-    active: &[u32],
-    nb: &mut [u32],
+    active: &[Index],
+    nb: &mut [Index],
     az: &mut [Real],
 ) -> usize {
     let slots = slots(D);
@@ -95,7 +97,7 @@ pub(super) fn neighbour_cells<const D: usize>(
             for oy in -1..=1isize {
                 for ox in -1..=1isize {
                     let (x, y, z) = (cx + ox, cy + oy, cz + oz);
-                    let mut idx = mc as u32;
+                    let mut idx = mc as Index;
                     if (0..nx).contains(&x) && (0..ny).contains(&y) && (0..nz).contains(&z) {
                         let t = active[((z * ny + y) * nx + x) as usize];
                         if t != NONE {
@@ -120,7 +122,7 @@ pub(super) fn neighbour_cells<const D: usize>(
 /// not neighbours.
 pub(super) fn add_az<const D: usize>(
     a: &Upper,
-    nb: &[u32],
+    nb: &[Index],
     az: &mut [Real],
 ) -> Result<(), CoarseFailure> {
     let slots = slots(D);

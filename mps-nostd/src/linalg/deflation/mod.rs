@@ -11,6 +11,8 @@
 //! is factorised by a banded Cholesky once per step (`mc * bw^2 / 2` multiply-adds:
 //! about 3e6 for 20k particles in 2D). All storage is fixed: see [`crate::memory`].
 
+use crate::index::Index;
+
 use crate::real::Real;
 mod band;
 mod cells;
@@ -21,7 +23,7 @@ use super::upper::Upper;
 use crate::neighbours::Grid;
 
 /// Marks a cell without unknowns.
-const NONE: u32 = u32::MAX;
+const NONE: Index = Index::MAX;
 
 /// Why the coarse space could not be built (the solve then runs with Jacobi alone).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -48,10 +50,10 @@ pub struct CoarseShape {
 /// The fixed buffers a coarse space is built in (sizes in [`crate::memory`]).
 pub struct CoarseBuffers<'a> {
     /// Work list, one slot per grid cell.
-    pub active: &'a mut [u32],
+    pub active: &'a mut [Index],
     /// For unknown `k` and offset slot `s`: the coarse index of the cell at that offset
     /// from `k`'s cell (`mc` when it has no unknowns); [`slots`] per unknown.
-    pub nb: &'a mut [u32],
+    pub nb: &'a mut [Index],
     /// `(AZ)_{k, nb[slots k + s]}`, [`slots`] per unknown.
     pub az: &'a mut [Real],
     /// Lower band of the Cholesky factor of `E`, row `C` at `C (bw + 1)`, column
@@ -68,7 +70,7 @@ pub struct CoarseSpace<'a, const D: usize> {
     pub mc: usize,
     /// Half-bandwidth of `E` in the active numbering.
     pub bw: usize,
-    nb: &'a [u32],
+    nb: &'a [Index],
     az: &'a [Real],
     band: &'a [Real],
     g: &'a mut [Real],
@@ -148,7 +150,7 @@ pub fn setup<const D: usize>(
 fn coarse_matrix<const D: usize>(
     m: usize,
     shape: CoarseShape,
-    nb: &[u32],
+    nb: &[Index],
     az: &[Real],
     band: &mut [Real],
 ) {

@@ -11,14 +11,15 @@
 //! The per-particle arrays are listed once, in [`carried_arrays!`]: an array added to
 //! the solver that carries state from one step to the next is one line there.
 //!
-//! Stream layout (all `u64`; `u32` values are packed two to a word, low half first):
+//! Stream layout (all `u64`; `u32` values are packed two to a word, low half first; an
+//! [`crate::Index`] is written as a `u32` value):
 //!
 //! ```text
 //! MAGIC, VERSION, params hash, capacity (particles, neighbours, cells, dimension,
-//! coarse space 0 or 1), n,
+//! coarse space 0 or 1), index bytes (4, or 2 with the `u16` feature), n,
 //! time bits, steps, moved bits, retired, walls removed, put back, state bits
 //! (1 prepared, 2 lists_valid),
-//! the Real arrays (n words each; z and w in 3D only), the u32 arrays (n values each),
+//! the Real arrays (n words each; z and w in 3D only), the index arrays (n values each),
 //! the neighbour indices (count_i values for each particle i, in order),
 //! FNV-1a checksum of all the words before it
 //! ```
@@ -29,6 +30,7 @@
 use super::Solver;
 use crate::digest::Fnv1a;
 use crate::error::{CheckpointError as Refused, Error};
+use crate::index::INDEX_BYTES;
 use crate::memory::Capacity;
 use words::{Reader, Writer};
 
@@ -38,13 +40,13 @@ mod words;
 /// First word of a checkpoint stream: `"MPSCKPT\0"` read as little-endian.
 pub const MAGIC: u64 = u64::from_le_bytes(*b"MPSCKPT\0");
 /// Format version; raised whenever the stream layout or the saved fields change.
-pub const VERSION: u64 = 9;
+pub const VERSION: u64 = 10;
 
-/// Calls `$real!(slice)` for each `Real` array and then `$u32!(slice)` for each `u32`
+/// Calls `$real!(slice)` for each `Real` array and then `$index!(slice)` for each [`crate::Index`]
 /// array that carries state from one step to the next, in stream order. This is the
 /// one list of saved arrays; see the module notes for what belongs in it.
 macro_rules! carried_arrays {
-    ($s:ident, $real:ident, $u32:ident) => {
+    ($s:ident, $real:ident, $index:ident) => {
         $real!($s.state.f.x);
         $real!($s.state.f.y);
         $real!($s.state.f.z);
@@ -53,11 +55,11 @@ macro_rules! carried_arrays {
         $real!($s.state.f.w);
         $real!($s.state.f.p);
         $real!($s.state.f.nd);
-        $u32!($s.state.f.kind);
-        $u32!($s.state.f.flags);
-        $u32!($s.state.lists.count);
-        $u32!($s.state.lists.near);
-        $u32!($s.state.cell_of);
+        $index!($s.state.f.kind);
+        $index!($s.state.f.flags);
+        $index!($s.state.lists.count);
+        $index!($s.state.lists.near);
+        $index!($s.state.cell_of);
     };
 }
 
@@ -103,6 +105,7 @@ impl<const D: usize> Solver<'_, D> {
         w.word(self.capacity.cells as u64);
         w.word(self.capacity.dimension as u64);
         w.word(u64::from(self.capacity.coarse));
+        w.word(INDEX_BYTES as u64);
         w.word(n as u64);
         w.real(self.state.time);
         w.word(self.state.steps);
@@ -118,17 +121,17 @@ impl<const D: usize> Solver<'_, D> {
                 }
             };
         }
-        macro_rules! put_u32 {
+        macro_rules! put_index {
             ($a:expr) => {
                 for &v in &$a[..n] {
-                    w.u32(v);
+                    w.index(v);
                 }
             };
         }
-        carried_arrays!(self, put_real, put_u32);
+        carried_arrays!(self, put_real, put_index);
         for i in 0..n {
             for &j in self.state.lists.of(i) {
-                w.u32(j);
+                w.index(j);
             }
         }
         w.flush_half();
@@ -181,6 +184,9 @@ impl<const D: usize> Solver<'_, D> {
                 return Err(Error::Checkpoint(Refused::Capacity));
             }
         }
+        if r.word()? != INDEX_BYTES as u64 {
+            return Err(Error::Checkpoint(Refused::IndexWidth));
+        }
         let n = r.word()?;
         if n > self.capacity.particles as u64 {
             return Err(Error::Checkpoint(Refused::ParticleCount));
@@ -204,14 +210,14 @@ impl<const D: usize> Solver<'_, D> {
                 }
             };
         }
-        macro_rules! get_u32 {
+        macro_rules! get_index {
             ($a:expr) => {
                 for v in &mut $a[..n] {
-                    *v = r.u32()?;
+                    *v = r.index()?;
                 }
             };
         }
-        carried_arrays!(self, get_real, get_u32);
+        carried_arrays!(self, get_real, get_index);
         let width = self.state.lists.width;
         for i in 0..n {
             if self.state.f.kind[i] > crate::particles::RETIRED {
@@ -222,7 +228,7 @@ impl<const D: usize> Solver<'_, D> {
                 return Err(Error::Checkpoint(Refused::NeighbourCount));
             }
             for slot in i * width..i * width + count {
-                let j = r.u32()?;
+                let j = r.index()?;
                 if j as usize >= n {
                     return Err(Error::Checkpoint(Refused::NeighbourIndex));
                 }

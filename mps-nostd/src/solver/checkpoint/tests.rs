@@ -37,17 +37,17 @@ fn capacity(p: &Params) -> Capacity {
     });
     let c = Capacity::for_particles(count, p);
     assert!(
-        c.f64_words() <= F64S && c.u32_words() <= U32S,
+        c.f64_words() <= F64S && c.index_words() <= U32S,
         "{c:?}: {} {}",
         c.f64_words(),
-        c.u32_words()
+        c.index_words()
     );
     c
 }
 
 struct Arenas {
     f: [Real; F64S],
-    w: [u32; U32S],
+    w: [crate::Index; U32S],
 }
 
 fn arenas() -> Arenas {

@@ -3,6 +3,7 @@
 
 use crate::digest::Fnv1a;
 use crate::error::{CheckpointError as Refused, Error};
+use crate::index::Index;
 
 /// Emits words, packing `u32` values in pairs, and keeps the running checksum.
 pub(super) struct Writer<'s, F: FnMut(u64)> {
@@ -20,6 +21,10 @@ impl<F: FnMut(u64)> Writer<'_, F> {
     /// A [`crate::Real`] as one word ([`crate::real::to_word`]).
     pub(super) fn real(&mut self, x: crate::Real) {
         self.word(crate::real::to_word(x));
+    }
+    /// An [`Index`] as the low half of a `u32` value.
+    pub(super) fn index(&mut self, v: Index) {
+        self.u32(crate::index::widen(v));
     }
     pub(super) fn u32(&mut self, v: u32) {
         match self.half.take() {
@@ -62,6 +67,10 @@ impl<I: Iterator<Item = u64>> Reader<'_, I> {
     /// A [`crate::Real`] from one word; a word of the other precision is refused.
     pub(super) fn real(&mut self) -> Result<crate::Real, Error> {
         crate::real::from_word(self.word()?).ok_or(Error::Checkpoint(Refused::Precision))
+    }
+    /// An [`Index`] from a `u32` value; one beyond this build's width is refused.
+    pub(super) fn index(&mut self) -> Result<Index, Error> {
+        Index::try_from(self.u32()?).map_err(|_| Error::Checkpoint(Refused::IndexWidth))
     }
     pub(super) fn u32(&mut self) -> Result<u32, Error> {
         match self.half.take() {
