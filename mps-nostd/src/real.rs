@@ -19,15 +19,21 @@ pub use core::f32::consts;
 pub use core::f64::consts;
 
 /// The default relative residual of the PPE's CG (`solver.cg_tolerance`): `1e-9` in
-/// `f64`; in `f32` (unit round-off `6e-8`) `1e-5`, ten times above the `1e-6` that the
-/// golden cases still reach (at `1e-7` the 2D one does not converge).
+/// `f64`; `1e-7` in `f32` (unit round-off `6e-8`), where the deflated CG projects its
+/// residual back onto the coarse space every iteration (`linalg::cg`). Measured: the
+/// golden, board, dry and still cases converge at `1e-7`, all but the still one (not
+/// tried) at `1e-8` too; at `1e-5` the `f32` dry dam break had 1.05 % of its interior
+/// at `P = 0` against 1.02 % in `f64`, at `1e-7` 0.99 %.
 #[cfg(not(feature = "f32"))]
 pub const DEFAULT_CG_TOLERANCE: Real = 1.0e-9;
 /// The default relative residual of the PPE's CG (`solver.cg_tolerance`): `1e-9` in
-/// `f64`; in `f32` (unit round-off `6e-8`) `1e-5`, ten times above the `1e-6` that the
-/// golden cases still reach (at `1e-7` the 2D one does not converge).
+/// `f64`; `1e-7` in `f32` (unit round-off `6e-8`), where the deflated CG projects its
+/// residual back onto the coarse space every iteration (`linalg::cg`). Measured: the
+/// golden, board, dry and still cases converge at `1e-7`, all but the still one (not
+/// tried) at `1e-8` too; at `1e-5` the `f32` dry dam break had 1.05 % of its interior
+/// at `P = 0` against 1.02 % in `f64`, at `1e-7` 0.99 %.
 #[cfg(feature = "f32")]
-pub const DEFAULT_CG_TOLERANCE: Real = 1.0e-5;
+pub const DEFAULT_CG_TOLERANCE: Real = 1.0e-7;
 
 /// A relative slack `s` for comparisons that must forgive rounding (`x <= limit (1 +
 /// s)`): `s` itself in `f64`, at least `1e-6` (about eight units of round-off) in `f32`,

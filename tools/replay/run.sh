@@ -3,9 +3,9 @@
 # writes the case's start, tools/replay runs it in f64 (which must end on the bundled
 # run's digest, so the replay is the run) and in f32, and the two fronts must agree
 # within 0.02 L over T in [0.5, 2.8]. Exit status 0 when both hold. Then the bundled
-# still water in both precisions, for the floor pressure against rho g h and the
-# interior P = 0 share over its whole run (printed, not checked), with Jacobi CG in both:
-# the deflated CG in f32 does not converge on its first step (tests/firmware/README.md).
+# still water in both precisions. The f32 run must be no worse than the f64 one: the dam
+# break's interior P = 0 share (`holes`), and the still water's as well as its floor
+# pressure against rho g h (`floor`: no further from 1).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 cd "$here/../.."
@@ -18,10 +18,9 @@ replay --features f32 -- "$out/case" "$out/f32.csv"
 want=$(grep -o '`[0-9a-f]\{16\}`' README.md | head -1 | tr -d '`')
 grep -q "digest $want" "$out/f64.log" || { echo "the f64 replay does not end on the bundled run's digest $want"; exit 1; }
 echo "f64 replay ends on the bundled run's digest $want"
-replay -- compare "$out/f64.csv" "$out/f32.csv" 0.5 2.8 0.02
-cargo run --quiet -p mps-host --bin mps -- export-core still_water "$out/still" \
-    --set solver.preconditioner=jacobi
+replay -- compare "$out/f64.csv" "$out/f32.csv" 0.5 2.8 0.02 holes
+cargo run --quiet -p mps-host --bin mps -- export-core still_water "$out/still"
 replay -- "$out/still" "$out/still_f64.csv"
 replay --features f32 -- "$out/still" "$out/still_f32.csv"
 # From t = 0.5 s (T = t sqrt(2 g / L), L = 0.36 m): after the start-up transient.
-replay -- compare "$out/still_f64.csv" "$out/still_f32.csv" 3.69 1e9
+replay -- compare "$out/still_f64.csv" "$out/still_f32.csv" 3.69 1e9 1 holes,floor

@@ -63,6 +63,15 @@ pub struct Report {
     pub true_residual: Real,
 }
 
+/// Whether the deflated CG projects its residual back onto `Z^T r = 0` every iteration
+/// ([`CoarseSpace::correct`]), in `f32` only. In exact arithmetic the start's
+/// correction keeps `Z^T r = 0`; in rounding it drifts. Measured: in `f32` the drift
+/// breaks the deflated CG of `still_water` on its first step (the recurrence residual
+/// grown to 3.0e3 after 3000 iterations; with the projection every step converges, and
+/// the tolerance can be `1e-7` instead of `1e-5`), while in `f64` every recorded case
+/// converges without it, whose bits it would change.
+const REPROJECT: bool = cfg!(feature = "f32");
+
 #[inline]
 fn dot(a: &[Real], b: &[Real]) -> Real {
     let mut s = 0.0;
@@ -111,10 +120,7 @@ pub fn solve<const D: usize>(
     }
     if let Some(c) = coarse.as_deref_mut() {
         // Start from the coarse solution of the residual: Z^T r = 0 from here on.
-        c.restrict(r);
-        c.solve();
-        c.prolong_add(1.0, x);
-        c.subtract_az(r);
+        c.correct(r, x);
     }
     for k in 0..m {
         z[k] = inv[k] * r[k];
@@ -140,6 +146,15 @@ pub fn solve<const D: usize>(
             z[k] = inv[k] * r[k];
             rr += r[k] * r[k];
             rz_new += r[k] * z[k];
+        }
+        if let Some(c) = coarse.as_deref_mut().filter(|_| REPROJECT) {
+            c.correct(r, x);
+            (rr, rz_new) = (0.0, 0.0);
+            for k in 0..m {
+                z[k] = inv[k] * r[k];
+                rr += r[k] * r[k];
+                rz_new += r[k] * z[k];
+            }
         }
         let beta = rz_new / rz;
         rz = rz_new;

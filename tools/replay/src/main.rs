@@ -7,9 +7,12 @@
 //! ```text
 //! mps-replay DIR OUT.csv                 run DIR's case, write OUT.csv (t, T, Z/L,
 //!                                        interior P = 0 share, floor p / rho g h)
-//! mps-replay compare A.csv B.csv T0 T1 [MAX]
+//! mps-replay compare A.csv B.csv T0 T1 [MAX [CHECKS]]
 //!                                        largest |Z_A - Z_B| / L over T in [T0, T1],
-//!                                        failing above MAX
+//!                                        failing above MAX; CHECKS, a comma list:
+//!                                        `holes` fails when B's mean interior P = 0
+//!                                        share is above A's, `floor` when B's mean
+//!                                        floor ratio is further from 1 than A's
 //! ```
 
 // `Real` is f64, or f32 with the `f32` feature: the casts to f64 are needed in the one
@@ -41,12 +44,16 @@ type Particle = (u32, [Real; 3], [Real; 3]);
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let done = match args.as_slice() {
-        [cmd, a, b, t0, t1] if cmd == "compare" => compare(a, b, t0, t1, None),
-        [cmd, a, b, t0, t1, max] if cmd == "compare" => compare(a, b, t0, t1, Some(max)),
-        [dir, out] => replay(dir, out),
-        _ => {
-            Err("usage: mps-replay DIR OUT.csv | mps-replay compare A.csv B.csv T0 T1 [MAX]".into())
+        [cmd, a, b, t0, t1] if cmd == "compare" => compare(a, b, t0, t1, None, ""),
+        [cmd, a, b, t0, t1, max] if cmd == "compare" => compare(a, b, t0, t1, Some(max), ""),
+        [cmd, a, b, t0, t1, max, checks] if cmd == "compare" => {
+            compare(a, b, t0, t1, Some(max), checks)
         }
+        [dir, out] => replay(dir, out),
+        _ => Err(
+            "usage: mps-replay DIR OUT.csv | mps-replay compare A.csv B.csv T0 T1 [MAX [CHECKS]]"
+                .into(),
+        ),
     };
     match done {
         Ok(()) => ExitCode::SUCCESS,
@@ -218,7 +225,18 @@ fn at(f: &[(f64, f64)], t: f64) -> Option<f64> {
 /// Prints the largest front difference of two runs over `T in [t0, t1]`: at every row of
 /// the first, against the second's front interpolated to the same `T` (adaptive steps
 /// put the two runs' rows at slightly different times); an error above `max`.
-fn compare(a: &str, b: &str, t0: &str, t1: &str, max: Option<&String>) -> Result<(), String> {
+/// A check of `compare`: its name, what it measures, its column, and how far a mean is
+/// from the ideal.
+type Measure = (&'static str, &'static str, usize, fn(f64) -> f64);
+
+fn compare(
+    a: &str,
+    b: &str,
+    t0: &str,
+    t1: &str,
+    max: Option<&String>,
+    checks: &str,
+) -> Result<(), String> {
     let (ta, tb) = (table(a)?, table(b)?);
     let front = |t: &[[f64; 5]]| t.iter().map(|r| (r[1], r[2])).collect::<Vec<_>>();
     let (fa, fb) = (front(&ta), front(&tb));
@@ -238,9 +256,25 @@ fn compare(a: &str, b: &str, t0: &str, t1: &str, max: Option<&String>) -> Result
         return Err(format!("no rows with T in [{t0}, {t1}]"));
     }
     println!("largest |dZ| / L over T in [{t0}, {t1}] ({n} rows): {worst:.4} at T = {when:.3}");
-    for (name, c) in [("interior P = 0 share", 3), ("floor p / rho g h", 4)] {
+    let measures: [Measure; 2] = [
+        ("holes", "interior P = 0 share", 3, |m| m),
+        ("floor", "floor p / rho g h", 4, |m| (m - 1.0).abs()),
+    ];
+    for check in checks.split(',').filter(|c| !c.is_empty()) {
+        if !measures.iter().any(|m| m.0 == check) {
+            return Err(format!("CHECKS: {check} is not holes or floor"));
+        }
+    }
+    let mut worse = Vec::new();
+    for (check, name, c, off) in measures {
         let (ma, mb) = (mean(&ta, c, (t0, t1)), mean(&tb, c, (t0, t1)));
         println!("{name}, mean over the window: {ma:.4} ({a}), {mb:.4} ({b})");
+        if checks.split(',').any(|x| x == check) && off(mb) > off(ma) {
+            worse.push(format!("{name} {mb:.4} is worse than {ma:.4}"));
+        }
+    }
+    if !worse.is_empty() {
+        return Err(worse.join("; "));
     }
     match max.map(|m| m.parse::<f64>()) {
         Some(Ok(m)) if worst > m => Err(format!("{worst:.4} is above the tolerance {m}")),

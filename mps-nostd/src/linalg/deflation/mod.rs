@@ -280,6 +280,15 @@ impl<'a, const D: usize> CoarseSpace<'a, D> {
         }
     }
 
+    /// `x += Z E^{-1} Z^T r`, `r -= (AZ) E^{-1} Z^T r`: the coarse correction, after
+    /// which `Z^T r = 0`.
+    pub fn correct(&mut self, r: &mut [Real], x: &mut [Real]) {
+        self.restrict(r);
+        self.solve();
+        self.prolong_add(1.0, x);
+        self.subtract_az(r);
+    }
+
     /// `d -= Z E^{-1} (AZ)^T z`: makes the direction `A`-orthogonal to the coarse space.
     pub fn project(&mut self, z: &[Real], d: &mut [Real]) {
         self.restrict_az(z);
