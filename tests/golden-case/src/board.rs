@@ -90,13 +90,7 @@ pub fn build(sink: &mut impl FnMut(Kind, Real, Real) -> Result<(), Error>) -> Re
 
 /// Number of particles of the case.
 pub fn particles() -> usize {
-    let mut count = 0;
-    let counted = build(&mut |_, _, _| {
-        count += 1;
-        Ok(())
-    });
-    debug_assert!(counted.is_ok());
-    count
+    crate::count(|tick| build(&mut |_, _, _| tick()))
 }
 
 /// The capacities the case needs in this build's precision.

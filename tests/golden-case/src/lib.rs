@@ -114,14 +114,22 @@ pub fn build(sink: &mut impl FnMut(Kind, Real, Real) -> Result<(), Error>) -> Re
 
 /// Number of particles of the case (counted by running the builder into a counter).
 pub fn particles() -> usize {
-    let mut count = 0;
-    let counted = build(&mut |_, _, _| {
-        count += 1;
+    count(|tick| build(&mut |_, _, _| tick()))
+}
+
+/// The particles a case's builder feeds: `feed` runs the builder with a sink that calls
+/// `tick` once a particle.
+pub(crate) fn count(
+    feed: impl FnOnce(&mut dyn FnMut() -> Result<(), Error>) -> Result<(), Error>,
+) -> usize {
+    let mut n = 0;
+    let counted = feed(&mut || {
+        n += 1;
         Ok(())
     });
     // The counting sink never fails, so neither does the builder.
     debug_assert!(counted.is_ok());
-    count
+    n
 }
 
 /// The capacities the case needs.

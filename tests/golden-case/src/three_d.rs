@@ -76,13 +76,7 @@ pub fn build(sink: &mut impl FnMut(Kind, Vec3) -> Result<(), Error>) -> Result<(
 
 /// Number of particles of the case.
 pub fn particles() -> usize {
-    let mut count = 0;
-    let counted = build(&mut |_, _| {
-        count += 1;
-        Ok(())
-    });
-    debug_assert!(counted.is_ok());
-    count
+    crate::count(|tick| build(&mut |_, _| tick()))
 }
 
 /// The capacities the case needs.
