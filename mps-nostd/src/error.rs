@@ -17,7 +17,7 @@ pub enum Resource {
     F64Words,
     /// Words of the index arena handed to [`crate::Solver::new`].
     IndexWords,
-    /// Stored upper-triangle entries of the PPE, whose positions an [`crate::Index`]
+    /// Stored upper-triangle entries of the PPE, whose positions a 32-bit row start
     /// must hold.
     IndexedColumns,
     /// Bytes of both arenas against a memory budget ([`crate::Capacity::check_budget`]).
@@ -35,7 +35,7 @@ impl Resource {
             Resource::Cells => "grid cells",
             Resource::F64Words => "Real arena words",
             Resource::IndexWords => "index arena words",
-            Resource::IndexedColumns => "PPE entries an index word can number",
+            Resource::IndexedColumns => "PPE entries a 32-bit row start can number",
             Resource::ArenaBytes => "arena bytes within the budget",
             Resource::CoarseSlots => "coarse slots per particle of the deflation",
         }

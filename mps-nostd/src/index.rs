@@ -30,3 +30,33 @@ pub const RESERVED: usize = 3;
 pub fn widen(i: Index) -> u32 {
     u32::from(i)
 }
+
+/// Index words per row start of the compressed PPE. A row start is a position among up
+/// to `N K / 2` stored entries, which outgrows a `u16` long before the particle numbers
+/// do (at 96 neighbour slots, past 1 365 particles), so with the `u16` feature it takes
+/// two words (low half first) and holds any `u32`; with `u32` indices, one.
+pub const START_WORDS: usize = 4 / INDEX_BYTES;
+
+/// Row start `k` of `starts`, stored [`START_WORDS`] words each.
+#[inline]
+pub fn row_start(starts: &[Index], k: usize) -> usize {
+    #[cfg(not(feature = "u16"))]
+    return starts[k] as usize;
+    #[cfg(feature = "u16")]
+    return starts[2 * k] as usize | (starts[2 * k + 1] as usize) << 16;
+}
+
+/// Writes row start `k` of `starts` (`e` at most `u32::MAX`, which
+/// [`crate::Capacity::check_index_range`] guarantees).
+#[inline]
+pub fn set_row_start(starts: &mut [Index], k: usize, e: usize) {
+    #[cfg(not(feature = "u16"))]
+    {
+        starts[k] = e as Index;
+    }
+    #[cfg(feature = "u16")]
+    {
+        starts[2 * k] = e as Index;
+        starts[2 * k + 1] = (e >> 16) as Index;
+    }
+}

@@ -3,7 +3,7 @@
 //! One product streams each stored coupling once and uses it twice (`y_k += a x_j`,
 //! `y_j += a x_k`), half the memory traffic of full rows.
 
-use crate::index::Index;
+use crate::index::{row_start, Index};
 
 use crate::real::Real;
 /// A symmetric matrix of `m` unknowns: the diagonal and, for each row `k`, the entries
@@ -11,7 +11,8 @@ use crate::real::Real;
 pub struct Upper<'a> {
     /// Diagonal, `m` entries.
     pub diag: &'a [Real],
-    /// Row `k` owns entries `start[k]..start[k + 1]`; `m + 1` entries.
+    /// Row starts, `m + 1` of them ([`crate::index::row_start`]): row `k` owns entries
+    /// `start(k)..start(k + 1)`.
     pub start: &'a [Index],
     /// Column of each entry.
     pub col: &'a [Index],
@@ -32,7 +33,13 @@ impl Upper<'_> {
 
     /// Stored off-diagonal entries (half the off-diagonal nonzeros).
     pub fn stored(&self) -> usize {
-        self.start[self.len()] as usize
+        row_start(self.start, self.len())
+    }
+
+    /// The entries of row `k`.
+    #[inline]
+    pub fn row(&self, k: usize) -> core::ops::Range<usize> {
+        row_start(self.start, k)..row_start(self.start, k + 1)
     }
 
     /// `y = A x` over the `m` unknowns.
@@ -53,8 +60,8 @@ impl Upper<'_> {
         for k in 0..m {
             let xk = x[k];
             let mut s = y[k] + self.diag[k] * xk;
-            let (lo, hi) = (self.start[k] as usize, self.start[k + 1] as usize);
-            for (&j, &a) in self.col[lo..hi].iter().zip(&self.val[lo..hi]) {
+            let r = self.row(k);
+            for (&j, &a) in self.col[r.clone()].iter().zip(&self.val[r]) {
                 let j = j as usize;
                 s += a * x[j];
                 y[j] += a * xk;
@@ -74,7 +81,10 @@ mod tests {
     fn the_product_s_dot_is_the_dot_product_after_it() {
         // A 5 x 5 chain with a long coupling: rows 0-4, entries (k, k + 1) and (0, 4).
         let diag = [4.0, 4.5, 5.0, 4.25, 3.75];
-        let start: [Index; 6] = [0, 2, 3, 4, 5, 5];
+        let mut start = [0; 6 * crate::index::START_WORDS];
+        for (k, e) in [0, 2, 3, 4, 5, 5].into_iter().enumerate() {
+            crate::index::set_row_start(&mut start, k, e);
+        }
         let col: [Index; 5] = [1, 4, 2, 3, 4];
         let val = [-1.1, -0.3, -0.7, -1.3, -0.9];
         let a = Upper {
@@ -97,9 +107,9 @@ mod tests {
                 return diag[i];
             }
             let (r, c) = (i.min(j), i.max(j));
-            (start[r]..start[r + 1])
-                .find(|&e| col[e as usize] as usize == c)
-                .map_or(0.0, |e| val[e as usize])
+            a.row(r)
+                .find(|&e| col[e] as usize == c)
+                .map_or(0.0, |e| val[e])
         };
         for (i, yi) in y.iter().enumerate() {
             let want: Real = (0..5).map(|j| full(i, j) * x[j]).sum();

@@ -5,6 +5,7 @@ use crate::index::Index;
 
 use crate::real::Real;
 use super::Capacity;
+use crate::index::START_WORDS;
 use crate::linalg::deflation::CoarseBuffers;
 use crate::neighbours::{Grid, NeighbourLists};
 
@@ -179,7 +180,7 @@ pub(crate) fn carve<'a>(
         diag,
         val,
         col: take(&mut w, capacity.ppe_columns()),
-        start: take(&mut w, np + 1),
+        start: take(&mut w, (np + 1) * START_WORDS),
         unknowns,
         label,
         queue,

@@ -8,7 +8,7 @@
 //!
 //! ```text
 //! Real words = N * (F + S) + ceil(N K / 2) + [coarse] (B(C) + C + 1)
-//! index words = N * (U + K + S) + ceil(N K / 2) + N + 1 + C + 1 + [coarse] C
+//! index words = N * (U + K + S) + ceil(N K / 2) + W (N + 1) + C + 1 + [coarse] C
 //! bytes       = R * Real words + I * index words
 //! ```
 //!
@@ -16,7 +16,8 @@
 //! [`INDEX_PER_PARTICLE`], and the band `B(C)` = `C (isqrt(C) + 2)` in 2D and `C
 //! (isqrt(C q) + q + 2)`, `q = icbrt(C)`, in 3D ([`deflation::band_words`],
 //! [`deflation::band_words_3d`]), `R` the bytes of a [`Real`] (8, or 4 with the
-//! `f32` feature) and `I` those of an [`crate::Index`] (4, or 2 with the `u16` feature). The Real terms are the particle fields, CG vectors and
+//! `f32` feature) and `I` those of an [`crate::Index`] (4, or 2 with the `u16` feature),
+//! `W = 4 / I` the index words of a PPE row start ([`crate::index::START_WORDS`]). The Real terms are the particle fields, CG vectors and
 //! the coarse values `AZ`, the values of the compressed PPE (its upper triangle holds
 //! at most half of all neighbour slots), then the banded coarse matrix of the
 //! deflation ([`crate::linalg::deflation`]) and its coarse vector. The index terms are
@@ -55,7 +56,7 @@ pub const F64_PER_PARTICLE_3D: usize = F64_PER_PARTICLE + 2;
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct MemoryTerms {
     /// Particle fields, CG vectors, coarse slots and per-particle lists:
-    /// `N (R (F + S) + I (U + S + 1)) + 2 I`.
+    /// `N (R (F + S) + I (U + S) + 4) + 4 + I` (a PPE row start takes 4 bytes).
     pub particles: usize,
     /// Neighbour rows and the compressed PPE (columns and values of the upper
     /// triangle): `I N K + (I + R) ceil(N K / 2)`.
@@ -171,11 +172,16 @@ impl Capacity {
 
     /// Words of the index arena.
     pub const fn index_words(&self) -> usize {
+        self.index_words_in(INDEX_BYTES)
+    }
+
+    /// Words of the index arena in a build whose [`crate::Index`] takes `index_bytes`
+    /// (4, or 2): the row starts take `4 / index_bytes` words each.
+    pub const fn index_words_in(&self, index_bytes: usize) -> usize {
         let active = if self.coarse { self.cells } else { 0 };
         self.particles * (self.per_particle().1 + self.neighbours + self.coarse_slots())
             + self.ppe_columns()
-            + self.particles
-            + 1
+            + (self.particles + 1) * (4 / index_bytes)
             + self.cells
             + active
             + 1
@@ -190,7 +196,7 @@ impl Capacity {
     /// `f64`, 4 for `f32`) and whose [`crate::Index`] takes `index_bytes` (4, or 2): what
     /// another build would need.
     pub const fn bytes_in(&self, real_bytes: usize, index_bytes: usize) -> usize {
-        real_bytes * self.f64_words() + index_bytes * self.index_words()
+        real_bytes * self.f64_words() + index_bytes * self.index_words_in(index_bytes)
     }
 
     /// The bytes of both arenas by what they hold, or `None` when the sum does not fit
@@ -208,8 +214,8 @@ impl Capacity {
         let s = self.coarse_slots();
         let pk = p.checked_mul(k)?;
         let per_particle = p
-            .checked_mul(real_bytes * (f + s) + ib * (u + s + 1))?
-            .checked_add(2 * ib)?;
+            .checked_mul(real_bytes * (f + s) + ib * (u + s) + 4)?
+            .checked_add(4 + ib)?;
         let lists = pk
             .checked_mul(ib)?
             .checked_add(pk.div_ceil(2).checked_mul(ib + real_bytes)?)?;
@@ -277,10 +283,11 @@ impl Capacity {
     }
 
     /// Checks that every number the index arena stores fits an [`crate::Index`] of this build:
-    /// particle and cell numbers (below `INDEX_MAX - 3`, the markers above them), PPE
-    /// column positions (the row starts, up to [`Capacity::ppe_columns`]) and neighbour
-    /// counts. Always true with `u32` indices for any capacity whose arenas can exist;
-    /// with the `u16` feature the limit is 65 532 particles and cells and 65 535 columns.
+    /// particle and cell numbers (below `INDEX_MAX - 3`, the markers above them),
+    /// neighbour counts, and the PPE's entry positions (row starts, up to
+    /// [`Capacity::ppe_columns`], 32 bits in either build). Always true with `u32`
+    /// indices for any capacity whose arenas can exist; with the `u16` feature the limit
+    /// is 65 532 particles and cells.
     pub fn check_index_range(&self) -> Result<(), Error> {
         self.check_index_range_of(INDEX_MAX)
     }
@@ -294,7 +301,7 @@ impl Capacity {
             (Resource::Particles, self.particles, numbers),
             (Resource::Cells, self.cells.saturating_add(1), numbers),
             (Resource::NeighboursPerParticle, self.neighbours, numbers),
-            (Resource::IndexedColumns, self.ppe_columns(), index_max),
+            (Resource::IndexedColumns, self.ppe_columns(), u32::MAX as usize),
         ];
         for (what, need, capacity) in limits {
             if need > capacity {
@@ -398,16 +405,30 @@ mod tests {
         };
         let wide = Capacity {
             particles: 3000,
-            neighbours: 45,
+            neighbours: 96,
             ..c
         };
+        assert_eq!(wide.check_index_range_of(u16_max), Ok(()), "row starts are 32 bits");
+        // Row starts are 32 bits in either build: only a capacity beyond u16's particle
+        // range can outgrow them.
+        let huge = Capacity {
+            particles: 100_000,
+            neighbours: 100_000,
+            ..c
+        };
+        let u32_max = u32::MAX as usize;
+        let columns = Error::Capacity {
+            what: Resource::IndexedColumns,
+            need: 5_000_000_000,
+            capacity: u32_max,
+        };
+        assert_eq!(huge.check_index_range_of(u32_max), Err(columns));
         let grid = Capacity {
             cells: 65_532,
             ..c
         };
         for (cap, what, need, limit) in [
             (many, Resource::Particles, 70_000, 65_532),
-            (wide, Resource::IndexedColumns, 67_500, 65_535),
             (grid, Resource::Cells, 65_533, 65_532),
         ] {
             let expected = Error::Capacity {
@@ -417,7 +438,7 @@ mod tests {
             };
             assert_eq!(refused(cap), expected);
         }
-        assert_eq!(many.check_index_range_of(u32::MAX as usize), Ok(()));
+        assert_eq!(many.check_index_range_of(u32_max), Ok(()));
         assert_eq!(c.check_budget(c.bytes()), Ok(()));
         let short = Error::Capacity {
             what: Resource::ArenaBytes,
@@ -425,6 +446,30 @@ mod tests {
             capacity: c.bytes() - 1,
         };
         assert_eq!(c.check_budget(c.bytes() - 1), Err(short));
+    }
+
+    /// `Solver::new` refuses a capacity this build's index words cannot number before it
+    /// looks at the arenas: with `u16`, 70 000 particles; with `u32` it gets to the
+    /// (empty) arenas instead.
+    #[test]
+    fn the_solver_refuses_a_capacity_beyond_its_index_width() {
+        let p = Params::water(0.01, 1e-3, [0.0, 0.0], [1.0, 1.0]);
+        let c = Capacity {
+            particles: 70_000,
+            ..Capacity::compact_for_particles(70_000, &p)
+        };
+        let (mut reals, mut indices) = ([0.0; 0], [0; 0]);
+        let err = crate::Solver::<2>::new(p, c, &mut reals, &mut indices).err();
+        let what = match err {
+            Some(Error::Capacity { what, .. }) => what,
+            _ => panic!("{err:?}"),
+        };
+        let expected = if INDEX_MAX == u16::MAX as usize {
+            Resource::Particles
+        } else {
+            Resource::F64Words
+        };
+        assert_eq!(what, expected);
     }
 
     /// Lattice counts by hand: within 2.4 (2.1 + the skin 0.3) the 2D lattice has the
@@ -464,7 +509,12 @@ mod tests {
         }
         // The other precision moves only the floating-point words.
         assert_eq!(c.bytes_in(8, 4) - c.bytes_in(4, 4), 4 * c.f64_words());
-        assert_eq!(c.bytes_in(4, 4) - c.bytes_in(4, 2), 2 * c.index_words());
+        // Half of every index word, but the row starts stay 4 bytes.
+        let starts = 4 * (c.particles + 1);
+        assert_eq!(
+            c.bytes_in(4, 4) - c.bytes_in(4, 2),
+            2 * c.index_words_in(4) - starts / 2
+        );
         let absurd = Capacity {
             particles: usize::MAX / 3,
             neighbours: 96,

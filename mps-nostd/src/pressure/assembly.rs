@@ -16,7 +16,7 @@
 //! ([`super::pinning`] sees to the others). Mirror ghosts (eq. 16) add their part in
 //! [`add_mirror_ghosts`].
 
-use crate::index::Index;
+use crate::index::{row_start, set_row_start, Index};
 
 use crate::real::Real;
 use crate::boundary::mirror::{for_each_source, Walls};
@@ -47,7 +47,7 @@ pub struct DensitySource<'a> {
 pub struct Assembled<'a> {
     /// Diagonal, `m` entries.
     pub diag: &'a mut [Real],
-    /// Row starts, `m + 1` entries.
+    /// Row starts, `m + 1` of them ([`crate::index::row_start`]).
     pub start: &'a mut [Index],
     /// Columns of the stored entries (half of all neighbour slots is enough).
     pub col: &'a mut [Index],
@@ -55,6 +55,14 @@ pub struct Assembled<'a> {
     pub val: &'a mut [Real],
     /// Right-hand side, `m` entries.
     pub b: &'a mut [Real],
+}
+
+impl Assembled<'_> {
+    /// The stored entries of row `q`.
+    #[inline]
+    pub fn row(&self, q: usize) -> core::ops::Range<usize> {
+        row_start(self.start, q)..row_start(self.start, q + 1)
+    }
 }
 
 /// `pos` of a particle that is not an unknown and carries `P = 0` (on the free surface).
@@ -117,7 +125,7 @@ pub fn assemble_upper<const D: usize>(
     let mut e = 0usize;
     for (q, &i) in unknowns.iter().enumerate() {
         let i = i as usize;
-        out.start[q] = e as Index;
+        set_row_start(out.start, q, e);
         let mut touches = false;
         let mut near_surface = false;
         let mut diag = 0.0;
@@ -183,7 +191,7 @@ pub fn assemble_upper<const D: usize>(
         }
         touched[q] = Index::from(touches);
     }
-    out.start[m] = e as Index;
+    set_row_start(out.start, m, e);
     Ok(e)
 }
 
@@ -264,7 +272,7 @@ pub fn add_mirror_ghosts<const D: usize>(
         let i = i as usize;
         let xi = pts.at(i);
         let (mut diag, mut rhs) = (0.0, 0.0);
-        let (lo, hi) = (sys.start[q] as usize, sys.start[q + 1] as usize);
+        let (lo, hi) = (row_start(sys.start, q), row_start(sys.start, q + 1));
         for_each_source(i, k.re, view, lists, |slot, j, common| {
             if view.kind[j] == DUMMY {
                 // As a real dummy: no pressure, no coupling (planes across the depth).

@@ -80,7 +80,7 @@ fn union_groups(a: &Assembled, parent: &mut [Index]) {
         *slot = q as Index;
     }
     for q in 0..parent.len() {
-        for e in a.start[q] as usize..a.start[q + 1] as usize {
+        for e in a.row(q) {
             let (r1, r2) = (find(parent, q), find(parent, a.col[e] as usize));
             if r1 != r2 {
                 let (lo, hi) = if r1 < r2 { (r1, r2) } else { (r2, r1) };
@@ -95,14 +95,14 @@ fn union_groups(a: &Assembled, parent: &mut [Index]) {
 fn pin(kp: usize, unknowns: &[Index], flags: &mut [Index], lists: &NeighbourLists, a: &mut Assembled) {
     let ip = unknowns[kp] as usize;
     flags[ip] = (flags[ip] & !UNKNOWN) | SURFACE;
-    for e in a.start[kp] as usize..a.start[kp + 1] as usize {
+    for e in a.row(kp) {
         a.val[e] = 0.0;
     }
     for &j in lists.of(ip) {
         // Rows before kp that store a coupling to it (unknowns are sorted by index).
         if let Ok(kj) = unknowns.binary_search(&j) {
             if kj < kp {
-                for e in a.start[kj] as usize..a.start[kj + 1] as usize {
+                for e in a.row(kj) {
                     if a.col[e] as usize == kp {
                         a.val[e] = 0.0;
                     }

@@ -5,6 +5,7 @@ use super::step::StepContext;
 use super::{points, view, Solver, StepStats};
 use crate::boundary::mirror::update_masks;
 use crate::error::Error;
+use crate::index::START_WORDS;
 use crate::linalg::cg::{self, Preconditioner, Work};
 use crate::linalg::deflation::{self, CoarseSpace};
 use crate::linalg::Upper;
@@ -25,7 +26,7 @@ impl PpeBuffers<'_> {
     fn matrix(&self, m: usize) -> Upper<'_> {
         Upper {
             diag: &self.diag[..m],
-            start: &self.start[..m + 1],
+            start: &self.start[..(m + 1) * START_WORDS],
             col: self.col,
             val: self.val,
         }
@@ -37,7 +38,8 @@ impl<const D: usize> Solver<'_, D> {
     /// StepStats::unknowns + StepStats::pinned` unknowns, for benchmarks of the product;
     /// `None` when `m` exceeds the capacity.
     pub fn last_matrix(&self, m: usize) -> Option<Upper<'_>> {
-        (m < self.ppe.start.len() && m <= self.ppe.diag.len()).then(|| self.ppe.matrix(m))
+        let starts = (m + 1) * START_WORDS;
+        (starts <= self.ppe.start.len() && m <= self.ppe.diag.len()).then(|| self.ppe.matrix(m))
     }
 
     /// With extrapolated wall pressure, the pressure of every wall and dummy particle

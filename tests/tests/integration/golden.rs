@@ -91,7 +91,7 @@ fn board_case_fits_its_budget_and_matches_its_digest() {
     assert_eq!(golden::board::particles(), 592);
     assert!(capacity.check_index_range_of(u16::MAX as usize).is_ok());
     let statics = 240 * 1024;
-    assert_eq!(capacity.bytes_in(4, 2), 178_526);
+    assert_eq!(capacity.bytes_in(4, 2), 179_712);
     assert!(capacity.bytes_in(4, 2) <= statics);
     assert!(capacity.bytes_in(8, 2) > statics, "f64 does not fit");
     assert!(capacity.check_budget(capacity.bytes()).is_ok());

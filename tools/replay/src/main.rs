@@ -116,7 +116,7 @@ fn run<const D: usize>(core: &CoreFile, particles: &[Particle], out: &str) -> Re
         p.cg_tolerance = floor;
     }
     let cap = Capacity::for_particles(particles.len(), &p);
-    let (mut f, mut u) = (vec![0.0; cap.f64_words()], vec![0u32; cap.index_words()]);
+    let (mut f, mut u) = (vec![0.0; cap.f64_words()], vec![0; cap.index_words()]);
     let mut s = Solver::<D>::new(p, cap, &mut f, &mut u).map_err(|e| e.to_string())?;
     for &(kind, r, v) in particles {
         s.add_at(Kind::from_code(kind), r, v)

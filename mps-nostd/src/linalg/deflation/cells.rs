@@ -129,7 +129,7 @@ pub(super) fn add_az<const D: usize>(
     for k in 0..a.len() {
         az[k * slots + slots / 2] += a.diag[k];
         let cells = &nb[k * slots..(k + 1) * slots];
-        for e in a.start[k] as usize..a.start[k + 1] as usize {
+        for e in a.row(k) {
             let j = a.col[e] as usize;
             let cj = nb[j * slots + slots / 2];
             let s = cells
