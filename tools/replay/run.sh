@@ -18,9 +18,10 @@ replay -- "$out/case" "$out/f64.csv" | tee "$out/f64.log"
 replay --features f32 -- "$out/case" "$out/f32.csv" | tee "$out/f32.log"
 # With u16 index words too: the same bits as f32 alone (3032 particles, 145 536 PPE entries).
 replay --features f32,u16 -- "$out/case" "$out/f32_u16.csv" | tee "$out/f32_u16.log"
-f32_digest=$(grep -o 'digest [0-9a-f]\{16\}' "$out/f32.log")
+# The end state's digest (the line "N steps to t = T, digest D -> FILE"), not the start's.
+f32_digest=$(grep -o 'digest [0-9a-f]\{16\} ->' "$out/f32.log")
 grep -q "$f32_digest" "$out/f32_u16.log" || { echo "u16 indices changed the f32 replay's $f32_digest"; exit 1; }
-echo "f32 replay with u16 indices: the same $f32_digest"
+echo "f32 replay with u16 indices: the same ${f32_digest% ->}"
 want=$(grep -o '`[0-9a-f]\{16\}`' README.md | head -1 | tr -d '`')
 grep -q "digest $want" "$out/f64.log" || { echo "the f64 replay does not end on the bundled run's digest $want"; exit 1; }
 echo "f64 replay ends on the bundled run's digest $want"
