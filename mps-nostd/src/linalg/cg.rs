@@ -140,16 +140,19 @@ pub fn solve<const D: usize>(
         let alpha = rz / dq;
         // `r . r` and `r . z` in one pass, each summed in unknown order.
         let (mut rr, mut rz_new) = (0.0, 0.0);
+        // With the re-projection, `z` and the sums are taken after it, once.
+        let reproject = REPROJECT && coarse.is_some();
         for k in 0..m {
             x[k] += alpha * d[k];
             r[k] -= alpha * q[k];
-            z[k] = inv[k] * r[k];
-            rr += r[k] * r[k];
-            rz_new += r[k] * z[k];
+            if !reproject {
+                z[k] = inv[k] * r[k];
+                rr += r[k] * r[k];
+                rz_new += r[k] * z[k];
+            }
         }
-        if let Some(c) = coarse.as_deref_mut().filter(|_| REPROJECT) {
+        if let Some(c) = coarse.as_deref_mut().filter(|_| reproject) {
             c.correct(r, x);
-            (rr, rz_new) = (0.0, 0.0);
             for k in 0..m {
                 z[k] = inv[k] * r[k];
                 rr += r[k] * r[k];
